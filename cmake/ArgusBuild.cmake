@@ -1,0 +1,55 @@
+# Build helpers shared by every Argus target: warnings, sanitizers, libraries and tests.
+
+# Warnings are errors for Argus's own code (never for generated or third-party code).
+set(ARGUS_WARNINGS -Wall -Wextra -Werror -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+if(ARGUS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# argus_add_library(NAME DEPS ...): the library libs/NAME as target argus_NAME (alias argus::NAME).
+# Public headers are libs/NAME/include/argus/NAME/*.hpp; sources are every .cpp under libs/NAME/src
+# (globbed so that adding a file is one step).
+function(argus_add_library name)
+  cmake_parse_arguments(ARG "" "" "PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+  if(NOT sources)
+    message(FATAL_ERROR "libs/${name} has no sources under src/")
+  endif()
+  add_library(argus_${name} STATIC ${sources})
+  add_library(argus::${name} ALIAS argus_${name})
+  target_include_directories(argus_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_options(argus_${name} PRIVATE ${ARGUS_WARNINGS})
+  target_link_libraries(argus_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+endfunction()
+
+# argus_add_test_suite(NAME LIBS ... [LABELS ...] [ENVIRONMENT ...] [SOURCES ...]): one GoogleTest
+# executable test_NAME from SOURCES (default: every *_test.cpp in the current folder); each TEST
+# becomes its own ctest entry. Labels let CI pick suites (unit, integration, validation).
+include(GoogleTest)
+find_package(GTest REQUIRED)
+function(argus_add_test_suite name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "LIBS;LABELS;ENVIRONMENT;SOURCES" ${ARGN})
+  if(NOT ARG_SOURCES)
+    file(GLOB ARG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+  endif()
+  if(NOT ARG_SOURCES)
+    message(WARNING "test suite ${name}: no *_test.cpp in ${CMAKE_CURRENT_SOURCE_DIR}")
+    return()
+  endif()
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  add_executable(test_${name} ${ARG_SOURCES})
+  target_compile_options(test_${name} PRIVATE ${ARGUS_WARNINGS})
+  target_compile_definitions(test_${name} PRIVATE
+    ARGUS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+    ARGUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ARGUS_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  target_link_libraries(test_${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(test_${name}
+    DISCOVERY_MODE PRE_TEST
+    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT} ENVIRONMENT "${ARG_ENVIRONMENT}")
+endfunction()

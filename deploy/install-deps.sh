@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package that Argus needs to build, test and run its demo.
+# Idempotent and non-interactive: a package already installed is left as it is.
+# Usage: sudo deploy/install-deps.sh   (root on CI and on the development machines)
+set -euo pipefail
+
+packages=(
+  # toolchain
+  build-essential cmake ninja-build pkg-config git clang clang-format clang-tidy
+  libclang-rt-14-dev
+  # numerics
+  libeigen3-dev libceres-dev liberfa-dev
+  # DDS (C API + idlc); Fast DDS for the interop peer
+  cyclonedds-dev cyclonedds-tools
+  # storage
+  libsqlite3-dev sqlite3 libpqxx-dev postgresql-15 postgresql-client-15
+  # service plumbing
+  libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libyaml-cpp-dev
+  libcpp-httplib-dev prometheus-cpp-dev libsystemd-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev googletest libbenchmark-dev
+  # Vallado's SGP4 verification data ships here (tests/data keeps a copy)
+  python3-sgp4
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ "${#missing[@]}" -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+echo "install-deps: installing ${missing[*]}"
+$SUDO apt-get update -q
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -1,0 +1,7 @@
+# Dependencies point one way (DESIGN.md): astro <- io, maneuver, entry <- pipeline <- services,
+# tools; store and bus stand beside them.
+foreach(lib astro io maneuver entry pipeline store bus)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt)
+    add_subdirectory(${lib})
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+argus_add_test_suite(maneuver LIBS argus::maneuver LABELS unit)

@@ -1,0 +1,1 @@
+argus_add_test_suite(store LIBS argus::store LABELS unit)
