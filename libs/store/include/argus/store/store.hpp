@@ -1,0 +1,96 @@
+#pragma once
+// The report and track store. SQLite is the embedded default; PostgreSQL (issue 6) implements
+// the same interface for scale-out. A store is opened from a URL:
+//   sqlite:///abs/path/argus.db, sqlite://relative/path.db, or a bare path  -> SQLite (WAL)
+//   postgresql://...                                                        -> PostgreSQL
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "argus/io/records.hpp"
+
+namespace argus::store {
+
+class StoreError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// What the pipeline keeps per object, so that a restarted daemon resumes every track.
+struct TrackRecord {
+  std::string object_id;
+  io::StateRecord last_od;           // the last accepted OD
+  std::uint64_t accepted_count = 0;  // ODs accepted on this track so far
+  // Pipeline-private state (pending jumps, history...), opaque to the store.
+  nlohmann::json pipeline_state = nlohmann::json::object();
+};
+
+struct ReportQuery {
+  std::optional<std::string> object_id;
+  std::optional<astro::Epoch> since;  // detected_after >= since
+  std::optional<astro::Epoch> until;  // detected_after <= until
+  std::optional<std::string> model;
+  std::optional<double> min_dv_mps;
+  std::size_t limit = 0;  // 0 = no limit; results ordered by detected_after, report_id
+};
+
+// Everything one pipeline step produced, written in one transaction: it is durable when
+// commit() returns, and only then may the input be acknowledged.
+struct StoreBatch {
+  std::vector<io::ManeuverReport> reports;  // upserted by report_id (a replay never duplicates)
+  std::vector<TrackRecord> tracks;          // upserted by object_id
+  std::vector<io::TrackEvent> events;       // appended
+  bool empty() const { return reports.empty() && tracks.empty() && events.empty(); }
+};
+
+// Thread safety: every method may be called from any thread. A Store serialises its calls
+// (the SQLite store holds one connection behind a mutex), so the daemon's HTTP thread may query
+// while the pipeline commits; a query sees each batch whole or not at all. Several processes may
+// open the same SQLite file (`argus query` beside `argusd`): in WAL mode readers never wait for
+// the writer, and a second writer waits up to a busy timeout (5 s) for the first.
+class Store {
+ public:
+  virtual ~Store() = default;
+  // All or nothing, durable on return (SQLite: WAL, synchronous=FULL). Throws StoreError, and
+  // writes nothing of the batch, when any record is refused: an empty report_id, object_id or
+  // model, a negative or NaN dv_total_mps, detected_after before detected_before, a track whose
+  // last_od names another object, an event without a kind; or when the database fails.
+  virtual void commit(const StoreBatch& batch) = 0;
+  virtual std::vector<io::ManeuverReport> query_reports(const ReportQuery& query) = 0;
+  virtual std::optional<io::ManeuverReport> report(const std::string& report_id) = 0;
+  virtual std::optional<TrackRecord> track(const std::string& object_id) = 0;
+  // Tracks ordered by object_id.
+  virtual std::vector<TrackRecord> tracks() = 0;
+  // Events in the order they were appended, all objects when object_id is nullopt. With a
+  // limit > 0, the `limit` most recent ones (still oldest first); 0 = all.
+  virtual std::vector<io::TrackEvent> events(const std::optional<std::string>& object_id,
+                                             std::size_t limit) = 0;
+  // Schema version after migrations (for diagnostics and tests).
+  virtual int schema_version() = 0;
+};
+
+// Opens (creating and migrating as needed) the store a URL names. Throws StoreError with the
+// URL and the reason.
+//   sqlite:///abs/path.db   the file /abs/path.db
+//   sqlite://rel/path.db    the file rel/path.db, relative to the working directory
+//   path/to/file.db         a bare path is a SQLite file; "" means ./argus.db
+//   :memory:                a private in-memory SQLite database (tests), also sqlite://:memory:
+//   postgresql://...        (or postgres://) the PostgreSQL store: not built yet (issue 6)
+std::unique_ptr<Store> open_store(const std::string& url);
+
+// How open_store reads a URL, without opening anything (for diagnostics: argusd logs where its
+// store is). Throws StoreError for a URL open_store would refuse to parse.
+struct StoreLocation {
+  enum class Backend : std::uint8_t { SQLite, PostgreSQL };
+  Backend backend = Backend::SQLite;
+  std::string target;  // SQLite: the file path or ":memory:"; PostgreSQL: the URL as given
+};
+StoreLocation parse_store_url(const std::string& url);
+
+// The schema version a SQLite store has once this build has migrated it.
+int latest_sqlite_schema_version();
+
+}  // namespace argus::store

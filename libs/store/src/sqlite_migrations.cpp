@@ -1,0 +1,118 @@
+#include "sqlite_migrations.hpp"
+
+#include <array>
+#include <string>
+
+namespace argus::store::detail {
+
+namespace {
+
+// Version 1: reports, tracks, events.
+//
+// The JSON column of each table is the record itself, in the contract format of DESIGN.md (what
+// `argus query --format json` prints); the other columns are copies of the fields that queries
+// filter and sort on, so that every ReportQuery filter runs in SQL on an index. STRICT tables
+// (SQLite >= 3.37) refuse a value of the wrong type instead of silently storing it; the CHECKs
+// refuse records that could never be found again (an empty key) or that say nothing.
+constexpr std::string_view kSchemaV1 = R"sql(
+CREATE TABLE reports (
+  report_id              TEXT    NOT NULL PRIMARY KEY CHECK (length(report_id) > 0),
+  object_id              TEXT    NOT NULL CHECK (length(object_id) > 0),
+  detected_before_tai_ns INTEGER NOT NULL,
+  detected_after_tai_ns  INTEGER NOT NULL CHECK (detected_after_tai_ns >= detected_before_tai_ns),
+  model                  TEXT    NOT NULL CHECK (length(model) > 0),
+  dv_total_mps           REAL    NOT NULL CHECK (dv_total_mps >= 0),
+  confirmed              INTEGER NOT NULL CHECK (confirmed IN (0, 1)),
+  report_json            TEXT    NOT NULL
+) STRICT;
+CREATE INDEX reports_by_object ON reports (object_id, detected_after_tai_ns);
+CREATE INDEX reports_by_detected_after ON reports (detected_after_tai_ns, report_id);
+
+CREATE TABLE tracks (
+  object_id           TEXT    NOT NULL PRIMARY KEY CHECK (length(object_id) > 0),
+  last_od_json        TEXT    NOT NULL,
+  accepted_count      INTEGER NOT NULL CHECK (accepted_count >= 0),
+  pipeline_state_json TEXT    NOT NULL,
+  updated_at          TEXT    NOT NULL
+) STRICT;
+
+CREATE TABLE events (
+  id           INTEGER PRIMARY KEY AUTOINCREMENT,
+  object_id    TEXT    NOT NULL,
+  epoch_tai_ns INTEGER,
+  kind         TEXT    NOT NULL CHECK (length(kind) > 0),
+  reason       TEXT    NOT NULL,
+  detail       TEXT    NOT NULL,
+  source       TEXT    NOT NULL,
+  json         TEXT    NOT NULL
+) STRICT;
+CREATE INDEX events_by_object ON events (object_id, id);
+)sql";
+
+constexpr std::array kMigrations = {
+    Migration{1, "create reports, tracks and events", kSchemaV1},
+};
+
+constexpr bool versions_are_consecutive() {
+  for (std::size_t i = 0; i < kMigrations.size(); ++i) {
+    if (kMigrations[i].version != static_cast<int>(i) + 1) {
+      return false;
+    }
+  }
+  return true;
+}
+static_assert(versions_are_consecutive(), "migration versions must be 1, 2, 3... in order");
+
+}  // namespace
+
+std::span<const Migration> sqlite_migrations() {
+  return kMigrations;
+}
+
+int read_schema_version(Database& db) {
+  const auto version = db.query_int64("PRAGMA user_version", "read schema version");
+  return version ? static_cast<int>(*version) : 0;
+}
+
+namespace {
+
+void refuse_if_newer(const Database& db, int version, int latest) {
+  if (version > latest) {
+    throw StoreError("sqlite store " + db.path() + ": schema version " + std::to_string(version) +
+                     " is newer than this build of Argus knows (" + std::to_string(latest) +
+                     "); upgrade Argus to open it");
+  }
+}
+
+}  // namespace
+
+int migrate(Database& db, std::span<const Migration> steps) {
+  const int latest = steps.empty() ? 0 : steps.back().version;
+  // An up-to-date database (every open but the first) is only read: no write lock is taken, so
+  // `argus query` opening the daemon's file never waits for the daemon.
+  int current = read_schema_version(db);
+  refuse_if_newer(db, current, latest);
+  for (const Migration& step : steps) {
+    if (step.version <= current) {
+      continue;
+    }
+    const std::string operation = "migrate to schema version " + std::to_string(step.version) +
+                                  " (" + std::string(step.description) + ")";
+    Transaction transaction(db, operation);
+    // Re-read inside the write transaction: another process may have migrated the same file
+    // between our first read and our BEGIN IMMEDIATE.
+    current = read_schema_version(db);
+    refuse_if_newer(db, current, latest);
+    if (current >= step.version) {
+      continue;  // the destructor rolls back an empty transaction
+    }
+    db.exec(step.sql, operation);
+    // PRAGMA takes no bound parameters; the version is our own integer.
+    db.exec("PRAGMA user_version = " + std::to_string(step.version), operation + ": set version");
+    transaction.commit();
+    current = step.version;
+  }
+  return current;
+}
+
+}  // namespace argus::store::detail
