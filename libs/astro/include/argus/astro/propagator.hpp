@@ -1,0 +1,116 @@
+#pragma once
+// Numerical orbit propagation: an adaptive embedded Runge-Kutta integrator over a composable
+// force model, with the state transition matrix from the variational equations.
+#include <array>
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "argus/astro/force_model.hpp"
+#include "argus/astro/state.hpp"
+
+namespace argus::astro {
+
+struct IntegratorSettings {
+  double relative_tolerance = 1e-12;
+  double absolute_tolerance = 1e-6;  // [m] and [m/s] alike, per component
+  double initial_step_s = 60.0;
+  double max_step_s = 3600.0;
+  double min_step_s = 1e-6;
+  long max_steps = 5'000'000;  // a guard against a stuck integration; exceeded -> PropagationError
+};
+
+class PropagationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct StateWithStm {
+  CartesianState state;
+  Matrix6d stm = Matrix6d::Identity();  // d(state at target)/d(state at start)
+};
+
+// A propagated arc that can be evaluated at any epoch inside it: the accepted DOP853 steps, each
+// with its 7th-order continuous extension (Hairer, Norsett & Wanner, Solving ODEs I, sec. II.6),
+// so that an ephemeris at any spacing costs no more integration than the arc itself and is as
+// accurate as the steps (use it for OEM output, plots, or many look-ups into one arc).
+class Trajectory {
+ public:
+  Epoch start_epoch() const { return start_; }
+  Epoch end_epoch() const { return end_; }
+  std::size_t step_count() const { return steps_.size(); }
+  // GCRF state at `t`, which must lie in [start, end] (either order); throws std::out_of_range.
+  CartesianState state_at(Epoch t) const;
+
+ private:
+  friend class Propagator;
+  struct Step {
+    double t_old_s = 0.0;  // seconds from start_
+    double h_s = 0.0;
+    Vector6d y_old;
+    std::array<Vector6d, 7> coefficients;
+  };
+  Epoch start_;
+  Epoch end_;
+  std::vector<Step> steps_;
+};
+
+// Event location: the propagator watches g(state) along the arc and finds its zeros on the dense
+// output (to 1 microsecond), such as crossing an altitude or the equator.
+enum class EventDirection { Increasing, Decreasing, Both };
+
+struct EventDetector {
+  std::string name;
+  std::function<double(const CartesianState&)> g;  // an event where g crosses zero
+  EventDirection direction = EventDirection::Both;
+  bool stop = false;  // end the propagation at the first such event
+};
+
+struct EventOccurrence {
+  std::string name;
+  CartesianState state;
+  bool increasing = true;  // g went from negative to positive
+};
+
+struct PropagationWithEvents {
+  CartesianState final_state;           // at the target, or at the stopping event
+  std::vector<EventOccurrence> events;  // in the order they happened
+  bool stopped = false;
+};
+
+// Geodetic altitude (WGS 84) crossing `altitude_m`; Decreasing means descending through it.
+EventDetector altitude_crossing(double altitude_m, EventDirection direction = EventDirection::Both,
+                                bool stop = false);
+// Crossing the GCRF equatorial plane: Increasing is the ascending node.
+EventDetector node_crossing(EventDirection direction = EventDirection::Both, bool stop = false);
+
+class Propagator {
+ public:
+  explicit Propagator(std::shared_ptr<const ForceModel> force_model,
+                      IntegratorSettings settings = {});
+
+  // GCRF state at `target` (forward or backward in time).
+  CartesianState propagate_to(const CartesianState& initial, Epoch target) const;
+  // The same, with the 6x6 state transition matrix.
+  StateWithStm propagate_with_stm(const CartesianState& initial, Epoch target) const;
+  // The whole arc with dense output.
+  Trajectory propagate_dense(const CartesianState& initial, Epoch target) const;
+  // Propagation that locates the zeros of each detector's g along the way.
+  PropagationWithEvents propagate_with_events(const CartesianState& initial, Epoch target,
+                                              const std::vector<EventDetector>& detectors) const;
+  // P(target) = Phi P Phi^T.
+  Matrix6d propagate_covariance(const Matrix6d& covariance, const Matrix6d& stm) const {
+    return stm * covariance * stm.transpose();
+  }
+
+  const ForceModel& force_model() const { return *force_model_; }
+  const IntegratorSettings& settings() const { return settings_; }
+
+ private:
+  std::shared_ptr<const ForceModel> force_model_;
+  IntegratorSettings settings_;
+};
+
+}  // namespace argus::astro

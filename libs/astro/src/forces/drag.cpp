@@ -1,0 +1,267 @@
+// Atmospheric drag, the exponential and Harris-Priester atmospheres, geodetic altitude.
+#include "argus/astro/forces/drag.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "argus/astro/constants.hpp"
+#include "argus/astro/forces/third_body.hpp"
+#include "forces/earth_rotation_cache.hpp"
+#include "forces/ephemeris_cache.hpp"
+
+namespace argus::astro {
+
+double geodetic_altitude_m(const Eigen::Vector3d& r) {
+  // Vallado 4th ed., alg. 12 (iterating on the geodetic latitude), WGS 84.
+  const double a = constants::kWgs84Radius_m;
+  const double f = constants::kWgs84Flattening;
+  const double e2 = f * (2.0 - f);
+  const double p = std::hypot(r.x(), r.y());
+  if (p < 1e-3) return std::abs(r.z()) - a * (1.0 - f);  // on the axis
+  double lat = std::atan2(r.z(), p * (1.0 - e2));
+  double h = 0.0;
+  for (int k = 0; k < 6; ++k) {
+    const double s = std::sin(lat);
+    const double n = a / std::sqrt(1.0 - e2 * s * s);
+    const double c = std::cos(lat);
+    // Near the poles, take the height from z to avoid dividing by cos(lat) ~ 0.
+    h = std::abs(c) > 0.1 ? p / c - n : r.z() / s - n * (1.0 - e2);
+    lat = std::atan2(r.z(), p * (1.0 - e2 * n / (n + h)));
+  }
+  return h;
+}
+
+double geodetic_altitude_gcrf_m(Epoch t, const Eigen::Vector3d& position_gcrf_m) {
+  return geodetic_altitude_m(detail::gcrf_to_itrf_fast(t) * position_gcrf_m);
+}
+
+namespace {
+
+// Height above the ellipsoid for density look-ups: r minus the ellipsoid's radius at the same
+// geocentric latitude, rho = a b / sqrt(b^2 cos^2 + a^2 sin^2). It differs from the geodetic
+// height by h (1 - cos delta), delta <= f sin 2 phi ~ 0.19 deg the angle between the normal and
+// the radius: < 3 m at 500 km, a 0.005 % density change, for one square root and no trigonometry.
+double density_altitude_m(Epoch t, const Eigen::Vector3d& position_gcrf_m) {
+  const Eigen::Vector3d r = detail::gcrf_to_itrf_fast(t) * position_gcrf_m;
+  constexpr double a = constants::kWgs84Radius_m;
+  constexpr double b = a * (1.0 - constants::kWgs84Flattening);
+  const double r2 = r.squaredNorm();
+  const double sin2 = r.z() * r.z() / r2;
+  const double radius = a * b / std::sqrt(b * b * (1.0 - sin2) + a * a * sin2);
+  return std::sqrt(r2) - radius;
+}
+
+struct ExponentialLayer {
+  double base_km;
+  double density_kgm3;
+  double scale_height_km;
+};
+
+// Vallado, 4th ed., Table 8-4: base altitude, nominal density, scale height.
+constexpr std::array<ExponentialLayer, 28> kExponentialLayers = {{
+    {0, 1.225, 7.249},         {25, 3.899e-2, 6.349},    {30, 1.774e-2, 6.682},
+    {40, 3.972e-3, 7.554},     {50, 1.057e-3, 8.382},    {60, 3.206e-4, 7.714},
+    {70, 8.770e-5, 6.549},     {80, 1.905e-5, 5.799},    {90, 3.396e-6, 5.382},
+    {100, 5.297e-7, 5.877},    {110, 9.661e-8, 7.263},   {120, 2.438e-8, 9.473},
+    {130, 8.484e-9, 12.636},   {140, 3.845e-9, 16.149},  {150, 2.070e-9, 22.523},
+    {180, 5.464e-10, 29.740},  {200, 2.789e-10, 37.105}, {250, 7.248e-11, 45.546},
+    {300, 2.418e-11, 53.628},  {350, 9.518e-12, 53.298}, {400, 3.725e-12, 58.515},
+    {450, 1.585e-12, 60.828},  {500, 6.967e-13, 63.822}, {600, 1.454e-13, 71.835},
+    {700, 3.614e-14, 88.667},  {800, 1.170e-14, 124.64}, {900, 5.245e-15, 181.05},
+    {1000, 3.019e-15, 268.00},
+}};
+
+class ExponentialAtmosphere final : public Atmosphere {
+ public:
+  std::string_view name() const override { return "exponential"; }
+  double density_kgm3(Epoch t, const Eigen::Vector3d& position_gcrf_m) const override {
+    return exponential_atmosphere_density_kgm3(density_altitude_m(t, position_gcrf_m));
+  }
+  // The table is discontinuous by up to a few per cent at its layer bases.
+  int boundary_count() const override { return static_cast<int>(kExponentialLayers.size()) - 1; }
+  void boundaries(Epoch t, const Eigen::Vector3d& position_gcrf_m,
+                  std::vector<double>& values) const override {
+    const double h_km = density_altitude_m(t, position_gcrf_m) * 1e-3;
+    for (std::size_t i = 1; i < kExponentialLayers.size(); ++i) {
+      values.push_back(h_km - kExponentialLayers[i].base_km);
+    }
+  }
+};
+
+// Montenbruck & Gill, Table 3.8: altitude [km], minimum and maximum density [g/km^3 = 1e-12
+// kg/m^3] (mean solar activity).
+struct HarrisPriesterRow {
+  double altitude_km;
+  double rho_min;
+  double rho_max;
+};
+constexpr std::array<HarrisPriesterRow, 50> kHarrisPriester = {{
+    {100, 497400.0, 497400.0}, {120, 24900.0, 24900.0},   {130, 8377.0, 8710.0},
+    {140, 3899.0, 4059.0},     {150, 2122.0, 2215.0},     {160, 1263.0, 1344.0},
+    {170, 800.8, 875.8},       {180, 528.3, 601.0},       {190, 361.7, 429.7},
+    {200, 255.7, 316.2},       {210, 183.9, 239.6},       {220, 134.1, 185.3},
+    {230, 99.49, 145.5},       {240, 74.88, 115.7},       {250, 57.09, 93.08},
+    {260, 44.03, 75.55},       {270, 34.30, 61.82},       {280, 26.97, 50.95},
+    {290, 21.39, 42.26},       {300, 17.08, 35.26},       {320, 10.99, 25.11},
+    {340, 7.214, 18.19},       {360, 4.824, 13.37},       {380, 3.274, 9.955},
+    {400, 2.249, 7.492},       {420, 1.558, 5.684},       {440, 1.091, 4.355},
+    {460, 0.7701, 3.362},      {480, 0.5474, 2.612},      {500, 0.3916, 2.042},
+    {520, 0.2819, 1.605},      {540, 0.2042, 1.267},      {560, 0.1488, 1.005},
+    {580, 0.1092, 0.7997},     {600, 0.08070, 0.6390},    {620, 0.06012, 0.5123},
+    {640, 0.04519, 0.4121},    {660, 0.03430, 0.3325},    {680, 0.02632, 0.2691},
+    {700, 0.02043, 0.2185},    {720, 0.01607, 0.1779},    {740, 0.01281, 0.1452},
+    {760, 0.01036, 0.1190},    {780, 0.008496, 0.09776},  {800, 0.007069, 0.08059},
+    {840, 0.004680, 0.05741},  {880, 0.003200, 0.04210},  {920, 0.002210, 0.03130},
+    {960, 0.001560, 0.02360},  {1000, 0.001150, 0.01810},
+}};
+
+class HarrisPriesterAtmosphere final : public Atmosphere {
+ public:
+  explicit HarrisPriesterAtmosphere(int cos_exponent) : cos_exponent_(cos_exponent) {
+    if (cos_exponent < 2 || cos_exponent > 6) {
+      throw std::invalid_argument("Harris-Priester: cos exponent must be in [2, 6], got " +
+                                  std::to_string(cos_exponent));
+    }
+    for (std::size_t i = 0; i + 1 < kHarrisPriester.size(); ++i) {
+      const HarrisPriesterRow& lo = kHarrisPriester[i];
+      const HarrisPriesterRow& hi = kHarrisPriester[i + 1];
+      inverse_scale_min_[i] = std::log(hi.rho_min / lo.rho_min) / (lo.altitude_km - hi.altitude_km);
+      inverse_scale_max_[i] = std::log(hi.rho_max / lo.rho_max) / (lo.altitude_km - hi.altitude_km);
+    }
+  }
+  std::string_view name() const override { return "harris-priester"; }
+
+  double density_kgm3(Epoch t, const Eigen::Vector3d& r) const override {
+    const double altitude_km = density_altitude_m(t, r) * 1e-3;
+    if (altitude_km >= kHarrisPriester.back().altitude_km) return 0.0;
+    // Layer i with h_i <= h < h_(i+1); below the table, extend its first layer.
+    const auto upper = std::upper_bound(
+        kHarrisPriester.begin(), kHarrisPriester.end(), altitude_km,
+        [](double h, const HarrisPriesterRow& row) { return h < row.altitude_km; });
+    const std::size_t i = upper == kHarrisPriester.begin()
+                              ? 0
+                              : static_cast<std::size_t>(upper - kHarrisPriester.begin()) - 1;
+    const HarrisPriesterRow& lo = kHarrisPriester[i];
+    // Exponential interpolation with the layer's own scale heights (M&G eq. 3.103):
+    // rho(h) = rho_i exp((h_i - h)/H_i), H_i = (h_i - h_(i+1)) / ln(rho_(i+1)/rho_i).
+    const double dh = lo.altitude_km - altitude_km;
+    const double rho_min = lo.rho_min * std::exp(dh * inverse_scale_min_[i]);
+    const double rho_max = lo.rho_max * std::exp(dh * inverse_scale_max_[i]);
+    // Bulge apex: the Sun's direction turned 30 deg east in right ascension (M&G eq. 3.104),
+    // i.e. (cos d cos(a + lag), cos d sin(a + lag), sin d) from the Sun's unit vector.
+    const Eigen::Vector3d sun = detail::sun_position_fast(t).normalized();
+    const Eigen::Vector3d apex(sun.x() * kCosLag - sun.y() * kSinLag,
+                               sun.y() * kCosLag + sun.x() * kSinLag, sun.z());
+    // cos^n(psi/2) = ((1 + cos psi)/2)^(n/2) (M&G eq. 3.105), n even.
+    const double cos_psi = r.dot(apex) / r.norm();
+    const double half = std::max(0.0, 0.5 * (1.0 + cos_psi));
+    double weight = 1.0;
+    for (int k = 0; k < cos_exponent_ / 2; ++k) weight *= half;
+    if (cos_exponent_ % 2 == 1) weight *= std::sqrt(half);
+    return (rho_min + (rho_max - rho_min) * weight) * 1e-12;
+  }
+
+ private:
+  // The bulge lags the sub-solar point by 30 deg in right ascension.
+  static constexpr double kLag_rad = 30.0 * constants::kPi / 180.0;
+  static inline const double kCosLag = std::cos(kLag_rad);
+  static inline const double kSinLag = std::sin(kLag_rad);
+  int cos_exponent_;
+  std::array<double, kHarrisPriester.size()> inverse_scale_min_{};
+  std::array<double, kHarrisPriester.size()> inverse_scale_max_{};
+};
+
+class Drag final : public ForceModel {
+ public:
+  Drag(std::shared_ptr<const Atmosphere> atmosphere, double drag_m2kg)
+      : atmosphere_(std::move(atmosphere)),
+        drag_m2kg_(drag_m2kg),
+        name_(std::string("drag-") + std::string(atmosphere_->name())) {}
+  std::string_view name() const override { return name_; }
+
+  Eigen::Vector3d acceleration(Epoch t, const Eigen::Vector3d& position_m,
+                               const Eigen::Vector3d& velocity_mps) const override {
+    const double rho = atmosphere_->density_kgm3(t, position_m);
+    if (rho <= 0.0) return Eigen::Vector3d::Zero();
+    // Co-rotating atmosphere about the Earth's axis (its 0.15 deg offset from GCRF z changes v_r
+    // by < 1 m/s, far below the density uncertainty).
+    const Eigen::Vector3d omega(0.0, 0.0, constants::kEarthRotation_radps);
+    const Eigen::Vector3d v_rel = velocity_mps - omega.cross(position_m);
+    return (-0.5 * rho * drag_m2kg_ * v_rel.norm()) * v_rel;
+  }
+
+  // With v_r = v - w x r and a = -1/2 rho B |v_r| v_r (Montenbruck & Gill sec. 7.3.3):
+  //   da/dv = -1/2 rho B (|v_r| I + v_r v_r^T / |v_r|),
+  //   da/dr = -da/dv [w x] - 1/2 B |v_r| v_r (grad rho)^T,
+  // the density gradient by central differences along the radius (the horizontal gradient,
+  // the diurnal bulge, is ~1e-3 of it and left out). Two density evaluations instead of twelve
+  // accelerations.
+  void partials(Epoch t, const Eigen::Vector3d& position_m, const Eigen::Vector3d& velocity_mps,
+                Eigen::Matrix3d& da_dr, Eigen::Matrix3d& da_dv) const override {
+    const double rho = atmosphere_->density_kgm3(t, position_m);
+    if (rho <= 0.0) {
+      da_dr.setZero();
+      da_dv.setZero();
+      return;
+    }
+    const Eigen::Vector3d omega(0.0, 0.0, constants::kEarthRotation_radps);
+    const Eigen::Vector3d v_rel = velocity_mps - omega.cross(position_m);
+    const double speed = v_rel.norm();
+    da_dv = -0.5 * rho * drag_m2kg_ *
+            (speed * Eigen::Matrix3d::Identity() + v_rel * v_rel.transpose() / speed);
+    Eigen::Matrix3d omega_cross;
+    omega_cross << 0.0, -omega.z(), omega.y(), omega.z(), 0.0, -omega.x(), -omega.y(), omega.x(),
+        0.0;
+    const Eigen::Vector3d up = position_m.normalized();
+    constexpr double kStep_m = 100.0;
+    const double drho_dh = (atmosphere_->density_kgm3(t, position_m + kStep_m * up) -
+                            atmosphere_->density_kgm3(t, position_m - kStep_m * up)) /
+                           (2.0 * kStep_m);
+    da_dr = -da_dv * omega_cross - (0.5 * drag_m2kg_ * speed * drho_dh) * v_rel * up.transpose();
+  }
+
+  int switching_function_count() const override { return atmosphere_->boundary_count(); }
+  void switching_functions(Epoch t, const Eigen::Vector3d& position_m, const Eigen::Vector3d&,
+                           std::vector<double>& values) const override {
+    atmosphere_->boundaries(t, position_m, values);
+  }
+
+ private:
+  std::shared_ptr<const Atmosphere> atmosphere_;
+  double drag_m2kg_;
+  std::string name_;
+};
+
+}  // namespace
+
+double exponential_atmosphere_density_kgm3(double altitude_m) {
+  const double h_km = std::max(0.0, altitude_m * 1e-3);
+  std::size_t i = kExponentialLayers.size() - 1;
+  while (i > 0 && h_km < kExponentialLayers[i].base_km) --i;
+  const ExponentialLayer& layer = kExponentialLayers[i];
+  return layer.density_kgm3 * std::exp(-(h_km - layer.base_km) / layer.scale_height_km);
+}
+
+std::shared_ptr<const Atmosphere> make_exponential_atmosphere() {
+  static const auto instance = std::make_shared<const ExponentialAtmosphere>();
+  return instance;
+}
+
+std::shared_ptr<const Atmosphere> make_harris_priester_atmosphere(int cos_exponent) {
+  return std::make_shared<const HarrisPriesterAtmosphere>(cos_exponent);
+}
+
+std::shared_ptr<const ForceModel> make_drag(std::shared_ptr<const Atmosphere> atmosphere,
+                                            double drag_m2kg) {
+  if (!atmosphere) throw std::invalid_argument("make_drag: no atmosphere");
+  if (!(drag_m2kg >= 0.0)) {
+    throw std::invalid_argument("make_drag: drag_m2kg must be >= 0, got " +
+                                std::to_string(drag_m2kg));
+  }
+  return std::make_shared<const Drag>(std::move(atmosphere), drag_m2kg);
+}
+
+}  // namespace argus::astro

@@ -1,0 +1,59 @@
+// Interpolated Sun and Moon positions (see ephemeris_cache.hpp).
+#include "forces/ephemeris_cache.hpp"
+
+#include <array>
+#include <cstdint>
+
+#include "argus/astro/forces/third_body.hpp"
+
+namespace argus::astro::detail {
+namespace {
+
+constexpr std::int64_t kSpacing_ns = 3'600'000'000'000LL;
+constexpr int kCacheSize = 32;
+
+using Ephemeris = Eigen::Vector3d (*)(Epoch);
+
+struct Node {
+  std::int64_t index = INT64_MIN;
+  Eigen::Vector3d position;
+};
+
+template <Ephemeris kEphemeris>
+Eigen::Vector3d interpolated(Epoch epoch) {
+  thread_local std::array<Node, kCacheSize> cache;
+  auto node = [](std::int64_t index) -> const Eigen::Vector3d& {
+    Node& slot = cache[static_cast<std::size_t>(((index % kCacheSize) + kCacheSize) % kCacheSize)];
+    if (slot.index != index) {
+      slot.index = index;
+      slot.position = kEphemeris(Epoch::from_tai_ns(index * kSpacing_ns));
+    }
+    return slot.position;
+  };
+  const std::int64_t ns = epoch.tai_ns();
+  std::int64_t j = ns / kSpacing_ns;
+  std::int64_t rem = ns % kSpacing_ns;
+  if (rem < 0) {
+    rem += kSpacing_ns;
+    --j;
+  }
+  if (rem > kSpacing_ns / 2) {
+    rem -= kSpacing_ns;
+    ++j;
+  }
+  const double u = static_cast<double>(rem) / static_cast<double>(kSpacing_ns);
+  // Quadratic Lagrange interpolation on nodes j-1, j, j+1.
+  return (0.5 * u * (u - 1.0)) * node(j - 1) + (1.0 - u * u) * node(j) +
+         (0.5 * u * (u + 1.0)) * node(j + 1);
+}
+
+}  // namespace
+
+Eigen::Vector3d sun_position_fast(Epoch epoch) {
+  return interpolated<&sun_position_gcrf>(epoch);
+}
+Eigen::Vector3d moon_position_fast(Epoch epoch) {
+  return interpolated<&moon_position_gcrf>(epoch);
+}
+
+}  // namespace argus::astro::detail

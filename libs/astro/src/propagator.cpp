@@ -1,0 +1,402 @@
+// The numerical propagator: DOP853 over a ForceModel, with the variational equations for the STM.
+#include "argus/astro/propagator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "argus/astro/forces/drag.hpp"
+#include "integrators/dop853.hpp"
+#include "propagation_detail.hpp"
+
+namespace argus::astro {
+
+namespace detail {
+
+Epoch epoch_at(Epoch origin, double offset_s) {
+  return Epoch::from_tai_ns(origin.tai_ns() + std::llround(offset_s * 1e9));
+}
+
+StepControl step_control(const IntegratorSettings& settings, int controlled_components) {
+  StepControl control;
+  control.relative_tolerance = settings.relative_tolerance;
+  control.absolute_tolerance = settings.absolute_tolerance;
+  control.max_step = settings.max_step_s;
+  control.min_step = settings.min_step_s;
+  control.max_steps = settings.max_steps;
+  control.controlled_components = controlled_components;
+  return control;
+}
+
+void check_initial_state(const CartesianState& initial) {
+  if (!initial.position_m.allFinite() || !initial.velocity_mps.allFinite()) {
+    throw PropagationError("initial state at tai_ns " + std::to_string(initial.epoch.tai_ns()) +
+                           " is not finite");
+  }
+  if (initial.position_m.norm() < 1.0) {
+    throw PropagationError("initial state at tai_ns " + std::to_string(initial.epoch.tai_ns()) +
+                           " is at the Earth's centre");
+  }
+}
+
+void throw_on_failure(StepFailure failure, const CartesianState& initial, double reached_s,
+                      double target_s) {
+  if (failure == StepFailure::None) return;
+  std::string reason;
+  switch (failure) {
+    case StepFailure::TooManySteps:
+      reason = "too many steps (IntegratorSettings::max_steps)";
+      break;
+    case StepFailure::StepTooSmall:
+      reason = "step size fell below IntegratorSettings::min_step_s";
+      break;
+    case StepFailure::NotFinite:
+      reason = "the dynamics returned a non-finite value";
+      break;
+    case StepFailure::None:
+      break;
+  }
+  throw PropagationError("propagation from tai_ns " + std::to_string(initial.epoch.tai_ns()) +
+                         " stopped at " + std::to_string(reached_s) + " s of " +
+                         std::to_string(target_s) + " s: " + reason);
+}
+
+}  // namespace detail
+
+namespace {
+
+// Offsets [s from the start] where a step must end: the force model's discontinuities strictly
+// inside the span, in propagation order, then the span itself.
+std::vector<double> segment_ends(const ForceModel& force_model, Epoch origin, Epoch target) {
+  const double span_s = target.seconds_since(origin);
+  std::vector<Epoch> cuts;
+  force_model.discontinuities(origin, target, cuts);
+  std::vector<double> ends;
+  for (const Epoch e : cuts) {
+    const double offset_s = e.seconds_since(origin);
+    if (offset_s * span_s > 0.0 && std::abs(offset_s) < std::abs(span_s)) ends.push_back(offset_s);
+  }
+  std::sort(ends.begin(), ends.end(),
+            [span_s](double a, double b) { return span_s > 0.0 ? a < b : a > b; });
+  ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+  ends.push_back(span_s);
+  return ends;
+}
+
+// The Illinois variant of regula falsi (Dowell & Jarratt, BIT 11, 1971): the zero of g on [a, b],
+// g(a) and g(b) of opposite signs, to `tolerance` in t.
+template <typename G>
+double find_root(G&& g, double a, double ga, double b, double gb, double tolerance) {
+  int side = 0;
+  for (int iteration = 0; iteration < 100 && std::abs(b - a) > tolerance; ++iteration) {
+    const double c = (a * gb - b * ga) / (gb - ga);
+    const double gc = g(c);
+    if (gc == 0.0) return c;
+    if ((gc > 0.0) == (gb > 0.0)) {
+      b = c;
+      gb = gc;
+      if (side == -1) ga *= 0.5;
+      side = -1;
+    } else {
+      a = c;
+      ga = gc;
+      if (side == 1) gb *= 0.5;
+      side = 1;
+    }
+  }
+  return 0.5 * (a + b);
+}
+
+bool crossed(double before, double after) {
+  return (before < 0.0 && after >= 0.0) || (before > 0.0 && after <= 0.0);
+}
+
+// Integrates from offset 0 to the last of `ends`, restarting the stepper at each end (a
+// discontinuity) and at each zero of the force model's switching functions (a kink, such as a
+// shadow edge: the step that crossed it is re-integrated up to the zero). on_step(stepper) is
+// called after every step that is kept; it returns false to stop early. Returns the state at
+// the last point reached.
+template <int N, typename Rhs, typename OnStep>
+Eigen::Matrix<double, N, 1> integrate_segments(Rhs& rhs, const Eigen::Matrix<double, N, 1>& y0,
+                                               const std::vector<double>& ends,
+                                               const IntegratorSettings& settings,
+                                               const CartesianState& initial, OnStep&& on_step) {
+  using Vec = Eigen::Matrix<double, N, 1>;
+  const ForceModel& model = rhs.force_model;
+  const int switch_count = model.switching_function_count();
+  auto switching = [&](double t, const Vec& y, std::vector<double>& values) {
+    values.clear();
+    model.switching_functions(detail::epoch_at(initial.epoch, t), y.template segment<3>(0),
+                              y.template segment<3>(3), values);
+  };
+  double t = 0.0;
+  Vec y = y0;
+  double h = settings.initial_step_s;
+  detail::StepControl control = detail::step_control(settings, 6);
+  std::vector<double> g_before;
+  std::vector<double> g_after;
+  std::size_t segment = 0;
+  while (segment < ends.size()) {
+    const double end = ends[segment];
+    const double segment_start = t;
+    rhs.clock.set_segment(detail::epoch_at(initial.epoch, t), detail::epoch_at(initial.epoch, end));
+    detail::Dop853Stepper<N, Rhs> stepper(rhs, t, y, h, control);
+    if (switch_count > 0) switching(t, y, g_before);
+    bool restarted = false;
+    while (stepper.t() != end) {
+      detail::throw_on_failure(stepper.step_toward(end), initial, stepper.t(), ends.back());
+      if (switch_count > 0) {
+        switching(stepper.t(), stepper.y(), g_after);
+        // The earliest zero in this step (ignoring one at the segment's own start, where the
+        // previous restart put us).
+        const auto& dense = stepper.dense_output();
+        double t_switch = 0.0;
+        bool found = false;
+        for (int i = 0; i < switch_count; ++i) {
+          if (!crossed(g_before[i], g_after[i])) continue;
+          auto g_at = [&](double tau) {
+            std::vector<double> values;
+            switching(tau, dense.evaluate(tau), values);
+            return values[static_cast<std::size_t>(i)];
+          };
+          const double root =
+              find_root(g_at, dense.t_old, g_before[i], stepper.t(), g_after[i], 1e-6);
+          if (std::abs(root - segment_start) < 1e-3) continue;
+          if (!found || std::abs(root - dense.t_old) < std::abs(t_switch - dense.t_old)) {
+            t_switch = root;
+            found = true;
+          }
+        }
+        if (found) {
+          // Redo the step up to the zero, then start a new segment there.
+          const double t_old = dense.t_old;
+          const Vec y_old = dense.y_old;
+          control.max_steps -= stepper.accepted_steps() + stepper.rejected_steps();
+          rhs.clock.set_segment(detail::epoch_at(initial.epoch, t_old),
+                                detail::epoch_at(initial.epoch, t_switch));
+          detail::Dop853Stepper<N, Rhs> redo(rhs, t_old, y_old, std::abs(t_switch - t_old),
+                                             control);
+          while (redo.t() != t_switch) {
+            detail::throw_on_failure(redo.step_toward(t_switch), initial, redo.t(), ends.back());
+            if (!on_step(redo)) return redo.y();
+          }
+          control.max_steps -= redo.accepted_steps() + redo.rejected_steps();
+          t = t_switch;
+          y = redo.y();
+          h = stepper.step_size();
+          restarted = true;
+          break;
+        }
+        std::swap(g_before, g_after);
+      }
+      if (!on_step(stepper)) return stepper.y();
+    }
+    if (restarted) continue;
+    control.max_steps -= stepper.accepted_steps() + stepper.rejected_steps();
+    t = end;
+    y = stepper.y();
+    h = stepper.step_size();
+    ++segment;
+  }
+  return y;
+}
+
+struct NoObserver {
+  template <typename Stepper>
+  bool operator()(Stepper&) const {
+    return true;
+  }
+};
+
+}  // namespace
+
+Propagator::Propagator(std::shared_ptr<const ForceModel> force_model, IntegratorSettings settings)
+    : force_model_(std::move(force_model)), settings_(settings) {
+  if (!force_model_) throw std::invalid_argument("Propagator needs a force model");
+  if (!(settings_.relative_tolerance > 0.0) || !(settings_.absolute_tolerance > 0.0) ||
+      !(settings_.max_step_s > 0.0) || !(settings_.initial_step_s > 0.0)) {
+    throw std::invalid_argument("IntegratorSettings: tolerances and steps must be positive");
+  }
+}
+
+CartesianState Propagator::propagate_to(const CartesianState& initial, Epoch target) const {
+  detail::check_initial_state(initial);
+  const double span_s = target.seconds_since(initial.epoch);
+  if (span_s == 0.0) return initial;
+  detail::StateRhs rhs(*force_model_, initial.epoch);
+  const Vector6d y = integrate_segments<6>(rhs, initial.as_vector(),
+                                           segment_ends(*force_model_, initial.epoch, target),
+                                           settings_, initial, NoObserver{});
+  return CartesianState::from_vector(target, y);
+}
+
+StateWithStm Propagator::propagate_with_stm(const CartesianState& initial, Epoch target) const {
+  detail::check_initial_state(initial);
+  const double span_s = target.seconds_since(initial.epoch);
+  if (span_s == 0.0) return {initial, Matrix6d::Identity()};
+  detail::StateStmRhs rhs(*force_model_, initial.epoch);
+  const detail::Vector42d y = integrate_segments<42>(
+      rhs, detail::pack_state_stm(initial.as_vector(), Matrix6d::Identity()),
+      segment_ends(*force_model_, initial.epoch, target), settings_, initial, NoObserver{});
+  StateWithStm out;
+  out.state = CartesianState::from_vector(target, y.head<6>());
+  out.stm = detail::unpack_stm(y);
+  return out;
+}
+
+Trajectory Propagator::propagate_dense(const CartesianState& initial, Epoch target) const {
+  detail::check_initial_state(initial);
+  Trajectory trajectory;
+  trajectory.start_ = initial.epoch;
+  trajectory.end_ = target;
+  if (target == initial.epoch) {
+    Trajectory::Step step;
+    step.y_old = initial.as_vector();
+    for (auto& c : step.coefficients) c.setZero();
+    trajectory.steps_.push_back(step);
+    return trajectory;
+  }
+  detail::StateRhs rhs(*force_model_, initial.epoch);
+  integrate_segments<6>(rhs, initial.as_vector(),
+                        segment_ends(*force_model_, initial.epoch, target), settings_, initial,
+                        [&trajectory](auto& stepper) {
+                          const auto& dense = stepper.dense_output();
+                          Trajectory::Step step;
+                          step.t_old_s = dense.t_old;
+                          step.h_s = dense.h;
+                          step.y_old = dense.y_old;
+                          step.coefficients = dense.f;
+                          trajectory.steps_.push_back(step);
+                          return true;
+                        });
+  return trajectory;
+}
+
+CartesianState Trajectory::state_at(Epoch t) const {
+  const double span_s = end_.seconds_since(start_);
+  const double offset_s = t.seconds_since(start_);
+  const bool inside = span_s >= 0.0 ? (offset_s >= 0.0 && offset_s <= span_s)
+                                    : (offset_s <= 0.0 && offset_s >= span_s);
+  if (!inside || steps_.empty()) {
+    throw std::out_of_range("Trajectory::state_at: tai_ns " + std::to_string(t.tai_ns()) +
+                            " outside the arc [" + std::to_string(start_.tai_ns()) + ", " +
+                            std::to_string(end_.tai_ns()) + "]");
+  }
+  // The last step that starts at or before `offset_s` in the direction of propagation.
+  const double direction = span_s >= 0.0 ? 1.0 : -1.0;
+  auto it = std::upper_bound(
+      steps_.begin(), steps_.end(), offset_s * direction,
+      [direction](double value, const Step& step) { return value < step.t_old_s * direction; });
+  if (it != steps_.begin()) --it;
+  const Step& step = *it;
+  if (step.h_s == 0.0) return CartesianState::from_vector(t, step.y_old);
+  detail::Dop853DenseStep<6> dense;
+  dense.t_old = step.t_old_s;
+  dense.h = step.h_s;
+  dense.y_old = step.y_old;
+  dense.f = step.coefficients;
+  return CartesianState::from_vector(t, dense.evaluate(offset_s));
+}
+
+namespace {
+
+bool direction_matches(EventDirection direction, bool increasing) {
+  return direction == EventDirection::Both ||
+         (direction == EventDirection::Increasing) == increasing;
+}
+
+}  // namespace
+
+PropagationWithEvents Propagator::propagate_with_events(
+    const CartesianState& initial, Epoch target,
+    const std::vector<EventDetector>& detectors) const {
+  detail::check_initial_state(initial);
+  PropagationWithEvents result;
+  result.final_state = initial;
+  if (target == initial.epoch) return result;
+  std::vector<double> previous(detectors.size());
+  for (std::size_t i = 0; i < detectors.size(); ++i) previous[i] = detectors[i].g(initial);
+  double previous_t = 0.0;
+  detail::StateRhs rhs(*force_model_, initial.epoch);
+  const Epoch origin = initial.epoch;
+  // Each step is checked at 4 points of its dense output, so that two crossings within one step
+  // (an apsis grazing the altitude) are not missed.
+  constexpr int kSubsamples = 4;
+  const Vector6d y_end = integrate_segments<6>(
+      rhs, initial.as_vector(), segment_ends(*force_model_, origin, target), settings_, initial,
+      [&](auto& stepper) {
+        const auto& dense = stepper.dense_output();
+        const double t_step_end = stepper.t();
+        for (int k = 1; k <= kSubsamples; ++k) {
+          const double t_sample =
+              k == kSubsamples ? t_step_end : dense.t_old + dense.h * k / kSubsamples;
+          const CartesianState sample = CartesianState::from_vector(
+              detail::epoch_at(origin, t_sample),
+              k == kSubsamples ? Vector6d(stepper.y()) : Vector6d(dense.evaluate(t_sample)));
+          // Earliest crossing among the detectors in (previous_t, t_sample].
+          double first_t = 0.0;
+          std::size_t first = detectors.size();
+          std::vector<double> now(detectors.size());
+          for (std::size_t i = 0; i < detectors.size(); ++i) {
+            now[i] = detectors[i].g(sample);
+            const bool crossed =
+                (previous[i] < 0.0 && now[i] >= 0.0) || (previous[i] > 0.0 && now[i] <= 0.0);
+            if (!crossed) continue;
+            const bool increasing = now[i] > previous[i];
+            auto g_at = [&](double t) {
+              return detectors[i].g(
+                  CartesianState::from_vector(detail::epoch_at(origin, t), dense.evaluate(t)));
+            };
+            const double t_root = find_root(g_at, previous_t, previous[i], t_sample, now[i], 1e-6);
+            const Epoch epoch = detail::epoch_at(origin, t_root);
+            EventOccurrence occurrence{detectors[i].name,
+                                       CartesianState::from_vector(epoch, dense.evaluate(t_root)),
+                                       increasing};
+            if (!direction_matches(detectors[i].direction, increasing)) continue;
+            result.events.push_back(occurrence);
+            if (detectors[i].stop &&
+                (first == detectors.size() || std::abs(t_root) < std::abs(first_t))) {
+              first = i;
+              first_t = t_root;
+            }
+          }
+          std::sort(result.events.begin(), result.events.end(),
+                    [&](const EventOccurrence& a, const EventOccurrence& b) {
+                      return std::abs(a.state.epoch.seconds_since(origin)) <
+                             std::abs(b.state.epoch.seconds_since(origin));
+                    });
+          if (first != detectors.size()) {
+            // Drop the events after the stopping one.
+            const Epoch stop_epoch = detail::epoch_at(origin, first_t);
+            while (!result.events.empty() &&
+                   std::abs(result.events.back().state.epoch.seconds_since(origin)) >
+                       std::abs(stop_epoch.seconds_since(origin))) {
+              result.events.pop_back();
+            }
+            result.final_state = CartesianState::from_vector(stop_epoch, dense.evaluate(first_t));
+            result.stopped = true;
+            return false;
+          }
+          previous = now;
+          previous_t = t_sample;
+        }
+        return true;
+      });
+  if (!result.stopped) result.final_state = CartesianState::from_vector(target, y_end);
+  return result;
+}
+
+EventDetector altitude_crossing(double altitude_m, EventDirection direction, bool stop) {
+  return {"altitude " + std::to_string(altitude_m) + " m",
+          [altitude_m](const CartesianState& s) {
+            return geodetic_altitude_gcrf_m(s.epoch, s.position_m) - altitude_m;
+          },
+          direction, stop};
+}
+
+EventDetector node_crossing(EventDirection direction, bool stop) {
+  return {"node", [](const CartesianState& s) { return s.position_m.z(); }, direction, stop};
+}
+
+}  // namespace argus::astro

@@ -1,0 +1,20 @@
+# Benchmarks (Google Benchmark). Each target builds only when its source exists, so that the
+# benchmarks of different libraries can land independently.
+find_package(benchmark REQUIRED)
+
+# argus_add_benchmark(NAME LIBS ...): tools/bench/NAME.cpp -> executable NAME.
+function(argus_add_benchmark name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
+    return()
+  endif()
+  add_executable(${name} ${name}.cpp)
+  target_compile_options(${name} PRIVATE ${ARGUS_WARNINGS})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark)
+endfunction()
+
+# Numerical propagation: full-model LEO over one day, with and without the STM.
+argus_add_benchmark(propagation_bench LIBS argus::astro)
+# SGP4 initialisations and propagations per second (own main: same method as satellite_js/bench.js;
+# run both with sgp4_compare.sh).
+argus_add_benchmark(sgp4_bench LIBS argus::astro argus::io)
