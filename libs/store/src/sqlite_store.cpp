@@ -255,7 +255,9 @@ class SqliteStore final : public Store {
         upsert.bind(":model", r.model);
         upsert.bind(":dv_total_mps", r.dv_total_mps);
         upsert.bind(":confirmed", std::int64_t{r.confirmed ? 1 : 0});
-        upsert.bind(":report_json", to_column_json(io::report_to_json(r)));
+        // The line codec, not the DOM: it writes the exact decimal of every double (bit-exact
+        // round trip, libs/io/report_jsonl.hpp).
+        upsert.bind(":report_json", io::format_report_line(r));
         upsert.run();
       });
     }
@@ -273,7 +275,7 @@ class SqliteStore final : public Store {
                            "' holds an OD of object '" + t.last_od.object_id + "'");
         }
         upsert.bind(":object_id", t.object_id);
-        upsert.bind(":last_od_json", to_column_json(io::state_to_json(t.last_od)));
+        upsert.bind(":last_od_json", io::format_state_line(t.last_od));
         upsert.bind(":accepted_count",
                     to_sql_count(t.accepted_count, "sqlite store " + db_.path() +
                                                        ": commit: track '" + t.object_id + "'"));
@@ -321,7 +323,7 @@ class SqliteStore final : public Store {
 
   io::ManeuverReport decode_report(const std::string& report_id, const std::string& text) const {
     try {
-      return io::report_from_json(nlohmann::json::parse(text));
+      return io::parse_report_line(text);
     } catch (const std::exception& e) {
       throw StoreError("sqlite store " + db_.path() + ": report '" + report_id +
                        "': stored JSON unreadable: " + e.what());
@@ -332,7 +334,7 @@ class SqliteStore final : public Store {
     TrackRecord track;
     track.object_id = row.column_text(0);
     try {
-      track.last_od = io::state_from_json(nlohmann::json::parse(row.column_text(1)));
+      track.last_od = io::parse_state_line(row.column_text(1));
       track.pipeline_state = nlohmann::json::parse(row.column_text(3));
     } catch (const std::exception& e) {
       throw StoreError("sqlite store " + db_.path() + ": track '" + track.object_id +
