@@ -1,6 +1,7 @@
-# The bus tests talk real DDS over loopback, with their own domain id (DDS-NOTES.md).
+# The bus tests talk real DDS over loopback (CYCLONEDDS_URI: the loopback profile) on their own
+# domain id, 71 (DDS-NOTES.md); ARGUS_TEST_DOMAIN in the environment overrides it.
 argus_add_test_suite(bus LIBS argus::bus LABELS unit
-  ENVIRONMENT "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml;ARGUS_TEST_DOMAIN=71")
+  ENVIRONMENT "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml")
 # A second process for the tests whose samples must cross loopback (bus_test_peer.cpp).
 add_executable(bus_test_peer bus_test_peer.cpp)
 target_compile_options(bus_test_peer PRIVATE ${ARGUS_WARNINGS})

@@ -1,0 +1,155 @@
+#pragma once
+// Typed endpoints of the three Argus topics (DESIGN.md, "DDS contract"): writers take records,
+// readers return records or ConversionErrors. QoS comes from qos.hpp, conversion from
+// convert.hpp.
+//
+//   bus::Participant participant(domain_id);
+//   bus::OrbitStateReader states(participant);
+//   bus::GuardCondition stop(participant);
+//   bus::WaitSet waitset(participant);
+//   waitset.attach(states.read_condition());
+//   waitset.attach(stop);
+//   for (;;) {
+//     const bus::Triggered triggered = waitset.wait(std::chrono::seconds(1));
+//     if (triggered.contains(stop)) break;
+//     for (auto& result : states.take()) { ... std::get_if<io::StateRecord>(&result) ... }
+//   }
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "argus.h"
+#include "argus/bus/convert.hpp"
+#include "argus/bus/entity.hpp"
+#include "argus/bus/qos.hpp"
+
+namespace argus::bus {
+
+// Topic names of the contract. Valid C identifiers, so that every DDS vendor accepts them
+// (Cyclone refuses '.' and ':' in topic names).
+inline constexpr const char* kOrbitStateTopic = "argus_OrbitState";
+inline constexpr const char* kManeuverReportTopic = "argus_ManeuverReport";
+inline constexpr const char* kTrackEventTopic = "argus_TrackEvent";
+
+struct EndpointOptions {
+  std::string topic_name;               // empty: the contract's topic name
+  std::vector<std::string> partitions;  // empty: the default partition
+};
+
+// What a typed reader saw besides records, cumulative since its creation.
+struct TakeCounters {
+  std::uint64_t records = 0;            // valid samples converted to records
+  std::uint64_t conversion_errors = 0;  // valid samples that became ConversionErrors
+  // Instances seen NOT_ALIVE_DISPOSED / NOT_ALIVE_NO_WRITERS, once per instance per take()
+  // (DDS-NOTES.md: a dispose arrives as an invalid sample or only as the instance state).
+  std::uint64_t disposed_instances = 0;
+  std::uint64_t writerless_instances = 0;
+};
+
+namespace detail {
+
+struct OrbitStateTopic {
+  using Record = io::StateRecord;
+  using Wire = argus_OrbitState;
+  using Sample = OrbitStateSample;
+  static const dds_topic_descriptor_t& descriptor() { return argus_OrbitState_desc; }
+  static constexpr const char* kName = kOrbitStateTopic;
+  static Qos writer_qos() { return qos::orbit_states_writer(); }
+  static Qos reader_qos() { return qos::orbit_states_reader(); }
+};
+
+struct ManeuverReportTopic {
+  using Record = io::ManeuverReport;
+  using Wire = argus_ManeuverReport;
+  using Sample = ManeuverReportSample;
+  static const dds_topic_descriptor_t& descriptor() { return argus_ManeuverReport_desc; }
+  static constexpr const char* kName = kManeuverReportTopic;
+  static Qos writer_qos() { return qos::maneuver_reports_writer(); }
+  static Qos reader_qos() { return qos::maneuver_reports_reader(); }
+};
+
+struct TrackEventTopic {
+  using Record = io::TrackEvent;
+  using Wire = argus_TrackEvent;
+  using Sample = TrackEventSample;
+  static const dds_topic_descriptor_t& descriptor() { return argus_TrackEvent_desc; }
+  static constexpr const char* kName = kTrackEventTopic;
+  static Qos writer_qos() { return qos::track_events_writer(); }
+  static Qos reader_qos() { return qos::track_events_reader(); }
+};
+
+}  // namespace detail
+
+template <class TopicTraits>
+class TypedWriter {
+ public:
+  using Record = typename TopicTraits::Record;
+
+  explicit TypedWriter(const Participant& participant, const EndpointOptions& options = {});
+
+  // Throws EncodeError (the record does not fit the IDL) or DdsError (e.g. TIMEOUT when
+  // reliable readers lag beyond qos::kMaxBlocking).
+  void write(const Record& record) const;
+  // See Writer: matched readers, and acknowledgment of everything written so far.
+  bool wait_for_readers(std::uint32_t count, std::chrono::nanoseconds timeout) const {
+    return writer_.wait_for_readers(count, timeout);
+  }
+  bool wait_for_acknowledgments(std::chrono::nanoseconds timeout) const {
+    return writer_.wait_for_acknowledgments(timeout);
+  }
+  std::uint32_t matched_readers() const { return writer_.matched_readers(); }
+  const Writer& writer() const { return writer_; }
+
+ private:
+  Topic topic_;
+  Writer writer_;
+};
+
+template <class TopicTraits>
+class TypedReader {
+ public:
+  using Record = typename TopicTraits::Record;
+  using Result = Converted<Record>;
+
+  explicit TypedReader(const Participant& participant, const EndpointOptions& options = {});
+
+  // Takes up to `max_samples` samples. Each valid sample becomes a record or a
+  // ConversionError; lifecycle-only samples (valid_data false) yield nothing but are counted.
+  std::vector<Result> take(std::size_t max_samples = 4096);
+
+  // Attach this to a WaitSet; it triggers while samples wait.
+  const ReadCondition& read_condition() const { return reader_.read_condition(); }
+  bool wait_for_writers(std::uint32_t count, std::chrono::nanoseconds timeout) const {
+    return reader_.wait_for_writers(count, timeout);
+  }
+  ReaderStatus status() const { return reader_.status(); }
+  const TakeCounters& counters() const { return counters_; }
+  const Reader& reader() const { return reader_; }
+
+ private:
+  Topic topic_;
+  Reader reader_;
+  TakeCounters counters_;
+};
+
+using OrbitStateWriter = TypedWriter<detail::OrbitStateTopic>;
+using OrbitStateReader = TypedReader<detail::OrbitStateTopic>;
+using ManeuverReportWriter = TypedWriter<detail::ManeuverReportTopic>;
+using ManeuverReportReader = TypedReader<detail::ManeuverReportTopic>;
+using TrackEventWriter = TypedWriter<detail::TrackEventTopic>;
+using TrackEventReader = TypedReader<detail::TrackEventTopic>;
+
+// What OrbitStateReader::take() returns per sample.
+using TakeResult = OrbitStateReader::Result;
+
+// Defined in endpoints.cpp for the three topics.
+extern template class TypedWriter<detail::OrbitStateTopic>;
+extern template class TypedReader<detail::OrbitStateTopic>;
+extern template class TypedWriter<detail::ManeuverReportTopic>;
+extern template class TypedReader<detail::ManeuverReportTopic>;
+extern template class TypedWriter<detail::TrackEventTopic>;
+extern template class TypedReader<detail::TrackEventTopic>;
+
+}  // namespace argus::bus

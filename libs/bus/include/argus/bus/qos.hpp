@@ -1,0 +1,102 @@
+#pragma once
+// QoS of every Argus topic, in one place (the pattern of rclcpp's named profiles): endpoints take
+// a Qos from the functions in namespace qos, never a hand-assembled one. Qos is an owning,
+// copyable wrapper of Cyclone's dds_qos_t with chainable setters for the policies Argus uses.
+#include <dds/dds.h>
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace argus::bus {
+
+// std::chrono duration -> Cyclone nanoseconds; durations.max() (or more) -> DDS_INFINITY.
+dds_duration_t to_dds_duration(std::chrono::nanoseconds duration);
+
+class Qos {
+ public:
+  Qos();  // Cyclone's defaults (every policy unset)
+  ~Qos();
+  Qos(const Qos& other);
+  Qos& operator=(const Qos& other);
+  Qos(Qos&& other) noexcept;
+  Qos& operator=(Qos&& other) noexcept;
+
+  // Reliable delivery; a write blocks at most `max_blocking` when the writer's unacknowledged
+  // history is full, then fails with DDS_RETCODE_TIMEOUT.
+  Qos& reliable(std::chrono::nanoseconds max_blocking);
+  Qos& best_effort();
+  Qos& keep_last(std::int32_t depth);  // per instance
+  Qos& keep_all();
+  Qos& is_volatile();
+  Qos& transient_local();
+  // The history a transient-local writer keeps for late joiners (default depth 1 per instance,
+  // DDS-NOTES.md). Resource limits unlimited.
+  Qos& durability_service_keep_last(std::int32_t depth);
+  Qos& liveliness_automatic(std::chrono::nanoseconds lease);
+  // Whether unregistering an instance (also: deleting the writer) disposes it.
+  Qos& autodispose(bool enabled);
+  // Partitions of the endpoint (wildcards such as "shard-*" match on the other side).
+  Qos& partitions(const std::vector<std::string>& names);
+
+  const dds_qos_t* get() const { return qos_; }
+
+ private:
+  dds_qos_t* qos_;
+};
+
+namespace qos {
+
+// How long a writer may be silent before its readers consider it dead (liveliness changed
+// status: Reader::status().alive_writers drops). AUTOMATIC liveliness is asserted by Cyclone
+// itself as long as the process runs, so this detects crashed or hung processes and lost
+// networks, not idle ones. Readers request an infinite lease (any writer's offer is compatible:
+// RxO needs offered lease <= requested lease) and still observe the writers' own leases.
+inline constexpr std::chrono::seconds kLivelinessLease{5};
+
+// Per-instance depth of OrbitState histories (writer, durability service, reader). One instance
+// is one object; 64 ODs of one object between two takes of the daemon (or while a daemon
+// restarts) is far beyond any real tracking cadence, so keep-last never overwrites an unread OD
+// in practice, while memory stays bounded per object. A deeper burst overwrites the oldest ODs of
+// that object silently (keep-last is not "sample lost"): producers that replay archives of one
+// object at full speed should pace themselves with wait_for_acknowledgments().
+inline constexpr std::int32_t kOrbitStateDepth = 64;
+// Per-instance depth of TrackEvent histories (one instance per object id).
+inline constexpr std::int32_t kTrackEventDepth = 64;
+// How long a reliable write may block when readers lag (then it throws DdsError TIMEOUT).
+inline constexpr std::chrono::seconds kMaxBlocking{1};
+
+// OD producers (argus replay, external OD pipelines): reliable, keep-last kOrbitStateDepth,
+// TRANSIENT_LOCAL with a durability service of the same depth, so a daemon that (re)starts
+// after the producer still receives the ODs it missed (DDS-NOTES.md: a late-joining reader
+// otherwise loses what was written before discovery completed). Autodispose off: a producer
+// that exits has not made the objects cease to exist.
+Qos orbit_states_writer();
+// The daemon: reliable, keep-last kOrbitStateDepth, TRANSIENT_LOCAL (asks for the producers'
+// history on matching; a volatile reader would get only new ODs).
+Qos orbit_states_reader();
+// Maneuver reports: reliable, TRANSIENT_LOCAL so that a late subscriber gets the reports already
+// published. One instance per report_id, keep-last 1: a re-issued report (same id, e.g.
+// confirmed later) replaces the earlier version, and a late joiner gets the newest version of
+// every report the writer still holds. These are the policies both sides share; use the
+// _writer / _reader variants for endpoints.
+Qos maneuver_reports();
+// + durability service keep-last 1 (what late joiners get), liveliness lease, autodispose off
+// (a publisher that exits has not withdrawn its reports). The writer keeps the newest version
+// of every report for as long as it lives (a few kB each): memory grows with the number of
+// reports published, which at maneuver rates is small; a long-lived daemon that must bound it
+// has to unregister old report instances (not provided yet).
+Qos maneuver_reports_writer();
+// + an infinite requested liveliness lease (accepts any writer's lease).
+Qos maneuver_reports_reader();
+
+// Operator events: reliable, VOLATILE (an event matters when it happens; a late operator
+// console reads history from the store, not from DDS), keep-last kTrackEventDepth per object
+// id. Shared policies; use the _writer / _reader variants for endpoints.
+Qos track_events();
+Qos track_events_writer();  // + liveliness lease
+Qos track_events_reader();  // + infinite requested liveliness lease
+
+}  // namespace qos
+}  // namespace argus::bus

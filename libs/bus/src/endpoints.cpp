@@ -1,0 +1,82 @@
+#include "argus/bus/endpoints.hpp"
+
+#include <algorithm>
+
+namespace argus::bus {
+
+namespace {
+
+std::string topic_name(const EndpointOptions& options, const char* contract_name) {
+  return options.topic_name.empty() ? std::string(contract_name) : options.topic_name;
+}
+
+Qos with_partitions(Qos qos, const EndpointOptions& options) {
+  if (!options.partitions.empty()) {
+    qos.partitions(options.partitions);
+  }
+  return qos;
+}
+
+}  // namespace
+
+template <class TopicTraits>
+TypedWriter<TopicTraits>::TypedWriter(const Participant& participant,
+                                      const EndpointOptions& options)
+    : topic_(participant, TopicTraits::descriptor(), topic_name(options, TopicTraits::kName)),
+      writer_(participant, topic_, with_partitions(TopicTraits::writer_qos(), options)) {}
+
+template <class TopicTraits>
+void TypedWriter<TopicTraits>::write(const Record& record) const {
+  const typename TopicTraits::Sample sample(record);
+  writer_.write(&sample.get());
+}
+
+template <class TopicTraits>
+TypedReader<TopicTraits>::TypedReader(const Participant& participant,
+                                      const EndpointOptions& options)
+    : topic_(participant, TopicTraits::descriptor(), topic_name(options, TopicTraits::kName)),
+      reader_(participant, topic_, with_partitions(TopicTraits::reader_qos(), options)) {}
+
+template <class TopicTraits>
+std::vector<typename TypedReader<TopicTraits>::Result> TypedReader<TopicTraits>::take(
+    std::size_t max_samples) {
+  std::vector<Result> results;
+  // Instances already counted as disposed / writerless in this take (samples of one instance
+  // all carry its current instance state).
+  std::vector<dds_instance_handle_t> disposed;
+  std::vector<dds_instance_handle_t> writerless;
+  const auto note = [](std::vector<dds_instance_handle_t>& seen, dds_instance_handle_t instance,
+                       std::uint64_t& counter) {
+    if (std::find(seen.begin(), seen.end(), instance) == seen.end()) {
+      seen.push_back(instance);
+      ++counter;
+    }
+  };
+  reader_.take_each(max_samples, [&](const void* data, const dds_sample_info_t& info) {
+    if (info.instance_state == DDS_IST_NOT_ALIVE_DISPOSED) {
+      note(disposed, info.instance_handle, counters_.disposed_instances);
+    } else if (info.instance_state == DDS_IST_NOT_ALIVE_NO_WRITERS) {
+      note(writerless, info.instance_handle, counters_.writerless_instances);
+    }
+    if (!info.valid_data) {
+      return;  // a lifecycle notification: only the key fields are set
+    }
+    Result result = to_record(*static_cast<const typename TopicTraits::Wire*>(data));
+    if (std::holds_alternative<ConversionError>(result)) {
+      ++counters_.conversion_errors;
+    } else {
+      ++counters_.records;
+    }
+    results.push_back(std::move(result));
+  });
+  return results;
+}
+
+template class TypedWriter<detail::OrbitStateTopic>;
+template class TypedReader<detail::OrbitStateTopic>;
+template class TypedWriter<detail::ManeuverReportTopic>;
+template class TypedReader<detail::ManeuverReportTopic>;
+template class TypedWriter<detail::TrackEventTopic>;
+template class TypedReader<detail::TrackEventTopic>;
+
+}  // namespace argus::bus
