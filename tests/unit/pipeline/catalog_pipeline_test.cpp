@@ -1,0 +1,170 @@
+// The catalog pipeline on synthetic ODs propagated with the pipeline's own dynamics, so that a
+// quiet object's residual is integration noise only and a burn is the only thing to find.
+#include "argus/pipeline/catalog_pipeline.hpp"
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include "argus/astro/frames.hpp"
+
+namespace argus::pipeline {
+namespace {
+
+constexpr std::int64_t kHourNs = 3'600'000'000'000;
+
+io::StateRecord od(const std::string& id, const astro::CartesianState& state) {
+  io::StateRecord r;
+  r.object_id = id;
+  r.state = state;
+  return r;
+}
+
+astro::CartesianState leo_start() {
+  // Circular, 7000 km, inclined 51.6 deg about x.
+  const double v = std::sqrt(3.986004418e14 / 7000e3);
+  const double i = 51.6 * 3.14159265358979323846 / 180.0;
+  return {astro::Epoch::from_utc_iso("2026-03-01T00:00:00Z"),
+          {7000e3, 0.0, 0.0},
+          {0.0, v * std::cos(i), v * std::sin(i)}};
+}
+
+class CatalogPipelineTest : public ::testing::Test {
+ protected:
+  PipelineConfig config;
+  astro::Propagator truth{astro::make_force_model(astro::ForceModelPreset::J2)};
+};
+
+TEST_F(CatalogPipelineTest, QuietObjectGivesNoReport) {
+  CatalogPipeline pipeline(config);
+  auto state = leo_start();
+  for (int k = 0; k < 5; ++k) {
+    const auto step = pipeline.ingest(od("1", state), "test");
+    EXPECT_TRUE(step.accepted);
+    EXPECT_TRUE(step.reports.empty());
+    EXPECT_TRUE(step.events.empty());
+    if (k > 0) {
+      ASSERT_TRUE(step.decision);
+      EXPECT_EQ(step.decision->verdict, "consistent");
+      EXPECT_LT(step.decision->test.position_residual_m, 1e-2);
+    }
+    state = truth.propagate_to(state, state.epoch.plus_seconds(6 * 3600.0));
+  }
+  EXPECT_EQ(pipeline.track("1")->accepted_count, 5u);
+}
+
+TEST_F(CatalogPipelineTest, BurnBetweenTwoOdsGivesOneReport) {
+  CatalogPipeline pipeline(config);
+  const auto start = leo_start();
+  ASSERT_TRUE(pipeline.ingest(od("7", start), "test").accepted);
+  // 0.8 m/s along-track two hours after the first OD; second OD six hours after the first.
+  auto at_burn = truth.propagate_to(start, start.epoch.plus_seconds(2 * 3600.0));
+  const Eigen::Matrix3d to_rtn = astro::rtn_frame(at_burn.position_m, at_burn.velocity_mps);
+  at_burn.velocity_mps += to_rtn.transpose() * Eigen::Vector3d(0.0, 0.8, 0.0);
+  const auto after = truth.propagate_to(at_burn, start.epoch.plus_seconds(6 * 3600.0));
+
+  const auto step = pipeline.ingest(od("7", after), "test");
+  ASSERT_EQ(step.reports.size(), 1u);
+  const auto& report = step.reports.front();
+  EXPECT_EQ(report.object_id, "7");
+  EXPECT_EQ(report.model, "impulsive-1");
+  EXPECT_EQ(report.detected_before, start.epoch);
+  EXPECT_EQ(report.detected_after, after.epoch);
+  EXPECT_EQ(report.report_id, make_report_id("7", start.epoch, after.epoch));
+  EXPECT_EQ(report.fit.method, "orbit-intersection (seed 001)");
+  EXPECT_FALSE(report.confirmed);
+  ASSERT_EQ(report.burns.size(), 1u);
+  // Noise-free ODs on the pipeline's own dynamics: the orbit intersection recovers the burn.
+  EXPECT_NEAR(report.dv_total_mps, 0.8, 1e-3);
+  EXPECT_NEAR(report.burns[0].dv_rtn_mps.y(), 0.8, 1e-3);
+  EXPECT_NEAR(report.burns[0].start.seconds_since(start.epoch), 2 * 3600.0, 5.0);
+  EXPECT_GT(report.fit.chi2_before, 100.0 * report.fit.chi2_after);
+  EXPECT_EQ(report.post_state.state.epoch, after.epoch);
+  EXPECT_TRUE(report.extensions.contains("detection"));
+  ASSERT_TRUE(step.decision);
+  EXPECT_EQ(step.decision->verdict, "jump");
+  // The track continues from the post-maneuver OD: the next OD on that orbit is consistent.
+  const auto later = truth.propagate_to(after, after.epoch.plus_seconds(6 * 3600.0));
+  EXPECT_TRUE(pipeline.ingest(od("7", later), "test").reports.empty());
+}
+
+TEST_F(CatalogPipelineTest, OlderEpochIsRejectedAndTrackKept) {
+  CatalogPipeline pipeline(config);
+  const auto start = leo_start();
+  const auto later = truth.propagate_to(start, start.epoch.plus_seconds(3600.0));
+  pipeline.ingest(od("3", later), "test");
+  const auto step = pipeline.ingest(od("3", start), "file.jsonl:2");
+  EXPECT_FALSE(step.accepted);
+  ASSERT_EQ(step.events.size(), 1u);
+  EXPECT_EQ(step.events[0].kind, "rejected");
+  EXPECT_EQ(step.events[0].reason, "older-than-track");
+  EXPECT_EQ(step.events[0].source, "file.jsonl:2");
+  EXPECT_EQ(pipeline.track("3")->last_od.state.epoch, later.epoch);
+}
+
+TEST_F(CatalogPipelineTest, DuplicatesAndConflictsAtOneEpoch) {
+  CatalogPipeline pipeline(config);
+  const auto start = leo_start();
+  pipeline.ingest(od("4", start), "test");
+  auto dup = pipeline.ingest(od("4", start), "test");
+  ASSERT_EQ(dup.events.size(), 1u);
+  EXPECT_EQ(dup.events[0].kind, "duplicate");
+  auto moved = start;
+  moved.position_m.x() += 50.0;
+  auto conflict = pipeline.ingest(od("4", moved), "test");
+  ASSERT_EQ(conflict.events.size(), 1u);
+  EXPECT_EQ(conflict.events[0].reason, "conflicting-epoch");
+  EXPECT_EQ(pipeline.track("4")->accepted_count, 1u);
+}
+
+TEST_F(CatalogPipelineTest, InvalidOdIsRejectedWithItsReason) {
+  CatalogPipeline pipeline(config);
+  auto bad = leo_start();
+  bad.velocity_mps.x() = std::numeric_limits<double>::quiet_NaN();
+  const auto step = pipeline.ingest(od("5", bad), "dds");
+  EXPECT_FALSE(step.accepted);
+  ASSERT_EQ(step.events.size(), 1u);
+  EXPECT_EQ(step.events[0].reason, "non-finite");
+  EXPECT_EQ(pipeline.track("5"), nullptr);
+}
+
+TEST_F(CatalogPipelineTest, LongGapRestartsTheTrack) {
+  config.max_prediction_gap_s = 86400.0;
+  CatalogPipeline pipeline(config);
+  const auto start = leo_start();
+  pipeline.ingest(od("6", start), "test");
+  auto far = start;
+  far.epoch = start.epoch.plus_seconds(2 * 86400.0);
+  far.position_m.y() += 1e5;
+  const auto step = pipeline.ingest(od("6", far), "test");
+  EXPECT_TRUE(step.accepted);
+  EXPECT_TRUE(step.reports.empty());
+  ASSERT_EQ(step.events.size(), 1u);
+  EXPECT_EQ(step.events[0].kind, "lost");
+}
+
+TEST(ReportId, IsDeterministicAndDistinguishesInputs) {
+  const auto a = astro::Epoch::from_tai_ns(0);
+  const auto b = astro::Epoch::from_tai_ns(6 * kHourNs);
+  EXPECT_EQ(make_report_id("90001", a, b), make_report_id("90001", a, b));
+  EXPECT_NE(make_report_id("90001", a, b), make_report_id("90002", a, b));
+  EXPECT_NE(make_report_id("90001", a, b), make_report_id("90001", a, b.plus_seconds(1e-9)));
+  EXPECT_EQ(make_report_id("90001", a, b).rfind("90001-", 0), 0u);
+}
+
+TEST(PipelineConfigYaml, ReadsSettingsAndRejectsUnknownOnes) {
+  const auto config = parse_pipeline_config(
+      YAML::Load("force_model: twobody\nposition_threshold_m: 250\nvelocity_threshold_mps: 0.05\n"
+                 "max_prediction_gap_days: 3\n"));
+  EXPECT_EQ(config.force_model, astro::ForceModelPreset::TwoBody);
+  EXPECT_DOUBLE_EQ(config.thresholds.position_m, 250.0);
+  EXPECT_DOUBLE_EQ(config.thresholds.velocity_mps, 0.05);
+  EXPECT_DOUBLE_EQ(config.max_prediction_gap_s, 3 * 86400.0);
+  EXPECT_THROW(parse_pipeline_config(YAML::Load("position_treshold_m: 3\n")),
+               std::invalid_argument);
+  EXPECT_THROW(parse_pipeline_config(YAML::Load("force_model: nbody\n")), std::invalid_argument);
+  EXPECT_THROW(parse_pipeline_config(YAML::Load("velocity_threshold_mps: -1\n")),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace argus::pipeline
