@@ -33,7 +33,7 @@ add_subdirectory(libs)
 add_subdirectory(services)
 add_subdirectory(tools)
 
-if(ARGUS_BUILD_TESTS)
+if(ARGUS_BUILD_TESTS OR ARGUS_BUILD_FUZZ)
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -25,13 +25,15 @@ function(argus_add_library name)
   target_link_libraries(argus_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
 endfunction()
 
-# argus_add_test_suite(NAME LIBS ... [LABELS ...] [ENVIRONMENT ...] [SOURCES ...]): one GoogleTest
-# executable test_NAME from SOURCES (default: every *_test.cpp in the current folder); each TEST
-# becomes its own ctest entry. Labels let CI pick suites (unit, integration, validation).
+# argus_add_test_suite(NAME LIBS ... [LABELS ...] [ENVIRONMENT VAR=VALUE] [DEFINITIONS ...]
+#                      [SOURCES ...]): one GoogleTest executable test_NAME from SOURCES (default:
+# every *_test.cpp in the current folder); each TEST becomes its own ctest entry. Labels let CI
+# pick suites (unit, integration, validation). ENVIRONMENT takes ONE variable (CMake 3.25's
+# gtest_discover_tests flattens a list of them); pass anything else as compile DEFINITIONS.
 include(GoogleTest)
 find_package(GTest REQUIRED)
 function(argus_add_test_suite name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "LIBS;LABELS;ENVIRONMENT;SOURCES" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT;ENVIRONMENT" "LIBS;LABELS;SOURCES;DEFINITIONS" ${ARGN})
   if(NOT ARG_SOURCES)
     file(GLOB ARG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
   endif()
@@ -47,7 +49,8 @@ function(argus_add_test_suite name)
   target_compile_definitions(test_${name} PRIVATE
     ARGUS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     ARGUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    ARGUS_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    ARGUS_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    ${ARG_DEFINITIONS})
   target_link_libraries(test_${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   gtest_discover_tests(test_${name}
     DISCOVERY_MODE PRE_TEST

@@ -1,11 +1,13 @@
 # Tests: unit/<lib> (one GoogleTest suite per library, label "unit"), integration/ (real argusd
 # over real DDS on loopback, label "integration"), validation/ (published tables, label
 # "validation"), fuzz/ (libFuzzer targets, built by the `fuzz` preset).
-foreach(dir unit integration validation)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+if(ARGUS_BUILD_TESTS)
+  foreach(dir unit integration validation)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+      add_subdirectory(${dir})
+    endif()
+  endforeach()
+endif()
 if(ARGUS_BUILD_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
   add_subdirectory(fuzz)
 endif()

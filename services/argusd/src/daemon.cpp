@@ -1,0 +1,146 @@
+#include "daemon.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+
+namespace argus::argusd {
+
+pipeline::Track to_pipeline_track(const store::TrackRecord& record) {
+  return {record.object_id, record.last_od, record.accepted_count};
+}
+
+store::TrackRecord to_track_record(const pipeline::Track& track) {
+  store::TrackRecord record;
+  record.object_id = track.object_id;
+  record.last_od = track.last_od;
+  record.accepted_count = track.accepted_count;
+  return record;
+}
+
+Daemon::Daemon(DaemonConfig config, std::unique_ptr<store::Store> store)
+    : config_(std::move(config)),
+      store_(std::move(store)),
+      pipeline_(config_.pipeline),
+      participant_(config_.domain_id),
+      states_(participant_),
+      reports_(participant_),
+      events_(participant_),
+      stop_(participant_) {
+  for (const auto& record : store_->tracks()) {
+    pipeline_.restore_track(to_pipeline_track(record));
+  }
+}
+
+void Daemon::request_stop() {
+  stop_requested_ = true;
+  stop_.trigger();
+}
+
+void Daemon::count_rejection(const std::string& reason) {
+  std::lock_guard lock(counters_.rejected_mutex);
+  ++counters_.rejected_by_reason[reason];
+}
+
+std::size_t Daemon::process_available() {
+  auto samples = states_.take(config_.max_batch);
+  if (samples.empty()) {
+    return 0;
+  }
+  store::StoreBatch batch;
+  for (auto& sample : samples) {
+    counters_.states_in++;
+    if (const auto* error = std::get_if<bus::ConversionError>(&sample)) {
+      batch.events.push_back(
+          pipeline::make_rejection_event(error->object_id, error->reason, error->detail, "dds"));
+      continue;
+    }
+    const auto& record = std::get<io::StateRecord>(sample);
+    auto step = pipeline_.ingest(record, "dds");
+    if (step.accepted) {
+      counters_.states_accepted++;
+    }
+    if (step.decision) {
+      const auto& d = *step.decision;
+      spdlog::debug("{} {} -> {}: |dr| {:.3f} m |dv| {:.6f} m/s chi2 {:.3f}: {}", d.object_id,
+                    d.previous_epoch.to_utc_iso(), d.epoch.to_utc_iso(), d.test.position_residual_m,
+                    d.test.velocity_residual_mps, d.test.chi2, d.verdict);
+    }
+    if (step.updated_track) {
+      // One record per object per batch: the latest state of the track wins.
+      std::erase_if(batch.tracks, [&](const store::TrackRecord& t) {
+        return t.object_id == step.updated_track->object_id;
+      });
+      batch.tracks.push_back(to_track_record(*step.updated_track));
+    }
+    for (auto& report : step.reports) {
+      batch.reports.push_back(std::move(report));
+    }
+    for (auto& event : step.events) {
+      batch.events.push_back(std::move(event));
+    }
+  }
+  // Durable first, then visible: a report on DDS is always in the store.
+  store_->commit(batch);
+  for (const auto& event : batch.events) {
+    counters_.events++;
+    if (event.kind == "rejected") {
+      count_rejection(event.reason);
+    }
+    spdlog::warn("{} {} ({}) from {}: {}", event.object_id.empty() ? "-" : event.object_id,
+                 event.kind, event.reason, event.source, event.detail);
+    try {
+      events_.write(event);
+    } catch (const std::exception& e) {
+      spdlog::error("publishing a track event failed: {}", e.what());
+    }
+  }
+  for (const auto& report : batch.reports) {
+    counters_.reports++;
+    spdlog::info("maneuver report {}: object {} between {} and {}, {} dv {:.4f} m/s",
+                 report.report_id, report.object_id, report.detected_before.to_utc_iso(),
+                 report.detected_after.to_utc_iso(), report.model, report.dv_total_mps);
+    reports_.write(report);
+  }
+  return samples.size();
+}
+
+void Daemon::run() {
+  bus::WaitSet waitset(participant_);
+  waitset.attach(states_.read_condition());
+  waitset.attach(stop_);
+  ready_ = true;
+  spdlog::info("argusd ready: domain {}, store {}, {} tracks resumed", config_.domain_id,
+               config_.store_url, pipeline_.track_count());
+  while (!stop_requested_) {
+    const auto triggered = waitset.wait(std::chrono::seconds(1));
+    if (triggered.contains(stop_)) {
+      break;
+    }
+    while (process_available() > 0) {
+    }
+  }
+  // Drain: everything DDS already delivered is processed and stored before exit.
+  std::size_t drained = 0;
+  while (const std::size_t n = process_available()) {
+    drained += n;
+  }
+  waitset.detach(stop_);
+  waitset.detach(states_.read_condition());
+  // Readers of our reports are transient-local, but give live ones a moment to acknowledge.
+  reports_.wait_for_acknowledgments(std::chrono::seconds(2));
+  std::string rejected;
+  {
+    std::lock_guard lock(counters_.rejected_mutex);
+    for (const auto& [reason, count] : counters_.rejected_by_reason) {
+      rejected += fmt::format(" {}={}", reason, count);
+    }
+  }
+  spdlog::info(
+      "argusd stopped: {} states in ({} drained at stop), {} accepted, {} reports, {} "
+      "events; rejected:{}",
+      counters_.states_in.load(), drained, counters_.states_accepted.load(),
+      counters_.reports.load(), counters_.events.load(), rejected.empty() ? " none" : rejected);
+}
+
+}  // namespace argus::argusd

@@ -1,0 +1,60 @@
+#pragma once
+// The argusd main loop: one waitset thread takes OrbitState samples, runs them through the
+// catalog pipeline, commits the step's reports, tracks and events to the store in one
+// transaction, and only then publishes reports and events (what is published is durable).
+#include <atomic>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "argus/bus/endpoints.hpp"
+#include "argus/bus/waitset.hpp"
+#include "argus/pipeline/catalog_pipeline.hpp"
+#include "argus/store/store.hpp"
+#include "daemon_config.hpp"
+
+namespace argus::argusd {
+
+// Counters for logs (and, with issue 6, for /metrics).
+struct DaemonCounters {
+  std::atomic<std::uint64_t> states_in{0};
+  std::atomic<std::uint64_t> states_accepted{0};
+  std::atomic<std::uint64_t> reports{0};
+  std::atomic<std::uint64_t> events{0};
+  std::mutex rejected_mutex;
+  std::map<std::string, std::uint64_t> rejected_by_reason;
+};
+
+class Daemon {
+ public:
+  Daemon(DaemonConfig config, std::unique_ptr<store::Store> store);
+  // Runs until request_stop(); then drains what DDS already delivered and returns.
+  void run();
+  // Async-signal-unsafe: call it from a normal thread (main's signal thread does).
+  void request_stop();
+  bool ready() const { return ready_.load(); }
+  const DaemonCounters& counters() const { return counters_; }
+
+ private:
+  std::size_t process_available();
+  void count_rejection(const std::string& reason);
+
+  DaemonConfig config_;
+  std::unique_ptr<store::Store> store_;
+  pipeline::CatalogPipeline pipeline_;
+  bus::Participant participant_;
+  bus::OrbitStateReader states_;
+  bus::ManeuverReportWriter reports_;
+  bus::TrackEventWriter events_;
+  bus::GuardCondition stop_;
+  std::atomic<bool> stop_requested_{false};
+  std::atomic<bool> ready_{false};
+  DaemonCounters counters_;
+};
+
+pipeline::Track to_pipeline_track(const store::TrackRecord& record);
+store::TrackRecord to_track_record(const pipeline::Track& track);
+
+}  // namespace argus::argusd

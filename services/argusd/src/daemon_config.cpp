@@ -1,0 +1,71 @@
+#include "daemon_config.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+#include <set>
+#include <stdexcept>
+
+namespace argus::argusd {
+
+HttpEndpoint parse_http_endpoint(const std::string& text) {
+  HttpEndpoint endpoint;
+  if (text == "off") {
+    return endpoint;
+  }
+  const auto colon = text.rfind(':');
+  if (colon == std::string::npos || colon == 0) {
+    throw std::invalid_argument(fmt::format("http: '{}' is not HOST:PORT or off", text));
+  }
+  int port = -1;
+  const char* first = text.data() + colon + 1;
+  const char* last = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(first, last, port);
+  if (ec != std::errc() || ptr != last || port < 0 || port > 65535) {
+    throw std::invalid_argument(fmt::format("http: '{}' has no valid port (0..65535)", text));
+  }
+  endpoint.enabled = true;
+  endpoint.host = text.substr(0, colon);
+  endpoint.port = port;
+  return endpoint;
+}
+
+DaemonConfig load_daemon_config(const std::string& path) {
+  DaemonConfig config;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(fmt::format("config '{}': {}", path, e.what()));
+  }
+  if (!root.IsMap()) {
+    throw std::invalid_argument(fmt::format("config '{}': must be a YAML mapping", path));
+  }
+  static const std::set<std::string> known = {"domain",    "store",     "http",
+                                              "log_level", "max_batch", "pipeline"};
+  try {
+    for (const auto& entry : root) {
+      const auto key = entry.first.as<std::string>();
+      if (!known.contains(key)) {
+        throw std::invalid_argument(fmt::format("{}: unknown setting", key));
+      }
+    }
+    if (root["domain"]) config.domain_id = root["domain"].as<std::uint32_t>();
+    if (root["store"]) config.store_url = root["store"].as<std::string>();
+    if (root["http"]) config.http = parse_http_endpoint(root["http"].as<std::string>());
+    if (root["log_level"]) config.log_level = root["log_level"].as<std::string>();
+    if (root["max_batch"]) config.max_batch = root["max_batch"].as<std::size_t>();
+    config.pipeline = pipeline::parse_pipeline_config(root["pipeline"]);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(fmt::format("config '{}': {}", path, e.what()));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(fmt::format("config '{}': {}", path, e.what()));
+  }
+  if (config.max_batch == 0) {
+    throw std::invalid_argument(fmt::format("config '{}': max_batch must be >= 1", path));
+  }
+  return config;
+}
+
+}  // namespace argus::argusd

@@ -1,0 +1,32 @@
+#pragma once
+// argusd's settings: a YAML file (deploy/argusd.example.yaml lists every key) overridden by
+// command-line flags.
+#include <cstdint>
+#include <string>
+
+#include "argus/pipeline/config.hpp"
+
+namespace argus::argusd {
+
+struct HttpEndpoint {
+  bool enabled = false;
+  std::string host = "127.0.0.1";
+  int port = 0;  // 0: take a free port and log which
+};
+
+struct DaemonConfig {
+  std::uint32_t domain_id = 0;
+  std::string store_url = "sqlite://argus.db";
+  HttpEndpoint http;  // default off; `http: 127.0.0.1:8089` in the file or --http to serve
+  std::string log_level = "info";
+  // Samples taken from DDS per pipeline step; one store transaction covers a whole step.
+  std::size_t max_batch = 256;
+  pipeline::PipelineConfig pipeline;
+};
+
+// Reads the file (throws std::invalid_argument naming the key at fault).
+DaemonConfig load_daemon_config(const std::string& path);
+// "HOST:PORT", "HOST:0" or "off". Throws std::invalid_argument.
+HttpEndpoint parse_http_endpoint(const std::string& text);
+
+}  // namespace argus::argusd

@@ -1,0 +1,118 @@
+// argusd: the Argus daemon (DESIGN.md). Subscribes to OrbitState over DDS, detects maneuvers,
+// stores and publishes ManeuverReports.
+#include <pthread.h>
+#include <signal.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <stop_token>
+#include <thread>
+
+#include "daemon.hpp"
+#include "http_api.hpp"
+
+namespace {
+
+constexpr const char* kSettingsHelp = R"(Settings (YAML file given by --config; flags override it):
+  domain: 0                       DDS domain id (--domain). The DDS transport profile comes
+                                  from CYCLONEDDS_URI (see deploy/cyclonedds-loopback.xml).
+  store: sqlite://argus.db        report/track store URL (--store): sqlite:///abs/path.db,
+                                  sqlite://relative.db or a path
+  http: off                       HOST:PORT, HOST:0 (free port, logged) or off (--http)
+  log_level: info                 trace, debug, info, warn, error (--log-level)
+  max_batch: 256                  DDS samples per pipeline step / store transaction
+  pipeline:
+    force_model: j2               twobody, j2, leo, geo: dynamics of the prediction
+    position_threshold_m: 5000    a jump when |dr| (new OD - prediction) exceeds this
+    velocity_threshold_mps: 5     ... or when |dv| exceeds this
+    default_position_sigma_m: 100 1-sigma assumed for ODs without covariance
+    default_velocity_sigma_mps: 0.1
+    max_prediction_gap_days: 10   farther apart ODs restart the track ("lost" event)
+    relative_tolerance: 1e-12     integrator tolerances
+    absolute_tolerance: 1e-6
+See deploy/argusd.example.yaml. SIGTERM or SIGINT: drain what DDS delivered, store it, exit 0.)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Block the stop signals in every thread (DDS and HTTP threads inherit the mask); a dedicated
+  // thread receives them with sigtimedwait, so nothing runs inside a signal handler.
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGTERM);
+  sigaddset(&stop_signals, SIGINT);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+
+  spdlog::set_default_logger(spdlog::stderr_color_mt("argusd"));
+  spdlog::set_pattern("%Y-%m-%dT%H:%M:%S.%e %^%l%$ argusd: %v");
+
+  CLI::App app{
+      "argusd: the Argus daemon. Subscribes to orbit-determination states over DDS, "
+      "flags the jumps the dynamics cannot explain, and stores and publishes maneuver "
+      "reports."};
+  app.footer(kSettingsHelp);
+  std::string config_path;
+  std::optional<std::uint32_t> domain;
+  std::string store_url;
+  std::string http;
+  std::string log_level;
+  app.add_option("--config", config_path, "YAML config file")->check(CLI::ExistingFile);
+  app.add_option("--domain", domain, "DDS domain id (overrides `domain`)");
+  app.add_option("--store", store_url, "Store URL (overrides `store`)");
+  app.add_option("--http", http, "HOST:PORT, HOST:0 or off (overrides `http`)");
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error");
+  CLI11_PARSE(app, argc, argv);
+
+  argus::argusd::DaemonConfig config;
+  try {
+    if (!config_path.empty()) config = argus::argusd::load_daemon_config(config_path);
+    if (domain) config.domain_id = *domain;
+    if (!store_url.empty()) config.store_url = store_url;
+    if (!http.empty()) config.http = argus::argusd::parse_http_endpoint(http);
+    if (!log_level.empty()) config.log_level = log_level;
+  } catch (const std::invalid_argument& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+  const auto level = spdlog::level::from_str(config.log_level);
+  if (level == spdlog::level::off && config.log_level != "off") {
+    spdlog::error("log_level: '{}' is not trace, debug, info, warn, error or off",
+                  config.log_level);
+    return 2;
+  }
+  spdlog::set_level(level);
+
+  try {
+    auto store = argus::store::open_store(config.store_url);
+    argus::store::Store& store_ref = *store;
+    argus::argusd::Daemon daemon(config, std::move(store));
+
+    std::optional<argus::argusd::HttpApi> http_api;
+    if (config.http.enabled) {
+      http_api.emplace(store_ref, [&daemon] { return daemon.ready(); });
+      const int port = http_api->start(config.http);
+      spdlog::info("http: serving on {}:{}", config.http.host, port);
+    }
+
+    // std::jthread: stopped and joined on every exit path, including exceptions.
+    std::jthread signal_thread([&](const std::stop_token& stop) {
+      const timespec poll{0, 200'000'000};
+      while (!stop.stop_requested()) {
+        const int signo = sigtimedwait(&stop_signals, nullptr, &poll);
+        if (signo == SIGTERM || signo == SIGINT) {
+          spdlog::info("{} received: draining", signo == SIGTERM ? "SIGTERM" : "SIGINT");
+          daemon.request_stop();
+          return;
+        }
+      }
+    });
+    daemon.run();
+    if (http_api) http_api->stop();
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+  return 0;
+}

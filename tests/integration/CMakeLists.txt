@@ -1,0 +1,19 @@
+# Integration tests: the real argusd and argus binaries over real DDS on loopback, each test
+# binary with its own domain id (DDS-NOTES.md: unicast discovery serves few participants per
+# domain per host).
+set(argus_integration_definitions
+  ARGUSD_BIN="$<TARGET_FILE:argusd>" ARGUS_BIN="$<TARGET_FILE:argus>")
+argus_add_test_suite(integration_daemon
+  SOURCES daemon_dds_test.cpp
+  LIBS argus::bus argus::store argus::io
+  LABELS integration
+  TIMEOUT 240
+  ENVIRONMENT "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml"
+  DEFINITIONS ${argus_integration_definitions} ARGUS_TEST_DOMAIN=72)
+argus_add_test_suite(integration_cli
+  SOURCES cli_test.cpp
+  LIBS argus::io
+  LABELS integration
+  DEFINITIONS ${argus_integration_definitions})
+add_dependencies(test_integration_daemon argusd argus)
+add_dependencies(test_integration_cli argusd argus)

@@ -1,0 +1,201 @@
+// End to end over real DDS: the real argusd, fed by the real `argus replay`, read back by a DDS
+// subscriber in this process, by the store, and by `argus query`.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <limits>
+#include <thread>
+
+#include "argus/bus/endpoints.hpp"
+#include "argus/io/report_jsonl.hpp"
+#include "argus/store/store.hpp"
+#include "child_process.hpp"
+#include "test_env.hpp"
+
+namespace argus::testing {
+namespace {
+
+using namespace std::chrono_literals;
+
+// ctest runs tests in parallel: each test of this file takes its own domain id, from
+// ARGUS_TEST_DOMAIN up, so that one test's daemon never hears another test's replay.
+std::uint32_t test_domain() {
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string name = test->name();
+  const std::uint32_t offset = name.rfind("OneBurn", 0) == 0 ? 0u : 1u;
+  return ARGUS_TEST_DOMAIN + offset;
+}
+
+class DaemonOverDds : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    argusd_bin = argusd_binary();
+    argus_bin = argus_binary();
+    store_url = "sqlite://" + (dir.path() / "argus.db").string();
+  }
+
+  std::unique_ptr<ChildProcess> start_daemon() {
+    auto daemon = std::make_unique<ChildProcess>(
+        std::vector<std::string>{argusd_bin, "--domain", std::to_string(test_domain()), "--store",
+                                 store_url, "--http", "off"},
+        dir.path() / "argusd.out", dir.path() / "argusd.err");
+    EXPECT_TRUE(daemon->wait_for_log("argusd ready", 30s)) << daemon->stderr_text();
+    return daemon;
+  }
+
+  void stop_daemon(ChildProcess& daemon) {
+    daemon.signal(SIGTERM);
+    const auto code = daemon.wait(30s);
+    ASSERT_TRUE(code.has_value()) << "argusd did not exit after SIGTERM";
+    EXPECT_EQ(*code, 0) << daemon.stderr_text();
+    EXPECT_NE(daemon.stderr_text().find("argusd stopped"), std::string::npos);
+  }
+
+  TempDir dir{"argus-it"};
+  std::string argusd_bin;
+  std::string argus_bin;
+  std::string store_url;
+};
+
+TEST_F(DaemonOverDds, OneBurnGivesExactlyOneReportOverDdsInTheStoreAndInQuery) {
+  const auto sim = (dir.path() / "sim.jsonl").string();
+  ASSERT_EQ(run_command({argus_bin, "simulate", "--out", sim, "--quiet-objects", "1"}, dir.path(),
+                        "simulate", 60s),
+            0);
+  auto daemon = start_daemon();
+
+  const bus::Participant participant(test_domain());
+  bus::ManeuverReportReader reports(participant);
+
+  std::string replay_err;
+  ASSERT_EQ(run_command({argus_bin, "replay", sim, "--domain", std::to_string(test_domain())},
+                        dir.path(), "replay", 120s, nullptr, &replay_err),
+            0)
+      << replay_err;
+
+  // Wait for the report, then keep listening a while to be sure no second one follows.
+  std::vector<io::ManeuverReport> received;
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  auto quiet_until = std::chrono::steady_clock::time_point::max();
+  while (std::chrono::steady_clock::now() < std::min(deadline, quiet_until)) {
+    for (auto& result : reports.take()) {
+      auto* report = std::get_if<io::ManeuverReport>(&result);
+      ASSERT_NE(report, nullptr) << std::get<bus::ConversionError>(result).detail;
+      received.push_back(*report);
+      quiet_until = std::chrono::steady_clock::now() + 3s;
+    }
+    std::this_thread::sleep_for(50ms);
+  }
+  ASSERT_EQ(received.size(), 1u) << daemon->stderr_text();
+  const auto& report = received.front();
+  EXPECT_EQ(report.object_id, "90001");
+  ASSERT_EQ(report.burns.size(), 1u);
+  // argus simulate's default burn: 1 m/s along-track at 2026-03-02T07:00:00Z.
+  const auto burn_epoch = astro::Epoch::from_utc_iso("2026-03-02T07:00:00Z");
+  EXPECT_LE(report.detected_before, burn_epoch);
+  EXPECT_GE(report.detected_after, burn_epoch);
+  EXPECT_NEAR(report.dv_total_mps, 1.0, 0.2);
+
+  stop_daemon(*daemon);
+
+  const auto store = store::open_store(store_url);
+  const auto stored = store->query_reports({});
+  ASSERT_EQ(stored.size(), 1u);
+  EXPECT_EQ(stored.front().report_id, report.report_id);
+  EXPECT_EQ(io::report_to_json(stored.front()), io::report_to_json(report));
+  EXPECT_EQ(store->tracks().size(), 2u);
+
+  std::string json_out;
+  ASSERT_EQ(run_command({argus_bin, "query", "--db", store_url, "--format", "json"}, dir.path(),
+                        "query-json", 30s, &json_out),
+            0);
+  EXPECT_EQ(io::parse_report_line(json_out.substr(0, json_out.find('\n'))).report_id,
+            report.report_id);
+  std::string table_out;
+  ASSERT_EQ(run_command({argus_bin, "query", "--db", store_url}, dir.path(), "query-table", 30s,
+                        &table_out),
+            0);
+  EXPECT_NE(table_out.find(report.report_id), std::string::npos) << table_out;
+  EXPECT_NE(table_out.find("(1 report)"), std::string::npos) << table_out;
+}
+
+TEST_F(DaemonOverDds, BadInputIsRejectedWithAReasonAndTheDaemonKeepsGoing) {
+  // First file: a good OD, a NaN (not JSON), an unknown frame. Second file, replayed after the
+  // first (replay orders by epoch within one run): an OD older than the track.
+  const auto first = dir.path() / "bad.jsonl";
+  const auto second = dir.path() / "older.jsonl";
+  std::ofstream(first)
+      << R"({"object_id":"95001","epoch":"2026-03-01T06:00:00Z","frame":"GCRF","position_km":[7000,0,0],"velocity_kms":[0,7.546,0]})"
+      << "\n"
+      << R"({"object_id":"95001","epoch":"2026-03-01T06:10:00Z","frame":"GCRF","position_km":[NaN,0,0],"velocity_kms":[0,7.546,0]})"
+      << "\n"
+      << R"({"object_id":"95001","epoch":"2026-03-01T06:20:00Z","frame":"MARS","position_km":[7000,0,0],"velocity_kms":[0,7.546,0]})"
+      << "\n";
+  std::ofstream(second)
+      << R"({"object_id":"95001","epoch":"2026-03-01T05:00:00Z","frame":"GCRF","position_km":[7000,0,0],"velocity_kms":[0,7.546,0]})"
+      << "\n";
+  auto daemon = start_daemon();
+  const bus::Participant participant(test_domain());
+  bus::TrackEventReader events(participant);
+  const bus::OrbitStateWriter writer(participant);
+
+  // The replay tool rejects what is not a valid state line (NaN, unknown frame) with its line
+  // number, and publishes the rest; argusd rejects the older OD.
+  std::string replay_err;
+  ASSERT_EQ(
+      run_command({argus_bin, "replay", first.string(), "--domain", std::to_string(test_domain())},
+                  dir.path(), "replay", 120s, nullptr, &replay_err),
+      0)
+      << replay_err;
+  EXPECT_NE(replay_err.find("bad.jsonl:2"), std::string::npos) << replay_err;
+  EXPECT_NE(replay_err.find("bad.jsonl:3"), std::string::npos) << replay_err;
+  EXPECT_NE(replay_err.find("unknown-frame"), std::string::npos) << replay_err;
+  ASSERT_EQ(
+      run_command({argus_bin, "replay", second.string(), "--domain", std::to_string(test_domain())},
+                  dir.path(), "replay-older", 120s, nullptr, &replay_err),
+      0)
+      << replay_err;
+
+  // A producer that sends a NaN over DDS directly.
+  io::StateRecord nan_od;
+  nan_od.object_id = "95002";
+  nan_od.state = {astro::Epoch::from_utc_iso("2026-03-01T06:00:00Z"),
+                  {std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0},
+                  {0.0, 7546.0, 0.0}};
+  ASSERT_TRUE(writer.wait_for_readers(1, 10s));
+  writer.write(nan_od);
+  // And then a good OD, which must still be processed.
+  io::StateRecord good_od = nan_od;
+  good_od.object_id = "95003";
+  good_od.state.position_m.x() = 7000e3;
+  writer.write(good_od);
+  ASSERT_TRUE(writer.wait_for_acknowledgments(10s));
+
+  std::map<std::string, std::string> reason_by_object;
+  const auto deadline = std::chrono::steady_clock::now() + 30s;
+  while (reason_by_object.size() < 2 && std::chrono::steady_clock::now() < deadline) {
+    for (auto& result : events.take()) {
+      if (const auto* event = std::get_if<io::TrackEvent>(&result)) {
+        reason_by_object[event->object_id] = event->reason;
+      }
+    }
+    std::this_thread::sleep_for(50ms);
+  }
+  EXPECT_EQ(reason_by_object["95001"], "older-than-track");
+  EXPECT_EQ(reason_by_object["95002"], "non-finite");
+  EXPECT_TRUE(daemon->running());
+  stop_daemon(*daemon);
+
+  const auto log = daemon->stderr_text();
+  EXPECT_NE(log.find("older-than-track"), std::string::npos) << log;
+  EXPECT_NE(log.find("non-finite"), std::string::npos) << log;
+  const auto store = store::open_store(store_url);
+  EXPECT_TRUE(store->track("95001").has_value());
+  EXPECT_EQ(store->track("95001")->accepted_count, 1u);
+  EXPECT_TRUE(store->track("95003").has_value());
+  EXPECT_FALSE(store->track("95002").has_value());
+  EXPECT_EQ(store->events(std::nullopt, 100).size(), 2u);
+}
+
+}  // namespace
+}  // namespace argus::testing

@@ -1,0 +1,32 @@
+// argus: the command-line tool of Argus (DESIGN.md, "CLI contract").
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  // Diagnostics go to stderr; stdout carries only the command's output (CSV, JSON, tables).
+  spdlog::set_default_logger(spdlog::stderr_color_mt("argus"));
+  spdlog::set_pattern("argus: %^%l%$: %v");
+
+  CLI::App app{
+      "argus: the command-line tool of the Argus space-catalog maintenance service.\n"
+      "Feeds argusd over DDS, runs its pipeline offline, queries maneuver reports."};
+  app.require_subcommand(1);
+  int exit_code = argus::cli::kExitOk;
+  argus::cli::add_propagate_command(app, exit_code);
+  argus::cli::add_detect_command(app, exit_code);
+  argus::cli::add_replay_command(app, exit_code);
+  argus::cli::add_query_command(app, exit_code);
+  argus::cli::add_simulate_command(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : argus::cli::kExitBadInput;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return argus::cli::kExitRuntimeFailure;
+  }
+  return exit_code;
+}
