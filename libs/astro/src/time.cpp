@@ -32,6 +32,10 @@ constexpr double kJdOfJ2000 = 2451545.0;
 constexpr double kMjdZeroJd = 2400000.5;
 // ERFA's leap-second table starts with UTC itself, in 1960.
 constexpr int kFirstUtcYear = 1960;
+// int64 nanoseconds from J2000 reach +-292 years; Argus accepts UTC dates up to 2200 and
+// refuses later ones rather than overflow.
+constexpr int kLastUtcYear = 2200;
+constexpr std::int64_t kLastUtcMjd = 124'593;  // 2200-01-01
 
 // Floor division and modulo for int64 (C++ rounds towards zero).
 std::int64_t floor_div(std::int64_t a, std::int64_t b) {
@@ -106,6 +110,10 @@ struct UtcDayTime {
 
 // UTC (day, ns of day) -> TAI ns since 2000-01-01T00:00:00 TAI.
 std::int64_t tai_from_utc(std::int64_t mjd, std::int64_t ns_of_day) {
+  if (mjd > kLastUtcMjd + 366) {
+    throw TimeError("date out of range (MJD " + std::to_string(mjd) + ", after year " +
+                    std::to_string(kLastUtcYear) + ")");
+  }
   // Pre-1972 TAI - UTC depends on the time of day; the drift rate (< 2 ms/day) makes the
   // evaluation at the UTC fraction exact to the ns.
   const double fraction = static_cast<double>(ns_of_day) / static_cast<double>(kNsPerDay);
@@ -287,6 +295,7 @@ Epoch Epoch::from_utc_iso(std::string_view text) {
   if (in.digits_ahead() != 4) in.fail("expected a four-digit year");
   const int year = in.number(4, "year");
   if (year < kFirstUtcYear) in.fail("UTC is not defined before 1960");
+  if (year > kLastUtcYear) in.fail("years after 2200 are outside the epoch range");
   in.expect('-', "'-' after the year");
   CivilDate date{year, 1, 1};
   std::int64_t mjd = 0;

@@ -193,3 +193,17 @@ TEST(Time, ShiftsAndDifferences) {
 
 }  // namespace
 }  // namespace argus::astro
+
+namespace argus::astro {
+namespace {
+
+// Found by fuzzing the state JSONL parser: a year past int64 nanoseconds' reach overflowed.
+TEST(Time, YearsBeyondTheEpochRangeAreRejectedNotOverflowed) {
+  EXPECT_THROW(Epoch::from_utc_iso("2447-03-01T12:00:00Z"), TimeError);
+  EXPECT_THROW(Epoch::from_utc_iso("9999-12-31T23:59:59Z"), TimeError);
+  EXPECT_THROW(Epoch::from_calendar(2447, 3, 1, 12, 0, 0.0), TimeError);
+  EXPECT_NO_THROW(Epoch::from_utc_iso("2199-12-31T23:59:59Z"));
+}
+
+}  // namespace
+}  // namespace argus::astro
