@@ -6,11 +6,11 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include <cmath>
 #include <fstream>
 #include <random>
 
 #include "argus/astro/constants.hpp"
+#include "argus/astro/elements.hpp"
 #include "argus/astro/frames.hpp"
 #include "argus/astro/propagator.hpp"
 #include "argus/io/state_jsonl.hpp"
@@ -35,19 +35,16 @@ struct SimulateOptions {
 };
 
 // A circular orbit of radius `radius_m`, inclination, ascending node and argument of latitude,
-// in GCRF. (Vallado 4th ed., eq. 2-84 rotation sequence R3(-RAAN) R1(-i) applied to the
-// perifocal frame of a circular orbit.)
+// in GCRF.
 astro::CartesianState circular_orbit(astro::Epoch epoch, double radius_m, double inclination_deg,
                                      double raan_deg, double argument_of_latitude_deg) {
   constexpr double kDeg = astro::constants::kPi / 180.0;
-  const double u = argument_of_latitude_deg * kDeg;
-  const double speed = std::sqrt(astro::constants::kEarthMu_m3s2 / radius_m);
-  const Eigen::Matrix3d rotation =
-      (Eigen::AngleAxisd(raan_deg * kDeg, Eigen::Vector3d::UnitZ()) *
-       Eigen::AngleAxisd(inclination_deg * kDeg, Eigen::Vector3d::UnitX()))
-          .toRotationMatrix();
-  return {epoch, rotation * Eigen::Vector3d(radius_m * std::cos(u), radius_m * std::sin(u), 0.0),
-          rotation * Eigen::Vector3d(-speed * std::sin(u), speed * std::cos(u), 0.0)};
+  astro::KeplerianElements elements;
+  elements.semi_major_axis_m = radius_m;
+  elements.inclination_rad = inclination_deg * kDeg;
+  elements.raan_rad = raan_deg * kDeg;
+  elements.true_anomaly_rad = argument_of_latitude_deg * kDeg;  // e = 0: periapsis at the node
+  return astro::CartesianState::from_vector(epoch, astro::cartesian_from_keplerian(elements));
 }
 
 int run_simulate(const SimulateOptions& o) {
