@@ -1,7 +1,11 @@
 // The argus CLI offline (no DDS): simulate -> detect, rejection of bad lines, exit codes.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
 
 #include "argus/io/report_jsonl.hpp"
 #include "child_process.hpp"
@@ -97,6 +101,118 @@ TEST_F(ArgusCli, ExitCodesFollowTheContract) {
   for (const char* command : {"propagate", "detect", "replay", "query", "simulate"}) {
     EXPECT_NE(help.find(command), std::string::npos) << command;
   }
+}
+
+TEST_F(ArgusCli, PropagateWritesOneOemSegmentPerObject) {
+  // One state per object: the first OD of each simulated object.
+  const auto sim = dir.path() / "sim.jsonl";
+  ASSERT_EQ(argus({"simulate", "--out", sim.string(), "--quiet-objects", "2", "--seed", "3"}), 0);
+  const auto input = dir.path() / "first.jsonl";
+  std::map<std::string, nlohmann::json> first_state;
+  {
+    std::ofstream out(input);
+    for (const auto& line : read_jsonl(sim)) {
+      const auto id = line["object_id"].get<std::string>();
+      if (first_state.emplace(id, line).second) out << line.dump() << "\n";
+    }
+  }
+  ASSERT_EQ(first_state.size(), 3u);  // the maneuvering object and two quiet ones
+
+  const std::string to = "2026-03-01T03:00:00Z";
+  std::string oem, err;
+  ASSERT_EQ(argus({"propagate", "--state", input.string(), "--to", to, "--step", "600", "--format",
+                   "oem"},
+                  &oem, &err),
+            0)
+      << err;
+  std::vector<std::string> lines;
+  {
+    std::istringstream in(oem);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+  }
+  ASSERT_GE(lines.size(), 3u);
+  // Header (CCSDS 502.0-B-2 table 5-2): version first, then CREATION_DATE and ORIGINATOR.
+  EXPECT_EQ(lines[0], "CCSDS_OEM_VERS       = 2.0");
+  EXPECT_EQ(lines[1].rfind("CREATION_DATE        = ", 0), 0u) << lines[1];
+  EXPECT_EQ(lines[2], "ORIGINATOR           = ARGUS");
+
+  // Split into segments: metadata keywords between META_START and META_STOP, then data lines.
+  struct Segment {
+    std::map<std::string, std::string> metadata;
+    std::vector<std::vector<std::string>> data;
+  };
+  std::vector<Segment> segments;
+  bool in_metadata = false;
+  int meta_stops = 0;
+  for (std::size_t i = 3; i < lines.size(); ++i) {
+    const std::string& line = lines[i];
+    if (line.empty()) continue;
+    if (line == "META_START") {
+      segments.emplace_back();
+      in_metadata = true;
+    } else if (line == "META_STOP") {
+      in_metadata = false;
+      ++meta_stops;
+    } else if (in_metadata) {
+      const auto equals = line.find(" = ");
+      ASSERT_NE(equals, std::string::npos) << line;
+      std::string key = line.substr(0, equals);
+      key.erase(key.find_last_not_of(' ') + 1);
+      segments.back().metadata[key] = line.substr(equals + 3);
+    } else {
+      ASSERT_FALSE(segments.empty()) << "data before any metadata: " << line;
+      std::istringstream fields(line);
+      std::vector<std::string> values;
+      for (std::string v; fields >> v;) values.push_back(v);
+      ASSERT_EQ(values.size(), 7u) << line;  // epoch, x, y, z, x_dot, y_dot, z_dot
+      segments.back().data.push_back(values);
+    }
+  }
+  ASSERT_EQ(segments.size(), 3u);
+  EXPECT_EQ(meta_stops, 3);
+  std::set<std::string> objects;
+  for (const Segment& segment : segments) {
+    const auto& m = segment.metadata;
+    ASSERT_EQ(m.count("OBJECT_ID"), 1u);
+    const std::string id = m.at("OBJECT_ID");
+    objects.insert(id);
+    EXPECT_EQ(m.at("OBJECT_NAME"), id);
+    EXPECT_EQ(m.at("CENTER_NAME"), "EARTH");
+    EXPECT_EQ(m.at("REF_FRAME"), "GCRF");
+    EXPECT_EQ(m.at("TIME_SYSTEM"), "UTC");
+    ASSERT_TRUE(first_state.count(id)) << id;
+    const auto& state = first_state.at(id);
+    // The state's epoch, then every 600 s before --to, then --to itself.
+    const auto epoch = astro::Epoch::from_utc_iso(state["epoch"].get<std::string>());
+    const double span_s = astro::Epoch::from_utc_iso(to).seconds_since(epoch);
+    std::size_t expected_lines = 2;
+    for (long k = 1; static_cast<double>(k) * 600.0 < span_s - 1e-6; ++k) ++expected_lines;
+    ASSERT_EQ(segment.data.size(), expected_lines) << id;
+    EXPECT_EQ(m.at("START_TIME"), segment.data.front()[0]);
+    EXPECT_EQ(m.at("STOP_TIME"), segment.data.back()[0]);
+    EXPECT_EQ(m.at("STOP_TIME"), "2026-03-01T03:00:00.000000");
+    EXPECT_EQ(astro::Epoch::from_utc_iso(m.at("START_TIME") + "Z"), epoch);
+    // The first line is the input state itself (GCRF in, GCRF out), in km and km/s.
+    for (int axis = 0; axis < 3; ++axis) {
+      EXPECT_NEAR(std::stod(segment.data.front()[1 + axis]),
+                  state["position_km"][axis].get<double>(), 1e-6);
+      EXPECT_NEAR(std::stod(segment.data.front()[4 + axis]),
+                  state["velocity_kms"][axis].get<double>(), 1e-9);
+    }
+    // Every line is an Earth orbit: radius between the surface and beyond GEO.
+    for (const auto& values : segment.data) {
+      const double r_km =
+          std::hypot(std::stod(values[1]), std::stod(values[2]), std::stod(values[3]));
+      EXPECT_GT(r_km, 6378.0);
+      EXPECT_LT(r_km, 50000.0);
+    }
+  }
+  EXPECT_EQ(objects.size(), 3u);  // one segment per object, none repeated
+
+  // --tle writes CSV only.
+  EXPECT_EQ(argus({"propagate", "--tle", "x.tle", "--start", "0", "--stop", "1", "--step", "1",
+                   "--format", "oem"}),
+            2);
 }
 
 TEST_F(ArgusCli, ArgusdHelpListsEverySettingAndBadConfigExitsTwo) {

@@ -3,12 +3,16 @@
 //       SGP4 of every element set of FILE; CSV norad,tsince_min,x_km,y_km,z_km,vx_kms,vy_kms,vz_kms
 //       in TEME. An SGP4 error ends that object, with its code on stderr.
 //   --state FILE.jsonl --to UTC [--step S] [--force-model twobody|j2|leo|geo] [--format csv|oem]
-//       numerical propagation of every state; CSV object_id,epoch,x_km,...,vz_kms in GCRF.
+//       numerical propagation of every state; CSV object_id,epoch,x_km,...,vz_kms in GCRF, or
+//       (--format oem) a CCSDS OEM 2.0 KVN message with one segment per state, in GCRF.
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -20,6 +24,7 @@
 #include "argus/astro/propagator.hpp"
 #include "argus/astro/sgp4.hpp"
 #include "argus/astro/time.hpp"
+#include "argus/io/oem.hpp"
 #include "argus/io/state_jsonl.hpp"
 #include "argus/io/tle.hpp"
 #include "commands.hpp"
@@ -138,11 +143,40 @@ void write_state_row(CsvOut& out, const std::string& object_id, const astro::Car
   out.maybe_flush();
 }
 
+// The wall clock as an Epoch, for CREATION_DATE (whole seconds: the header writes no more).
+astro::Epoch now_utc() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  return astro::Epoch::from_calendar(utc.tm_year + 1900, utc.tm_mon + 1, utc.tm_mday, utc.tm_hour,
+                                     utc.tm_min, utc.tm_sec);
+}
+
+// One OEM segment (502.0-B-2 sect. 5) for one propagated input state, as the CSV has one run of
+// rows per input state (an object with several states in the file gets several segments; a new
+// metadata block tells readers not to interpolate across them, 5.2.4.6): OBJECT_NAME and
+// OBJECT_ID are the object_id, states in GCRF in increasing time (a backward propagation is
+// reversed; a repeated epoch, as when --to equals the state's epoch, is written once).
+void write_oem_segment(CsvOut& out, const std::string& object_id,
+                       std::vector<astro::CartesianState> states) {
+  std::sort(states.begin(), states.end(),
+            [](const auto& a, const auto& b) { return a.epoch < b.epoch; });
+  states.erase(std::unique(states.begin(), states.end(),
+                           [](const auto& a, const auto& b) { return a.epoch == b.epoch; }),
+               states.end());
+  io::OemSegment segment;
+  segment.object_name = object_id;
+  segment.object_id = object_id;
+  segment.frame = astro::Frame::GCRF;
+  segment.states = std::move(states);
+  out.buffer().push_back('\n');  // a blank line before each META_START (7.3.5)
+  const std::string text = io::format_oem_segment(segment);
+  out.buffer().append(text.data(), text.data() + text.size());
+  out.maybe_flush();
+}
+
 int run_state(const PropagateOptions& o) {
-  if (o.format == "oem") {
-    spdlog::error("--format oem is not available yet (no CCSDS OEM writer in libs/io); use csv");
-    return kExitBadInput;
-  }
+  const bool oem = o.format == "oem";
   const auto preset = astro::parse_force_model_preset(o.force_model);
   if (!preset) {
     spdlog::error("--force-model {}: expected twobody, j2, leo or geo", o.force_model);
@@ -166,8 +200,16 @@ int run_state(const PropagateOptions& o) {
   }
 
   CsvOut out;
-  fmt::format_to(std::back_inserter(out.buffer()),
-                 "object_id,epoch,x_km,y_km,z_km,vx_kms,vy_kms,vz_kms\n");
+  if (oem) {
+    io::OemHeader header;
+    header.creation_date = now_utc();
+    header.originator = "ARGUS";
+    const std::string text = io::format_oem_header(header);
+    out.buffer().append(text.data(), text.data() + text.size());
+  } else {
+    fmt::format_to(std::back_inserter(out.buffer()),
+                   "object_id,epoch,x_km,y_km,z_km,vx_kms,vy_kms,vz_kms\n");
+  }
   io::StateJsonlReader reader(in);
   std::size_t rejected = 0, failed = 0, states = 0;
   while (auto item = reader.next()) {
@@ -179,6 +221,15 @@ int run_state(const PropagateOptions& o) {
     }
     const io::StateRecord& record = std::get<io::StateRecord>(item->value);
     ++states;
+    // CSV rows stream out as they are computed; an OEM segment needs its whole span first.
+    std::vector<astro::CartesianState> segment_states;
+    const auto emit = [&](const astro::CartesianState& s) {
+      if (oem) {
+        segment_states.push_back(s);
+      } else {
+        write_state_row(out, record.object_id, s);
+      }
+    };
     try {
       const astro::CartesianState initial = record.frame == astro::Frame::GCRF
                                                 ? record.state
@@ -192,17 +243,18 @@ int run_state(const PropagateOptions& o) {
       astro::CartesianState current = initial;
       const double span_s = target.seconds_since(initial.epoch);
       if (o.step_s > 0.0) {
-        write_state_row(out, record.object_id, current);
+        emit(current);
         const double direction = span_s >= 0.0 ? 1.0 : -1.0;
         for (long k = 1;; ++k) {
           const double offset_s = direction * static_cast<double>(k) * o.step_s;
           if (std::fabs(offset_s) >= std::fabs(span_s) - 1e-6) break;
           current = propagator.propagate_to(current, initial.epoch.plus_seconds(offset_s));
-          write_state_row(out, record.object_id, current);
+          emit(current);
         }
       }
       current = propagator.propagate_to(current, target);
-      write_state_row(out, record.object_id, current);
+      emit(current);
+      if (oem) write_oem_segment(out, record.object_id, std::move(segment_states));
     } catch (const std::exception& e) {
       ++failed;
       out.flush();
@@ -231,13 +283,14 @@ void add_propagate_command(CLI::App& root, int& exit_code) {
       "propagate",
       "Propagate TLEs with SGP4/SDP4 (TEME output), or states numerically (GCRF output).\n"
       "  argus propagate --tle FILE --start MIN --stop MIN --step MIN [--format csv]\n"
-      "  argus propagate --state FILE.jsonl --to UTC [--step S] [--force-model M] [--format csv]");
+      "  argus propagate --state FILE.jsonl --to UTC [--step S] [--force-model M] "
+      "[--format csv|oem]");
   auto* tle = cmd->add_option("--tle", options->tle_path,
                               "TLE file (two- or three-line sets, any number); SGP4 with WGS-72, "
                               "CSV norad,tsince_min,x_km,...,vz_kms in TEME");
   auto* state = cmd->add_option("--state", options->state_path,
                                 "state JSON Lines file (DESIGN.md); CSV object_id,epoch,x_km,..., "
-                                "vz_kms in GCRF");
+                                "vz_kms in GCRF, or CCSDS OEM with --format oem");
   tle->excludes(state);
   state->excludes(tle);
   auto* start = cmd->add_option("--start", options->start_min,
@@ -252,8 +305,13 @@ void add_propagate_command(CLI::App& root, int& exit_code) {
                                 "with --state: twobody, j2 (default), leo or geo")
                     ->capture_default_str();
   cmd->add_option("--format", options->format,
-                  "csv (default). oem (with --state) is not available yet: there is no CCSDS "
-                  "OEM writer in this build")
+                  "csv (default), or oem (with --state only): a CCSDS OEM 2.0 KVN message "
+                  "(502.0-B-2) on stdout, ORIGINATOR = ARGUS, one segment per input state "
+                  "(so one per object when each object has one state; OBJECT_NAME = OBJECT_ID = "
+                  "object_id) in GCRF, UTC epochs to the "
+                  "microsecond, km and km/s; no covariance. Several objects in one message go "
+                  "beyond the blue book's one object per OEM: split per object for strict "
+                  "readers")
       ->check(CLI::IsMember({"csv", "oem"}));
   start->excludes(state);
   stop->excludes(state);
