@@ -1,5 +1,6 @@
 // Numerical propagation cost: one day of a LEO orbit with each force-model preset, with and
-// without the state transition matrix, and the cost of one evaluation of each force term.
+// without the state transition matrix, and the cost of one evaluation of each force term and of
+// the partials the STM needs.
 //
 // The Earth-rotation nodes (12 h apart, ~60 us each) are cached per thread and shared by all
 // propagations over the same days; the "cold" variant clears that benefit by moving the epoch
@@ -74,6 +75,25 @@ void BM_ForceTerm(benchmark::State& state, std::shared_ptr<const ForceModel> ter
   }
   state.SetLabel(std::string(term->name()));
 }
+
+// The partials d(acceleration)/d(position, velocity) each term feeds the variational equations.
+void BM_ForceTermPartials(benchmark::State& state, std::shared_ptr<const ForceModel> term) {
+  const CartesianState s = leo_state(kEpoch);
+  Eigen::Matrix3d da_dr;
+  Eigen::Matrix3d da_dv;
+  int k = 0;
+  for (auto _ : state) {
+    term->partials(after(kEpoch, 0.37 * (++k % 1000)), s.position_m, s.velocity_mps, da_dr, da_dv);
+    benchmark::DoNotOptimize(da_dr);
+    benchmark::DoNotOptimize(da_dv);
+  }
+  state.SetLabel(std::string(term->name()));
+}
+
+BENCHMARK_CAPTURE(BM_ForceTermPartials, egm96_12x12, make_spherical_harmonic_gravity(12, 12));
+BENCHMARK_CAPTURE(BM_ForceTermPartials, egm96_20x20, make_spherical_harmonic_gravity(20, 20));
+BENCHMARK_CAPTURE(BM_ForceTermPartials, drag_harris_priester,
+                  make_drag(make_harris_priester_atmosphere(4), 0.01));
 
 BENCHMARK_CAPTURE(BM_ForceTerm, point_mass, make_point_mass_gravity());
 BENCHMARK_CAPTURE(BM_ForceTerm, j2, make_j2_gravity());

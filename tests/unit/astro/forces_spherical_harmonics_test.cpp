@@ -1,8 +1,11 @@
-// Spherical-harmonic gravity: EGM96 table, exact limits (J2), the potential's gradient, Laplace's
-// equation, and the published GEO equilibrium longitudes.
+// Spherical-harmonic gravity: EGM96 table, exact limits (J2), the potential's gradient, the
+// analytic Jacobian against central differences, Laplace's equation, and the published GEO
+// equilibrium longitudes.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "argus/astro/constants.hpp"
 #include "argus/astro/forces/gravity.hpp"
@@ -130,6 +133,75 @@ TEST(SphericalHarmonicGravity, JacobianIsSymmetricAndTraceFree) {
     EXPECT_LT(std::abs(da_dr.trace()), 1e-6 * da_dr.norm()) << r.transpose();
     EXPECT_EQ(da_dv, Eigen::Matrix3d::Zero());
   }
+}
+
+// Central differences of the acceleration, step h_m in each coordinate.
+Eigen::Matrix3d jacobian_by_differences(const GravityField& field, int degree, int order,
+                                        const Eigen::Vector3d& r, double h_m) {
+  Eigen::Matrix3d out;
+  for (int j = 0; j < 3; ++j) {
+    Eigen::Vector3d d = Eigen::Vector3d::Zero();
+    d[j] = h_m;
+    out.col(j) = (spherical_harmonic_acceleration(field, degree, order, r + d) -
+                  spherical_harmonic_acceleration(field, degree, order, r - d)) /
+                 (2.0 * h_m);
+  }
+  return out;
+}
+
+TEST(SphericalHarmonicGravity, AnalyticJacobianMatchesCentralDifferences) {
+  const GravityField& field = GravityField::egm96();
+  GravityField tesseral = field;  // without the zonals, which dominate the full Jacobian
+  for (int n = 2; n <= 20; ++n) tesseral.set(n, 0, 0.0, 0.0);
+  // LEO points (1 m steps) and GEO points (10 m steps): the truncation error of the difference,
+  // ~(h n / r)^2, and its rounding error, ~1e-16 |a| / (h |J|), both stay near 1e-9.
+  const std::vector<std::pair<Eigen::Vector3d, double>> points = {
+      {{6778e3, 0.0, 0.0}, 1.0},         {{4123e3, -3217e3, 4480e3}, 1.0},
+      {{-1000e3, 2000e3, -6600e3}, 1.0}, {{100e3, 50e3, 7000e3}, 1.0},
+      {{42164e3, 0.0, 0.0}, 10.0},       {{-29814e3, 29814e3, 200e3}, 10.0}};
+  for (const int degree : {12, 20}) {
+    for (const auto& [r, h_m] : points) {
+      for (const GravityField* f : {&field, static_cast<const GravityField*>(&tesseral)}) {
+        const Eigen::Matrix3d analytic =
+            spherical_harmonic_acceleration_jacobian(*f, degree, degree, r);
+        const Eigen::Matrix3d numeric = jacobian_by_differences(*f, degree, degree, r, h_m);
+        EXPECT_LT((analytic - numeric).norm(), 1e-7 * numeric.norm())
+            << degree << "x" << degree << (f == &field ? "" : " tesseral") << " at "
+            << r.transpose() << "\n"
+            << analytic << "\n"
+            << numeric;
+      }
+    }
+  }
+}
+
+TEST(SphericalHarmonicGravity, AnalyticJacobianOfATruncatedOrderMatchesDifferences) {
+  // Order below degree: the recursion stops at order + 2 columns.
+  const GravityField& field = GravityField::egm96();
+  const Eigen::Vector3d r(4123e3, -3217e3, 4480e3);
+  for (const int order : {0, 1, 4}) {
+    const Eigen::Matrix3d analytic = spherical_harmonic_acceleration_jacobian(field, 12, order, r);
+    const Eigen::Matrix3d numeric = jacobian_by_differences(field, 12, order, r, 1.0);
+    EXPECT_LT((analytic - numeric).norm(), 1e-7 * numeric.norm()) << "12x" << order;
+  }
+}
+
+TEST(SphericalHarmonicGravity, ForceTermPartialsMatchDifferencesInGcrf) {
+  // The term's partials include the GCRF -> ITRF rotation: compare with central differences
+  // of the term's own acceleration at an epoch away from the rotation nodes.
+  const auto term = make_spherical_harmonic_gravity(12, 12);
+  const Epoch t = test::after(43200.0 * 3 + 1234.5);
+  const Eigen::Vector3d r(4123e3, -3217e3, 4480e3);
+  Eigen::Matrix3d da_dr, da_dv;
+  term->partials(t, r, Eigen::Vector3d(1e3, 7e3, 0.0), da_dr, da_dv);
+  Eigen::Matrix3d numeric;
+  for (int j = 0; j < 3; ++j) {
+    Eigen::Vector3d d = Eigen::Vector3d::Zero();
+    d[j] = 1.0;
+    numeric.col(j) = (term->acceleration(t, r + d, {}) - term->acceleration(t, r - d, {})) / 2.0;
+  }
+  EXPECT_LT((da_dr - numeric).norm(), 1e-7 * numeric.norm()) << da_dr << "\n" << numeric;
+  EXPECT_EQ(da_dv, Eigen::Matrix3d::Zero());
 }
 
 TEST(SphericalHarmonicGravity, TruncationConverges) {

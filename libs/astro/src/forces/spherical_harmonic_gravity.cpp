@@ -3,7 +3,6 @@
 #include <array>
 #include <cctype>
 #include <cmath>
-#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -83,8 +82,9 @@ GravityField GravityField::from_text(std::string_view text, double mu_m3s2, doub
 
 namespace {
 
-// Working arrays of Cunningham's recursion, on the stack.
-constexpr int kMaxRecursionDegree = kMaxSphericalHarmonicDegree + 1;
+// Working arrays of Cunningham's recursion, on the stack: the Jacobian needs V, W two degrees
+// above the field's.
+constexpr int kMaxRecursionDegree = kMaxSphericalHarmonicDegree + 2;
 constexpr std::size_t kTriangle =
     static_cast<std::size_t>((kMaxRecursionDegree + 1) * (kMaxRecursionDegree + 2) / 2);
 
@@ -93,8 +93,27 @@ inline std::size_t tri(int n, int m) {
          static_cast<std::size_t>(m);
 }
 
-// The un-normalised coefficients C_nm = N_nm Cbar_nm with
-// N_nm = sqrt((2 - delta_m0) (2n + 1) (n - m)! / (n + m)!) (Montenbruck & Gill, eq. 3.24).
+// (V_nm, W_nm) side by side: the column recursion treats both alike, so each step is one
+// two-lane operation (SSE2 / NEON through Eigen's packets).
+using VwPair = Eigen::Array2d;
+using VwTable = std::array<VwPair, kTriangle>;
+
+// The field as linear forms in Cunningham's V_pk, W_pk, precomputed once per force term.
+//
+// With the un-normalised coefficients C_nm = N_nm Cbar_nm,
+// N_nm = sqrt((2 - delta_m0) (2n + 1) (n - m)! / (n + m)!) (Montenbruck & Gill, eq. 3.24), the
+// acceleration of eq. 3.33 is, for each (n, m), a combination of V, W at degree p = n + 1 and
+// orders m - 1, m, m + 1. Regrouped by (p, k) it is
+//   a = GM/R^2 sum_{p,k} (x . (V, W)_pk, y . (V, W)_pk, z . (V, W)_pk),
+// six products per (p, k) instead of ten per (n, m), and the same forms give the Jacobian:
+// da_i/dr_j = GM/R^2 sum (form_i . d(V, W)_pk/dr_j), with the derivatives of V, W from degree
+// p + 1 (Cunningham 1970; the relations M&G eq. 3.33 is built from, see jacobian_unnormalised).
+struct LinearForms {
+  VwPair x = VwPair::Zero();  // the weights of (V_pk, W_pk) in the x component
+  VwPair y = VwPair::Zero();
+  VwPair z = VwPair::Zero();
+};
+
 struct UnnormalisedField {
   double mu;
   double radius;
@@ -102,22 +121,13 @@ struct UnnormalisedField {
   int order;
   std::vector<double> c;
   std::vector<double> s;
-  // Eq. 3.33 regrouped: for m > 0
-  //   x: a1 V(n+1,m+1) + a2 W(n+1,m+1) + b1 V(n+1,m-1) + b2 W(n+1,m-1)
-  //   y: a1 W(n+1,m+1) - a2 V(n+1,m+1) - b1 W(n+1,m-1) + b2 V(n+1,m-1)
-  //   z: z1 V(n+1,m) + z2 W(n+1,m)
-  // with a = -C/2, -S/2; b = (n-m+1)(n-m+2) C/2, (n-m+1)(n-m+2) S/2; z = -(n-m+1) C, S;
-  // for m = 0 the x and y terms are -C V(n+1,1), -C W(n+1,1): a1 = -C and the rest zero.
-  struct Weights {
-    double a1 = 0.0, a2 = 0.0, b1 = 0.0, b2 = 0.0, z1 = 0.0, z2 = 0.0;
-  };
-  std::vector<Weights> weights;
+  std::vector<LinearForms> forms;  // at tri(p, k), p = 3 .. degree + 1, k = 0 .. order + 1
 
   UnnormalisedField(const GravityField& field, int degree_in, int order_in)
       : mu(field.mu_m3s2()), radius(field.radius_m()), degree(degree_in), order(order_in) {
     c.assign(tri(degree, degree) + 1, 0.0);
     s.assign(tri(degree, degree) + 1, 0.0);
-    weights.assign(tri(degree, degree) + 1, Weights{});
+    forms.assign(tri(degree + 1, degree + 1) + 1, LinearForms{});
     for (int n = 2; n <= degree; ++n) {
       for (int m = 0; m <= std::min(n, order); ++m) {
         double ratio = 1.0;  // (n - m)! / (n + m)!
@@ -127,18 +137,23 @@ struct UnnormalisedField {
         const double s_nm = norm * field.s(n, m);
         c[tri(n, m)] = c_nm;
         s[tri(n, m)] = s_nm;
-        Weights& k = weights[tri(n, m)];
-        const double z = -(n - m + 1.0);
-        k.z1 = z * c_nm;
-        k.z2 = z * s_nm;
+        // Eq. 3.33: z'' = (n-m+1) (-C V(n+1,m) - S W(n+1,m)); for m = 0,
+        // x'' = -C V(n+1,1), y'' = -C W(n+1,1); for m > 0, with f = (n-m+1)(n-m+2),
+        // x'' = 1/2 (-C V(n+1,m+1) - S W(n+1,m+1) + f (C V(n+1,m-1) + S W(n+1,m-1))),
+        // y'' = 1/2 (-C W(n+1,m+1) + S V(n+1,m+1) + f (-C W(n+1,m-1) + S V(n+1,m-1))).
+        LinearForms& same = forms[tri(n + 1, m)];
+        same.z -= (n - m + 1.0) * VwPair(c_nm, s_nm);
+        LinearForms& up = forms[tri(n + 1, m + 1)];
         if (m == 0) {
-          k.a1 = -c_nm;
+          up.x -= VwPair(c_nm, 0.0);
+          up.y -= VwPair(0.0, c_nm);
         } else {
+          up.x -= 0.5 * VwPair(c_nm, s_nm);
+          up.y += 0.5 * VwPair(s_nm, -c_nm);
           const double f = 0.5 * (n - m + 1.0) * (n - m + 2.0);
-          k.a1 = -0.5 * c_nm;
-          k.a2 = -0.5 * s_nm;
-          k.b1 = f * c_nm;
-          k.b2 = f * s_nm;
+          LinearForms& down = forms[tri(n + 1, m - 1)];
+          down.x += f * VwPair(c_nm, s_nm);
+          down.y += f * VwPair(s_nm, -c_nm);
         }
       }
     }
@@ -164,11 +179,13 @@ const RecursionFactors& recursion_factors() {
   return factors;
 }
 
-// V_nm and W_nm for n <= max_n, m <= min(n, max_m) (Montenbruck & Gill, eqs. 3.29-3.31),
+// (V_nm, W_nm) for n <= max_n, m <= min(n, max_m) (Montenbruck & Gill, eqs. 3.29-3.31),
 // computed row by row: within a row the entries are independent, so the loop over m pipelines
-// (and vectorises) instead of waiting on one long chain per column.
-void cunningham(const Eigen::Vector3d& r, double radius, int max_n, int max_m,
-                std::array<double, kTriangle>& v, std::array<double, kTriangle>& w) {
+// instead of waiting on one long chain per column. on_row(n) is called as soon as row n is
+// complete, so that the caller sums it while it is still in registers and L1.
+template <typename OnRow>
+void cunningham(const Eigen::Vector3d& r, double radius, int max_n, int max_m, VwTable& vw,
+                OnRow&& on_row) {
   const RecursionFactors& factors = recursion_factors();
   const double r2 = r.squaredNorm();
   const double inv_r2 = 1.0 / r2;
@@ -176,8 +193,7 @@ void cunningham(const Eigen::Vector3d& r, double radius, int max_n, int max_m,
   const double fy = r.y() * radius * inv_r2;
   const double fz = r.z() * radius * inv_r2;
   const double rho = radius * radius * inv_r2;
-  v[0] = radius / std::sqrt(r2);
-  w[0] = 0.0;
+  vw[0] = VwPair(radius / std::sqrt(r2), 0.0);
   for (int n = 1; n <= max_n; ++n) {
     const std::size_t row = tri(n, 0);
     const std::size_t row1 = tri(n - 1, 0);
@@ -187,59 +203,115 @@ void cunningham(const Eigen::Vector3d& r, double radius, int max_n, int max_m,
       const std::size_t row2 = tri(n - 2, 0);
       for (int m = 0; m <= top; ++m) {
         const std::size_t k = static_cast<std::size_t>(m);
-        const double a = factors.a[row + k] * fz;
-        const double b = factors.b[row + k] * rho;
-        v[row + k] = a * v[row1 + k] - b * v[row2 + k];
-        w[row + k] = a * w[row1 + k] - b * w[row2 + k];
+        vw[row + k] =
+            (factors.a[row + k] * fz) * vw[row1 + k] - (factors.b[row + k] * rho) * vw[row2 + k];
       }
     }
     // V(n, n-1) = (2n - 1) z R/r^2 V(n-1, n-1) (eq. 3.30 with V(n-2, n-1) = 0).
-    if (n - 1 <= max_m) {
-      const std::size_t diag1 = row1 + static_cast<std::size_t>(n - 1);
-      const double k = (2.0 * n - 1.0) * fz;
-      v[row + static_cast<std::size_t>(n - 1)] = k * v[diag1];
-      w[row + static_cast<std::size_t>(n - 1)] = k * w[diag1];
-    }
-    // Sectoral V(n, n) (eq. 3.29).
+    const std::size_t diag1 = row1 + static_cast<std::size_t>(n - 1);
+    if (n - 1 <= max_m)
+      vw[row + static_cast<std::size_t>(n - 1)] = ((2.0 * n - 1.0) * fz) * vw[diag1];
+    // Sectoral V(n, n) (eq. 3.29): (V + iW)_nn = (2n - 1) (x + iy) R/r^2 (V + iW)_n-1,n-1.
     if (n <= max_m) {
-      const std::size_t diag1 = row1 + static_cast<std::size_t>(n - 1);
       const double k = 2.0 * n - 1.0;
-      v[row + static_cast<std::size_t>(n)] = k * (fx * v[diag1] - fy * w[diag1]);
-      w[row + static_cast<std::size_t>(n)] = k * (fx * w[diag1] + fy * v[diag1]);
+      const double v1 = vw[diag1][0];
+      const double w1 = vw[diag1][1];
+      vw[row + static_cast<std::size_t>(n)] =
+          VwPair(k * (fx * v1 - fy * w1), k * (fx * w1 + fy * v1));
     }
+    on_row(n);
   }
 }
 
 Eigen::Vector3d acceleration_unnormalised(const UnnormalisedField& f, const Eigen::Vector3d& r) {
-  std::array<double, kTriangle> v;
-  std::array<double, kTriangle> w;
-  cunningham(r, f.radius, f.degree + 1, std::min(f.order + 1, f.degree + 1), v, w);
-  // Montenbruck & Gill, eq. 3.33, with the coefficient products precomputed (see
-  // UnnormalisedField::weights); summed from the highest degree down so that the small terms
-  // are added first.
-  double ax = 0.0;
-  double ay = 0.0;
-  double az = 0.0;
-  for (int n = f.degree; n >= 2; --n) {
-    const int top_m = std::min(n, f.order);
-    const std::size_t row = tri(n + 1, 0);
-    double rx = 0.0;
-    double ry = 0.0;
-    double rz = 0.0;
-    for (int m = top_m; m >= 0; --m) {
-      const UnnormalisedField::Weights& k = f.weights[tri(n, m)];
-      const std::size_t up = row + static_cast<std::size_t>(m + 1);
-      const std::size_t same = row + static_cast<std::size_t>(m);
-      const std::size_t down = m > 0 ? same - 1 : up;  // unused at m = 0 (weights are zero)
-      rx += k.a1 * v[up] + k.a2 * w[up] + k.b1 * v[down] + k.b2 * w[down];
-      ry += k.a1 * w[up] - k.a2 * v[up] - k.b1 * w[down] + k.b2 * v[down];
-      rz += k.z1 * v[same] + k.z2 * w[same];
+  VwTable vw;
+  const int top_p = f.degree + 1;
+  const int top_k = std::min(f.order + 1, top_p);
+  VwPair ax = VwPair::Zero();
+  VwPair ay = VwPair::Zero();
+  VwPair az = VwPair::Zero();
+  cunningham(r, f.radius, top_p, top_k, vw, [&](int p) {
+    if (p < 3) return;
+    const std::size_t row = tri(p, 0);
+    const int last = std::min(p, top_k);
+    for (int k = 0; k <= last; ++k) {
+      const std::size_t i = row + static_cast<std::size_t>(k);
+      const LinearForms& l = f.forms[i];
+      ax += l.x * vw[i];
+      ay += l.y * vw[i];
+      az += l.z * vw[i];
     }
-    ax += rx;
-    ay += ry;
-    az += rz;
-  }
-  return (f.mu / (f.radius * f.radius)) * Eigen::Vector3d(ax, ay, az);
+  });
+  return (f.mu / (f.radius * f.radius)) * Eigen::Vector3d(ax.sum(), ay.sum(), az.sum());
+}
+
+// R grad V_pk and R grad W_pk from degree p + 1 (Cunningham 1970; Montenbruck & Gill, eq. 3.33
+// is these relations applied to U = GM/R sum C V + S W): for k > 0, with f = (p-k+1)(p-k+2),
+//   R dV/dx = 1/2 (-V(p+1,k+1) + f V(p+1,k-1)),  R dW/dx = 1/2 (-W(p+1,k+1) + f W(p+1,k-1)),
+//   R dV/dy = 1/2 (-W(p+1,k+1) - f W(p+1,k-1)),  R dW/dy = 1/2 ( V(p+1,k+1) + f V(p+1,k-1)),
+//   R dV/dz = -(p-k+1) V(p+1,k),                 R dW/dz = -(p-k+1) W(p+1,k);
+// for k = 0: R grad V_p0 = (-V(p+1,1), -W(p+1,1), -(p+1) V(p+1,0)), and W_p0 = 0.
+// The Jacobian is the Hessian of U, symmetric: only its upper triangle is summed.
+Eigen::Matrix3d jacobian_unnormalised(const UnnormalisedField& f, const Eigen::Vector3d& r) {
+  VwTable vw;
+  const int top_p = f.degree + 1;
+  const int top_k = std::min(f.order + 1, top_p);
+  // Sums of form_i . d(V, W)/dr_c in units of 1/R, for (i, c) = xx, xy, xz, yy, yz, zz;
+  // degree p is summed as soon as row p + 1 is complete.
+  VwPair xx = VwPair::Zero(), xy = VwPair::Zero(), xz = VwPair::Zero();
+  VwPair yy = VwPair::Zero(), yz = VwPair::Zero(), zz = VwPair::Zero();
+  cunningham(r, f.radius, top_p + 1, top_k + 1, vw, [&](int n) {
+    const int p = n - 1;
+    if (p < 3) return;
+    const std::size_t row = tri(p, 0);
+    const std::size_t next = tri(p + 1, 0);
+    VwPair rxx = VwPair::Zero(), rxy = VwPair::Zero(), rxz = VwPair::Zero();
+    VwPair ryy = VwPair::Zero(), ryz = VwPair::Zero(), rzz = VwPair::Zero();
+    for (int k = std::min(p, top_k); k >= 1; --k) {
+      const LinearForms& l = f.forms[row + static_cast<std::size_t>(k)];
+      const std::size_t same = next + static_cast<std::size_t>(k);
+      const double half_f = 0.5 * (p - k + 1.0) * (p - k + 2.0);
+      const VwPair up = vw[same + 1];
+      const VwPair down = vw[same - 1];
+      const VwPair a = half_f * down;
+      const VwPair b = 0.5 * up;
+      const VwPair dx = a - b;
+      const VwPair dy = (a + b).reverse() * VwPair(-1.0, 1.0);  // (-(W), V) of a + b
+      const VwPair dz = -(p - k + 1.0) * vw[same];
+      rxx += l.x * dx;
+      rxy += l.x * dy;
+      rxz += l.x * dz;
+      ryy += l.y * dy;
+      ryz += l.y * dz;
+      rzz += l.z * dz;
+    }
+    // k = 0: W_p0 = 0, so only the V weights (lane 0) enter.
+    const LinearForms& l0 = f.forms[row];
+    const double dx0 = -vw[next + 1][0];
+    const double dy0 = -vw[next + 1][1];
+    const double dz0 = -(p + 1.0) * vw[next][0];
+    rxx[0] += l0.x[0] * dx0;
+    rxy[0] += l0.x[0] * dy0;
+    rxz[0] += l0.x[0] * dz0;
+    ryy[0] += l0.y[0] * dy0;
+    ryz[0] += l0.y[0] * dz0;
+    rzz[0] += l0.z[0] * dz0;
+    xx += rxx;
+    xy += rxy;
+    xz += rxz;
+    yy += ryy;
+    yz += ryz;
+    zz += rzz;
+  });
+  const double scale = f.mu / (f.radius * f.radius * f.radius);
+  Eigen::Matrix3d out;
+  out(0, 0) = scale * xx.sum();
+  out(0, 1) = out(1, 0) = scale * xy.sum();
+  out(0, 2) = out(2, 0) = scale * xz.sum();
+  out(1, 1) = scale * yy.sum();
+  out(1, 2) = out(2, 1) = scale * yz.sum();
+  out(2, 2) = scale * zz.sum();
+  return out;
 }
 
 void check_degree_order(const GravityField& field, int degree, int order) {
@@ -266,24 +338,12 @@ class SphericalHarmonicGravity final : public ForceModel {
     return gcrf_to_itrf.transpose() * acceleration_unnormalised(field_, gcrf_to_itrf * position_m);
   }
 
-  // Central differences in position only (gravity does not depend on velocity), with the
-  // rotation computed once: 6 evaluations of the recursion.
+  // The analytic Jacobian of the recursion in ITRF (see jacobian_unnormalised), rotated back:
+  // da/dr_gcrf = M^T (da/dr_itrf) M. Gravity does not depend on velocity.
   void partials(Epoch t, const Eigen::Vector3d& position_m, const Eigen::Vector3d&,
                 Eigen::Matrix3d& da_dr, Eigen::Matrix3d& da_dv) const override {
     const Eigen::Matrix3d m = detail::gcrf_to_itrf_fast(t);
-    const Eigen::Vector3d r_itrf = m * position_m;
-    const double h = std::cbrt(std::numeric_limits<double>::epsilon()) * r_itrf.norm();
-    Eigen::Matrix3d jacobian_itrf;
-    for (int j = 0; j < 3; ++j) {
-      Eigen::Vector3d plus = r_itrf;
-      Eigen::Vector3d minus = r_itrf;
-      plus[j] += h;
-      minus[j] -= h;
-      jacobian_itrf.col(j) =
-          (acceleration_unnormalised(field_, plus) - acceleration_unnormalised(field_, minus)) /
-          (plus[j] - minus[j]);
-    }
-    da_dr = m.transpose() * jacobian_itrf * m;
+    da_dr = m.transpose() * jacobian_unnormalised(field_, m * position_m) * m;
     da_dv.setZero();
   }
 
@@ -300,18 +360,24 @@ Eigen::Vector3d spherical_harmonic_acceleration(const GravityField& field, int d
   return acceleration_unnormalised(UnnormalisedField(field, degree, order), r_itrf_m);
 }
 
+Eigen::Matrix3d spherical_harmonic_acceleration_jacobian(const GravityField& field, int degree,
+                                                         int order,
+                                                         const Eigen::Vector3d& r_itrf_m) {
+  check_degree_order(field, degree, order);
+  return jacobian_unnormalised(UnnormalisedField(field, degree, order), r_itrf_m);
+}
+
 double spherical_harmonic_potential(const GravityField& field, int degree, int order,
                                     const Eigen::Vector3d& r_itrf_m) {
   check_degree_order(field, degree, order);
   const UnnormalisedField f(field, degree, order);
-  std::array<double, kTriangle> v;
-  std::array<double, kTriangle> w;
-  cunningham(r_itrf_m, f.radius, degree, order, v, w);
+  VwTable vw;
+  cunningham(r_itrf_m, f.radius, degree, order, vw, [](int) {});
   // U = GM/R sum C_nm V_nm + S_nm W_nm (Montenbruck & Gill, eq. 3.28).
   double sum = 0.0;
   for (int n = degree; n >= 2; --n) {
     for (int m = std::min(n, order); m >= 0; --m) {
-      sum += f.c[tri(n, m)] * v[tri(n, m)] + f.s[tri(n, m)] * w[tri(n, m)];
+      sum += f.c[tri(n, m)] * vw[tri(n, m)][0] + f.s[tri(n, m)] * vw[tri(n, m)][1];
     }
   }
   return f.mu / f.radius * sum;

@@ -61,6 +61,12 @@ inline constexpr int kMaxSphericalHarmonicDegree = 60;
 // eqs. 3.29-3.33).
 Eigen::Vector3d spherical_harmonic_acceleration(const GravityField& field, int degree, int order,
                                                 const Eigen::Vector3d& r_itrf_m);
+// Its Jacobian d(acceleration)/d(r_itrf) [1/s^2] (the Hessian of the potential), analytic: the
+// derivatives of Cunningham's V_nm, W_nm expressed through the same recursion one degree higher
+// (Cunningham 1970; the relations behind Montenbruck & Gill eq. 3.33, applied twice).
+Eigen::Matrix3d spherical_harmonic_acceleration_jacobian(const GravityField& field, int degree,
+                                                         int order,
+                                                         const Eigen::Vector3d& r_itrf_m);
 // The matching potential [m^2/s^2] (sign convention: acceleration = +grad U).
 double spherical_harmonic_potential(const GravityField& field, int degree, int order,
                                     const Eigen::Vector3d& r_itrf_m);
@@ -68,8 +74,8 @@ double spherical_harmonic_potential(const GravityField& field, int degree, int o
 // The force term: the non-spherical part of `field` to `degree` x `order` evaluated in ITRF (GCRF
 // -> ITRF with the installed Earth orientation parameters, interpolated between 12-hour nodes;
 // see src/forces/earth_rotation_cache.hpp). Add it to make_point_mass_gravity(). Its partials
-// (for the STM) are central differences of the recursion in ITRF, six evaluations: they
-// dominate the cost of propagate_with_stm with a 12x12 field. Throws
+// (for the STM) are spherical_harmonic_acceleration_jacobian rotated back to GCRF, about three
+// times the cost of the acceleration (central differences would take six). Throws
 // std::invalid_argument for degree < 2, degree > field.max_degree() or
 // kMaxSphericalHarmonicDegree, or order outside [0, degree].
 std::shared_ptr<const ForceModel> make_spherical_harmonic_gravity(
