@@ -1,5 +1,7 @@
 // SGP4 throughput, single thread: initialisations/s (TLE text -> ready-to-propagate object, the
-// work satellite.js's twoline2satrec does) and propagations/s over a TLE file and a time grid.
+// work satellite.js's twoline2satrec does) and propagations/s over a TLE file and a time grid:
+// prop_per_s with the const propagate(t) (resonance integrated from the epoch on every call),
+// prop_cached_per_s with a resonance cache per object (as satellite.js caches in its satrec).
 // tools/bench/sgp4_compare.sh runs this, satellite.js (satellite_js/bench.js) and python-sgp4 on
 // the same inputs and prints the figures side by side.
 //   sgp4_bench TLE_FILE START_MIN STOP_MIN STEP_MIN [MIN_SECONDS]
@@ -134,9 +136,30 @@ int main(int argc, char** argv) {
   run_for(warmup_seconds, propagate_round);
   const double prop_per_s = run_for(min_seconds, propagate_round);
 
+  // The same, each object with its own Sgp4ResonanceCache, so that resonant deep-space orbits
+  // resume the resonance integration where the previous call left it: what satellite.js does
+  // (its satrec keeps atime, xli, xni). States are bit-identical to the uncached ones.
+  std::vector<argus::astro::Sgp4ResonanceCache> caches(objects.size());
+  auto propagate_cached_round = [&]() -> long long {
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+      for (double t : times) {
+        const auto s = objects[i].propagate(t, caches[i]);
+        if (s.ok()) {
+          checksum += s.position_km.x();
+        } else {
+          ++failures;
+        }
+      }
+    }
+    return static_cast<long long>(objects.size() * times.size());
+  };
+  run_for(warmup_seconds * 0.3, propagate_cached_round);
+  const double prop_cached_per_s = run_for(min_seconds, propagate_cached_round);
+
   std::printf(
       "argus sets=%zu times=%zu init_per_s=%.0f init_only_per_s=%.0f prop_per_s=%.0f "
-      "checksum=%.6e failures=%lld\n",
-      sets.size(), times.size(), init_per_s, init_only_per_s, prop_per_s, checksum, failures);
+      "prop_cached_per_s=%.0f checksum=%.6e failures=%lld\n",
+      sets.size(), times.size(), init_per_s, init_only_per_s, prop_per_s, prop_cached_per_s,
+      checksum, failures);
   return 0;
 }

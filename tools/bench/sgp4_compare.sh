@@ -6,6 +6,9 @@
 #   BUILD_DIR defaults to build/release (cmake --preset release); SECONDS per measurement, 2.
 # Each implementation runs every TLE of tools/bench/sgp4_bench.tle (27 sets, mostly deep space)
 # and of sgp4_bench_near_earth.tle (6 LEO sets) at 0, 10, ..., 1440 min.
+# Argus propagations are given twice: with the const propagate(t), which integrates the deep-space
+# resonance from the epoch on every call, and with a caller-owned Sgp4ResonanceCache per object,
+# which resumes it as satellite.js's satrec does (identical states; only resonant orbits differ).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
@@ -85,16 +88,18 @@ for tle in "$here/sgp4_bench.tle" "$here/sgp4_bench_near_earth.tle"; do
   echo "  $js_line"
   echo "  $py_line"
   a_init="$(field init_per_s "$argus_line")"; a_prop="$(field prop_per_s "$argus_line")"
-  a_only="$(field init_only_per_s "$argus_line")"
+  a_only="$(field init_only_per_s "$argus_line")"; a_cached="$(field prop_cached_per_s "$argus_line")"
   j_init="$(field init_per_s "$js_line")"; j_prop="$(field prop_per_s "$js_line")"
   p_init="$(field init_per_s "$py_line")"; p_prop="$(field prop_per_s "$py_line")"
-  awk -v ai="$a_init" -v ao="$a_only" -v ap="$a_prop" -v ji="$j_init" -v jp="$j_prop" \
+  awk -v ai="$a_init" -v ao="$a_only" -v ap="$a_prop" -v ac="$a_cached" -v ji="$j_init" -v jp="$j_prop" \
       -v pi="$p_init" -v pp="$p_prop" 'BEGIN {
     printf "  %-34s %16s %16s\n", "", "init/s", "propagations/s"
-    printf "  %-34s %16.0f %16.0f\n", "argus (parse + init)", ai, ap
+    printf "  %-34s %16.0f %16.0f\n", "argus (parse + init; const)", ai, ap
+    printf "  %-34s %16s %16.0f\n", "argus (resonance cache, as sat.js)", "-", ac
     printf "  %-34s %16.0f %16s\n", "argus (init from parsed elements)", ao, "-"
     printf "  %-34s %16.0f %16.0f\n", "satellite.js", ji, jp
     printf "  %-34s %16.0f %16.0f\n", "python-sgp4", pi, pp
     printf "  %-34s %15.1fx %15.1fx   (targets: 3x, 2x)\n", "argus / satellite.js", ai / ji, ap / jp
+    printf "  %-34s %16s %15.1fx   (both caching)\n", "argus cached / satellite.js", "", ac / jp
   }'
 done

@@ -39,6 +39,57 @@ inline double pow_two_thirds(double x) {
   return c * c;
 }
 
+// std::fmod(x, 2 pi), bit for bit, without the library call for the angles already inside
+// (-2 pi, 2 pi), where fmod returns x itself (C11 7.12.10.1).
+inline double fmod_two_pi(double x) {
+  return std::fabs(x) < kTwoPi ? x : std::fmod(x, kTwoPi);
+}
+
+// Exact equality of every mean element (what the resonance cache is keyed on).
+inline bool same_elements(const Sgp4Elements& a, const Sgp4Elements& b) {
+  return a.epoch_days_since_1950 == b.epoch_days_since_1950 &&
+         a.bstar_per_earth_radii == b.bstar_per_earth_radii && a.eccentricity == b.eccentricity &&
+         a.inclination_rad == b.inclination_rad && a.raan_rad == b.raan_rad &&
+         a.arg_perigee_rad == b.arg_perigee_rad && a.mean_anomaly_rad == b.mean_anomaly_rad &&
+         a.mean_motion_radpmin == b.mean_motion_radpmin;
+}
+
+// The sine and cosine of one angle.
+struct SinCos {
+  double s, c;
+};
+
+// sin and cos of `angle` = a + delta, given those of a. A delta under 0.125 rad (the
+// short-period corrections, the drag term of M, the equation-of-centre terms of the Sun's and
+// Moon's anomalies, the later Newton steps of Kepler's equation) is applied by the angle-addition
+// formulas with Taylor series of sin(delta) to delta^11 and cos(delta) - 1 to delta^10
+// (truncation error below 0.125^12 / 12! < 1.4e-20), saving a sincos call; larger ones call sin
+// and cos of `angle`. The result differs from std::sin/std::cos(angle) by a few units in the
+// last place.
+// `angle` is a callable, so that the fallback's argument (an atan2 for u) is only computed when
+// needed. The series use reciprocals of the factorial ratios (multiplications, not divisions).
+template <typename Angle>
+inline SinCos rotated(SinCos a, double delta, Angle&& angle) {
+  if (std::fabs(delta) < 0.125) {
+    // Horner forms: term ratios -d^2 / ((2k)(2k+1)) for sin, -d^2 / ((2k-1)(2k)) for cos.
+    constexpr double k1_6 = 1.0 / 6.0, k1_20 = 1.0 / 20.0, k1_42 = 1.0 / 42.0, k1_72 = 1.0 / 72.0;
+    constexpr double k1_110 = 1.0 / 110.0;
+    constexpr double k1_12 = 1.0 / 12.0, k1_30 = 1.0 / 30.0, k1_56 = 1.0 / 56.0, k1_90 = 1.0 / 90.0;
+    const double d2 = delta * delta;
+    const double sin_d =
+        delta *
+        (1.0 -
+         d2 * k1_6 *
+             (1.0 - d2 * k1_20 * (1.0 - d2 * k1_42 * (1.0 - d2 * k1_72 * (1.0 - d2 * k1_110)))));
+    const double cos_d_minus_1 =
+        -0.5 * d2 *
+        (1.0 - d2 * k1_12 * (1.0 - d2 * k1_30 * (1.0 - d2 * k1_56 * (1.0 - d2 * k1_90))));
+    return {a.s + (a.s * cos_d_minus_1 + a.c * sin_d), a.c + (a.c * cos_d_minus_1 - a.s * sin_d)};
+  }
+  const double x = angle();
+  return {std::sin(x), std::cos(x)};
+}
+
 // Greenwich mean sidereal time, IAU 1982 (V2006 gstime; Vallado 4th ed., eq. 3-47), of a UT1
 // Julian date [rad, 0..2pi).
 double gmst_iau1982_rad(double jd_ut1) {
@@ -489,10 +540,11 @@ void Sgp4::init_deep_space(double eccsq, double xpidot) {
 }
 
 void Sgp4::deep_space_secular(double t, double& em, double& argpm, double& inclm, double& mm,
-                              double& nodem, double& nm) const {
+                              double& nodem, double& nm, Sgp4ResonanceCache* cache) const {
   // V2006 dspace: the resonance is integrated with a fixed 720 min Euler-Maclaurin step from the
-  // epoch (STR#3 DEEP, "DOT terms"); the result depends only on t, so nothing is cached between
-  // calls and propagate() stays const.
+  // epoch (STR#3 DEEP, "DOT terms"); the result depends only on t. Without a cache every call
+  // integrates from the epoch, so propagate() stays const; with the caller's cache it resumes
+  // from the last step boundary, as the reference's satrec does.
   constexpr double fasx2 = 0.13130908;
   constexpr double fasx4 = 2.8843198;
   constexpr double fasx6 = 0.37448087;
@@ -513,12 +565,28 @@ void Sgp4::deep_space_secular(double t, double& em, double& argpm, double& inclm
   mm = mm + d.dmdt * t;
   if (d.resonance == 0) return;
 
-  const double theta = std::fmod(gsto_ + t * kRptim, kTwoPi);
+  const double theta = fmod_two_pi(gsto_ + t * kRptim);
   const double delt = t > 0.0 ? stepp : -stepp;
   double atime = 0.0;
   double xni = no;
   double xli = d.xlamo;
   double xndt = 0.0, xldot = 0.0, xnddt = 0.0, ft = 0.0;
+  // A caller's cache holds the integrator at a step boundary together with its rates there.
+  // Resuming from it is only done when integrating from the epoch would pass through that
+  // boundary (same direction, t not before it), so the arithmetic, and the result, are exactly
+  // those of the integration from the epoch.
+  bool have_rates = false;
+  if (cache != nullptr && cache->valid && same_elements(cache->elements, elements_) &&
+      (cache->atime_min == 0.0 || (delt > 0.0 ? cache->atime_min > 0.0 && t >= cache->atime_min
+                                              : cache->atime_min < 0.0 && t <= cache->atime_min))) {
+    atime = cache->atime_min;
+    xli = cache->xli;
+    xni = cache->xni;
+    xndt = cache->xndt;
+    xldot = cache->xldot;
+    xnddt = cache->xnddt;
+    have_rates = true;
+  }
   const double argpo = elements_.arg_perigee_rad;
   // The dot terms are sums of sin/cos of (j*omega + k*lambda - g) for a few (j, k): expanded by
   // the angle-addition formulas from one sincos of lambda and one of omega (the constant phases'
@@ -534,47 +602,50 @@ void Sgp4::deep_space_secular(double t, double& em, double& argpm, double& inclm
   // sin and cos of (angle - phase), the angle given by its sine and cosine.
   auto sin_minus = [](double sa, double ca, const Phase& p) { return sa * p.c - ca * p.s; };
   auto cos_minus = [](double sa, double ca, const Phase& p) { return ca * p.c + sa * p.s; };
-  for (;;) {
-    const double sl = std::sin(xli);
-    const double cl = std::cos(xli);
-    const double s2l = 2.0 * sl * cl;
-    const double c2l = cl * cl - sl * sl;
-    if (d.resonance != 2) {
-      // Synchronous: lambda - fasx2, 2 (lambda - fasx4), 3 (lambda - fasx6).
-      const double s3l = sl * (3.0 - 4.0 * sl * sl);
-      const double c3l = cl * (4.0 * cl * cl - 3.0);
-      xndt = d.del1 * sin_minus(sl, cl, px2) + d.del2 * sin_minus(s2l, c2l, px4) +
-             d.del3 * sin_minus(s3l, c3l, px6);
-      xldot = xni + d.xfact;
-      xnddt = d.del1 * cos_minus(sl, cl, px2) + 2.0 * d.del2 * cos_minus(s2l, c2l, px4) +
-              3.0 * d.del3 * cos_minus(s3l, c3l, px6);
-      xnddt = xnddt * xldot;
-    } else {
-      const double xomi = argpo + argpdot_ * atime;
-      const double so = std::sin(xomi);
-      const double co = std::cos(xomi);
-      const double s2o = 2.0 * so * co;
-      const double c2o = co * co - so * so;
-      // The angle combinations of the half-day terms.
-      const double s_2o_l = s2o * cl + c2o * sl, c_2o_l = c2o * cl - s2o * sl;        // 2w + l
-      const double s_o_l = so * cl + co * sl, c_o_l = co * cl - so * sl;              // w + l
-      const double s_l_o = sl * co - cl * so, c_l_o = cl * co + sl * so;              // l - w
-      const double s_2o_2l = s2o * c2l + c2o * s2l, c_2o_2l = c2o * c2l - s2o * s2l;  // 2w + 2l
-      const double s_o_2l = so * c2l + co * s2l, c_o_2l = co * c2l - so * s2l;        // w + 2l
-      const double s_2l_o = s2l * co - c2l * so, c_2l_o = c2l * co + s2l * so;        // 2l - w
-      xndt = d.d2201 * sin_minus(s_2o_l, c_2o_l, p22) + d.d2211 * sin_minus(sl, cl, p22) +
-             d.d3210 * sin_minus(s_o_l, c_o_l, p32) + d.d3222 * sin_minus(s_l_o, c_l_o, p32) +
-             d.d4410 * sin_minus(s_2o_2l, c_2o_2l, p44) + d.d4422 * sin_minus(s2l, c2l, p44) +
-             d.d5220 * sin_minus(s_o_l, c_o_l, p52) + d.d5232 * sin_minus(s_l_o, c_l_o, p52) +
-             d.d5421 * sin_minus(s_o_2l, c_o_2l, p54) + d.d5433 * sin_minus(s_2l_o, c_2l_o, p54);
-      xldot = xni + d.xfact;
-      xnddt = d.d2201 * cos_minus(s_2o_l, c_2o_l, p22) + d.d2211 * cos_minus(sl, cl, p22) +
-              d.d3210 * cos_minus(s_o_l, c_o_l, p32) + d.d3222 * cos_minus(s_l_o, c_l_o, p32) +
-              d.d5220 * cos_minus(s_o_l, c_o_l, p52) + d.d5232 * cos_minus(s_l_o, c_l_o, p52) +
-              2.0 * (d.d4410 * cos_minus(s_2o_2l, c_2o_2l, p44) +
-                     d.d4422 * cos_minus(s2l, c2l, p44) + d.d5421 * cos_minus(s_o_2l, c_o_2l, p54) +
-                     d.d5433 * cos_minus(s_2l_o, c_2l_o, p54));
-      xnddt = xnddt * xldot;
+  for (;; have_rates = false) {
+    if (!have_rates) {
+      const double sl = std::sin(xli);
+      const double cl = std::cos(xli);
+      const double s2l = 2.0 * sl * cl;
+      const double c2l = cl * cl - sl * sl;
+      if (d.resonance != 2) {
+        // Synchronous: lambda - fasx2, 2 (lambda - fasx4), 3 (lambda - fasx6).
+        const double s3l = sl * (3.0 - 4.0 * sl * sl);
+        const double c3l = cl * (4.0 * cl * cl - 3.0);
+        xndt = d.del1 * sin_minus(sl, cl, px2) + d.del2 * sin_minus(s2l, c2l, px4) +
+               d.del3 * sin_minus(s3l, c3l, px6);
+        xldot = xni + d.xfact;
+        xnddt = d.del1 * cos_minus(sl, cl, px2) + 2.0 * d.del2 * cos_minus(s2l, c2l, px4) +
+                3.0 * d.del3 * cos_minus(s3l, c3l, px6);
+        xnddt = xnddt * xldot;
+      } else {
+        const double xomi = argpo + argpdot_ * atime;
+        const double so = std::sin(xomi);
+        const double co = std::cos(xomi);
+        const double s2o = 2.0 * so * co;
+        const double c2o = co * co - so * so;
+        // The angle combinations of the half-day terms.
+        const double s_2o_l = s2o * cl + c2o * sl, c_2o_l = c2o * cl - s2o * sl;        // 2w + l
+        const double s_o_l = so * cl + co * sl, c_o_l = co * cl - so * sl;              // w + l
+        const double s_l_o = sl * co - cl * so, c_l_o = cl * co + sl * so;              // l - w
+        const double s_2o_2l = s2o * c2l + c2o * s2l, c_2o_2l = c2o * c2l - s2o * s2l;  // 2w + 2l
+        const double s_o_2l = so * c2l + co * s2l, c_o_2l = co * c2l - so * s2l;        // w + 2l
+        const double s_2l_o = s2l * co - c2l * so, c_2l_o = c2l * co + s2l * so;        // 2l - w
+        xndt = d.d2201 * sin_minus(s_2o_l, c_2o_l, p22) + d.d2211 * sin_minus(sl, cl, p22) +
+               d.d3210 * sin_minus(s_o_l, c_o_l, p32) + d.d3222 * sin_minus(s_l_o, c_l_o, p32) +
+               d.d4410 * sin_minus(s_2o_2l, c_2o_2l, p44) + d.d4422 * sin_minus(s2l, c2l, p44) +
+               d.d5220 * sin_minus(s_o_l, c_o_l, p52) + d.d5232 * sin_minus(s_l_o, c_l_o, p52) +
+               d.d5421 * sin_minus(s_o_2l, c_o_2l, p54) + d.d5433 * sin_minus(s_2l_o, c_2l_o, p54);
+        xldot = xni + d.xfact;
+        xnddt =
+            d.d2201 * cos_minus(s_2o_l, c_2o_l, p22) + d.d2211 * cos_minus(sl, cl, p22) +
+            d.d3210 * cos_minus(s_o_l, c_o_l, p32) + d.d3222 * cos_minus(s_l_o, c_l_o, p32) +
+            d.d5220 * cos_minus(s_o_l, c_o_l, p52) + d.d5232 * cos_minus(s_l_o, c_l_o, p52) +
+            2.0 * (d.d4410 * cos_minus(s_2o_2l, c_2o_2l, p44) + d.d4422 * cos_minus(s2l, c2l, p44) +
+                   d.d5421 * cos_minus(s_o_2l, c_o_2l, p54) +
+                   d.d5433 * cos_minus(s_2l_o, c_2l_o, p54));
+        xnddt = xnddt * xldot;
+      }
     }
     if (std::fabs(t - atime) < stepp) {
       ft = t - atime;
@@ -584,6 +655,7 @@ void Sgp4::deep_space_secular(double t, double& em, double& argpm, double& inclm
     xni = xni + xndt * delt + xnddt * step2;
     atime = atime + delt;
   }
+  if (cache != nullptr) *cache = {true, elements_, atime, xli, xni, xndt, xldot, xnddt};
   nm = xni + xndt * ft + xnddt * ft * ft * 0.5;
   const double xl = xli + xldot * ft + xndt * ft * ft * 0.5;
   if (d.resonance != 1) {
@@ -595,24 +667,31 @@ void Sgp4::deep_space_secular(double t, double& em, double& argpm, double& inclm
 }
 
 void Sgp4::deep_space_periodic(double t, double& ep, double& inclp, double& nodep, double& argpp,
-                               double& mp) const {
+                               double& mp, double& sinip_out, double& cosip_out, double& sin_node,
+                               double& cos_node, bool& node_sincos_known) const {
   // V2006 dpper (STR#3 DEEP, "DPPER"): lunar-solar long-period periodics at time t.
   const DeepSpaceTerms& d = ds_;
   double zm = d.zmos + kZns * t;
-  double zf = zm + 2.0 * kZes * std::sin(zm);
-  double sinzf = std::sin(zf);
+  SinCos sc_zm = SinCos{std::sin(zm), std::cos(zm)};
+  // zf = zm + 2 e sin(zm) (equation of centre to first order): its sine and cosine by
+  // rotated() from those of zm.
+  double zf = zm + 2.0 * kZes * sc_zm.s;
+  SinCos sc_zf = rotated(sc_zm, 2.0 * kZes * sc_zm.s, [&] { return zf; });
+  double sinzf = sc_zf.s;
   double f2 = 0.5 * sinzf * sinzf - 0.25;
-  double f3 = -0.5 * sinzf * std::cos(zf);
+  double f3 = -0.5 * sinzf * sc_zf.c;
   const double ses = d.se2 * f2 + d.se3 * f3;
   const double sis = d.si2 * f2 + d.si3 * f3;
   const double sls = d.sl2 * f2 + d.sl3 * f3 + d.sl4 * sinzf;
   const double sghs = d.sgh2 * f2 + d.sgh3 * f3 + d.sgh4 * sinzf;
   const double shs = d.sh2 * f2 + d.sh3 * f3;
   zm = d.zmol + kZnl * t;
-  zf = zm + 2.0 * kZel * std::sin(zm);
-  sinzf = std::sin(zf);
+  sc_zm = SinCos{std::sin(zm), std::cos(zm)};
+  zf = zm + 2.0 * kZel * sc_zm.s;
+  sc_zf = rotated(sc_zm, 2.0 * kZel * sc_zm.s, [&] { return zf; });
+  sinzf = sc_zf.s;
   f2 = 0.5 * sinzf * sinzf - 0.25;
-  f3 = -0.5 * sinzf * std::cos(zf);
+  f3 = -0.5 * sinzf * sc_zf.c;
   const double sel = d.ee2 * f2 + d.e3 * f3;
   const double sil = d.xi2 * f2 + d.xi3 * f3;
   const double sll = d.xl2 * f2 + d.xl3 * f3 + d.xl4 * sinzf;
@@ -627,8 +706,15 @@ void Sgp4::deep_space_periodic(double t, double& ep, double& inclp, double& node
 
   inclp = inclp + pinc;
   ep = ep + pe;
-  const double sinip = std::sin(inclp);
-  const double cosip = std::cos(inclp);
+  // sin and cos of the perturbed inclination from those of the epoch one (the secular drift and
+  // the periodics are small angles).
+  const SinCos sc_inclp =
+      rotated({sinio_, cosio_}, inclp - elements_.inclination_rad, [&] { return inclp; });
+  const double sinip = sc_inclp.s;
+  const double cosip = sc_inclp.c;
+  sinip_out = sinip;
+  cosip_out = cosip;
+  node_sincos_known = false;
   // V2006: the choice between direct application and Lyddane's modification is made on the
   // perturbed inclination (0.2 rad = 11.46 deg), as GSFC does.
   if (inclp >= 0.2) {
@@ -648,12 +734,19 @@ void Sgp4::deep_space_periodic(double t, double& ep, double& inclp, double& node
     const double dbet = -ph * sinop + pinc * cosip * cosop;
     alfdp = alfdp + dalf;
     betdp = betdp + dbet;
-    nodep = std::fmod(nodep, kTwoPi);  // improved mode: no AFSPC shift of a negative node
+    nodep = fmod_two_pi(nodep);  // improved mode: no AFSPC shift of a negative node
     double xls = mp + argpp + cosip * nodep;
     const double dls = pl + pgh - pinc * nodep * sinip;
     xls = xls + dls;
     const double xnoh = nodep;
     nodep = std::atan2(alfdp, betdp);
+    // Its sine and cosine, for the short-period terms (unchanged by the 2 pi shifts below).
+    const double alf_bet_norm = std::sqrt(alfdp * alfdp + betdp * betdp);
+    if (alf_bet_norm > 0.0) {
+      sin_node = alfdp / alf_bet_norm;
+      cos_node = betdp / alf_bet_norm;
+      node_sincos_known = true;
+    }
     // Keep the node on the branch of the unperturbed one (V2006 quadrant fix).
     if (std::fabs(xnoh - nodep) > kPi) {
       if (nodep < xnoh) {
@@ -668,6 +761,14 @@ void Sgp4::deep_space_periodic(double t, double& ep, double& inclp, double& node
 }
 
 Sgp4State Sgp4::propagate(double t) const {
+  return propagate(t, nullptr);
+}
+
+Sgp4State Sgp4::propagate(double t, Sgp4ResonanceCache& cache) const {
+  return propagate(t, &cache);
+}
+
+Sgp4State Sgp4::propagate(double t, Sgp4ResonanceCache* cache) const {
   Sgp4State out;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   auto fail = [&](Sgp4Error error) {
@@ -690,23 +791,29 @@ Sgp4State Sgp4::propagate(double t) const {
   double tempa = 1.0 - cc1_ * t;
   double tempe = bstar * cc4_ * t;
   double templ = t2cof_ * t2;
+  // Near Earth, sin and cos of M at time t (found from these by rotated()) also give the first
+  // iterate of Kepler's equation below.
+  SinCos sc_xmdf{0.0, 1.0};
+  if (!deep_space_) sc_xmdf = {std::sin(xmdf), std::cos(xmdf)};
   if (!simplified_drag_) {
     const double delomg = omgcof_ * t;
-    const double delmtemp = 1.0 + eta_ * std::cos(xmdf);
+    const double delmtemp = 1.0 + eta_ * sc_xmdf.c;
     const double delm = xmcof_ * (delmtemp * delmtemp * delmtemp - delmo_);
     const double temp = delomg + delm;
     mm = xmdf + temp;
+    // sin(mm) from the sincos of xmdf: the drag correction `temp` is small.
+    const double sin_mm = rotated(sc_xmdf, temp, [&] { return mm; }).s;
     argpm = argpdf - temp;
     const double t3 = t2 * t;
     const double t4 = t3 * t;
     tempa = tempa - d2_ * t2 - d3_ * t3 - d4_ * t4;
-    tempe = tempe + bstar * cc5_ * (std::sin(mm) - sinmao_);
+    tempe = tempe + bstar * cc5_ * (sin_mm - sinmao_);
     templ = templ + t3cof_ * t3 + t4 * (t4cof_ + t * t5cof_);
   }
   double nm = no_unkozai_;
   double em = el.eccentricity;
   double inclm = el.inclination_rad;
-  if (deep_space_) deep_space_secular(t, em, argpm, inclm, mm, nodem, nm);
+  if (deep_space_) deep_space_secular(t, em, argpm, inclm, mm, nodem, nm, cache);
 
   if (init_error_ != Sgp4Error::None) return fail(init_error_);
   if (!(nm > 0.0)) return fail(Sgp4Error::MeanMotion);  // written to catch NaN too
@@ -718,11 +825,12 @@ Sgp4State Sgp4::propagate(double t) const {
   if (!(em < 1.0 && em >= -0.001)) return fail(Sgp4Error::MeanEccentricity);
   if (em < 1.0e-6) em = 1.0e-6;
   mm = mm + no_unkozai_ * templ;
+  const double mm_before_wrap = mm;
   double xlm = mm + argpm + nodem;
-  nodem = std::fmod(nodem, kTwoPi);
-  argpm = std::fmod(argpm, kTwoPi);
-  xlm = std::fmod(xlm, kTwoPi);
-  mm = std::fmod(xlm - argpm - nodem, kTwoPi);
+  nodem = fmod_two_pi(nodem);
+  argpm = fmod_two_pi(argpm);
+  xlm = fmod_two_pi(xlm);
+  mm = fmod_two_pi(xlm - argpm - nodem);
 
   double ep = em;
   double xincp = inclm;
@@ -736,17 +844,23 @@ Sgp4State Sgp4::propagate(double t) const {
   double x7thm1 = x7thm1_;
   double xlcof = xlcof_;
   double aycof = aycof_;
+  // sin and cos of the node, when the Lyddane branch of the lunar-solar periodics has them.
+  SinCos sc_node{0.0, 1.0};
+  bool node_sincos_known = false;
   if (deep_space_) {
-    deep_space_periodic(t, ep, xincp, nodep, argpp, mp);
+    // The periodics return sin and cos of the perturbed inclination (and of the node in the
+    // Lyddane branch), which are reused below instead of being computed again.
+    deep_space_periodic(t, ep, xincp, nodep, argpp, mp, sinip, cosip, sc_node.s, sc_node.c,
+                        node_sincos_known);
     if (xincp < 0.0) {  // V2006: a negative inclination flips the node and perigee
       xincp = -xincp;
+      sinip = -sinip;  // sin(-i) = -sin(i) exactly; cos(-i) = cos(i)
       nodep = nodep + kPi;
+      sc_node = {-sc_node.s, -sc_node.c};  // node + pi
       argpp = argpp - kPi;
     }
     if (!(ep >= 0.0 && ep <= 1.0)) return fail(Sgp4Error::PerturbedEccentricity);
     // The long-period and short-period coefficients follow the perturbed inclination.
-    sinip = std::sin(xincp);
-    cosip = std::cos(xincp);
     aycof = -0.5 * kJ3OverJ2 * sinip;
     const double one_plus_cos = std::fabs(cosip + 1.0) > kTemp4 ? 1.0 + cosip : kTemp4;
     xlcof = -0.25 * kJ3OverJ2 * sinip * (3.0 + 5.0 * cosip) / one_plus_cos;
@@ -757,24 +871,48 @@ Sgp4State Sgp4::propagate(double t) const {
   }
 
   // Long-period periodics (J3), in (a_xN, a_yN) = e (cos, sin) of the argument of perigee.
-  const double axnl = ep * std::cos(argpp);
+  const SinCos sc_argpp{std::sin(argpp), std::cos(argpp)};
+  const double axnl = ep * sc_argpp.c;
   double temp = 1.0 / (am * (1.0 - ep * ep));
-  const double aynl = ep * std::sin(argpp) + temp * aycof;
-  const double xl = mp + argpp + nodep + temp * xlcof * axnl;
+  const double aynl = ep * sc_argpp.s + temp * aycof;
+  const double delta_xl = temp * xlcof * axnl;
+  const double xl = mp + argpp + nodep + delta_xl;
 
   // Kepler's equation for E + omega (STR#3), Newton steps clamped to 0.95 rad, at most 10.
-  const double u = std::fmod(xl - nodep, kTwoPi);
+  const double u = fmod_two_pi(xl - nodep);
+  // The first iterate is u = M + omega + delta_xl (mod 2 pi). Near Earth its sine and cosine
+  // follow from those of M (rotated by the drag terms since xmdf) and of omega by the
+  // angle-addition formulas, then rotated by the small long-period term delta_xl; deep space,
+  // where the lunar-solar terms moved M and omega, calls sin and cos.
+  SinCos sc_u_first{0.0, 1.0};
+  if (!deep_space_) {
+    const SinCos sc_mp = rotated(sc_xmdf, mm_before_wrap - xmdf, [&] { return mp; });
+    const SinCos sc_m_plus_w{sc_mp.s * sc_argpp.c + sc_mp.c * sc_argpp.s,
+                             sc_mp.c * sc_argpp.c - sc_mp.s * sc_argpp.s};
+    sc_u_first = rotated(sc_m_plus_w, delta_xl, [&] { return u; });
+  } else {
+    sc_u_first = {std::sin(u), std::cos(u)};
+  }
+  // The sine and cosine of each new iterate come from the previous ones by rotated(): the steps
+  // shrink quadratically, so after the first one or two they are small and no sincos is needed.
+  // As in the reference, the loop ends with the sine and cosine of the last iterate that was
+  // tested (or, stopping early, of one the reference would only confirm).
   double eo1 = u;
-  double sineo1 = 0.0, coseo1 = 0.0;
-  double tem5 = 9999.9;
-  for (int iteration = 1; std::fabs(tem5) >= 1.0e-12 && iteration <= 10; ++iteration) {
-    sineo1 = std::sin(eo1);
-    coseo1 = std::cos(eo1);
-    tem5 = 1.0 - coseo1 * axnl - sineo1 * aynl;
-    tem5 = (u - aynl * coseo1 + axnl * sineo1 - eo1) / tem5;
+  SinCos sc_eo1 = sc_u_first;
+  for (int iteration = 1;; ++iteration) {
+    double tem5 = 1.0 - sc_eo1.c * axnl - sc_eo1.s * aynl;
+    tem5 = (u - aynl * sc_eo1.c + axnl * sc_eo1.s - eo1) / tem5;
     if (std::fabs(tem5) >= 0.95) tem5 = tem5 > 0.0 ? 0.95 : -0.95;
     eo1 = eo1 + tem5;
+    if (!(std::fabs(tem5) >= 1.0e-12) || iteration >= 10) break;
+    sc_eo1 = rotated(sc_eo1, tem5, [&] { return eo1; });
+    // Newton's next step is about f''/(2 f') tem5^2 with |f''| <= e and f' >= 1 - e: when that
+    // is 20 times below the 1e-12 tolerance, the reference's next pass would only confirm
+    // convergence, leaving these sine and cosine as they are, so stop here.
+    if (iteration < 9 && tem5 * tem5 * ep < 1.0e-13 * (1.0 - ep)) break;
   }
+  const double sineo1 = sc_eo1.s;
+  const double coseo1 = sc_eo1.c;
 
   // Short-period preliminary quantities.
   const double ecose = axnl * coseo1 + aynl * sineo1;
@@ -789,7 +927,6 @@ Sgp4State Sgp4::propagate(double t) const {
   temp = esine / (1.0 + betal);
   const double sinu = am / rl * (sineo1 - aynl - axnl * temp);
   const double cosu = am / rl * (coseo1 - axnl + aynl * temp);
-  double su = std::atan2(sinu, cosu);
   const double sin2u = (cosu + cosu) * sinu;
   const double cos2u = 1.0 - 2.0 * sinu * sinu;
   temp = 1.0 / pl;
@@ -798,19 +935,31 @@ Sgp4State Sgp4::propagate(double t) const {
 
   // Short-period periodics (J2).
   const double mrt = rl * (1.0 - 1.5 * temp2 * betal * con41) + 0.5 * temp1 * x1mth2 * cos2u;
-  su = su - 0.25 * temp2 * x7thm1 * sin2u;
-  const double xnode = nodep + 1.5 * temp2 * cosip * sin2u;
-  const double xinc = xincp + 1.5 * temp2 * cosip * sinip * cos2u;
+  const double delta_su = -0.25 * temp2 * x7thm1 * sin2u;
+  const double delta_node = 1.5 * temp2 * cosip * sin2u;
+  const double delta_inc = 1.5 * temp2 * cosip * sinip * cos2u;
+  const double xnode = nodep + delta_node;
+  const double xinc = xincp + delta_inc;
   const double mvt = rdotl - nm * temp1 * x1mth2 * sin2u / kXke;
   const double rvdot = rvdotl + nm * temp1 * (x1mth2 * cos2u + 1.5 * con41) / kXke;
 
   // Orientation vectors: U along the position, V along the transverse direction.
-  const double sinsu = std::sin(su);
-  const double cossu = std::cos(su);
-  const double snod = std::sin(xnode);
-  const double cnod = std::cos(xnode);
-  const double sini = std::sin(xinc);
-  const double cosi = std::cos(xinc);
+  // The short-period corrections are small angles: sin and cos of u, the node and the
+  // inclination follow from those of the uncorrected angles by rotated(), where the reference
+  // takes u = atan2(sinu, cosu) and calls sin and cos of each corrected angle.
+  const double sinu_norm = std::sqrt(sinu * sinu + cosu * cosu);
+  const SinCos sc_u =
+      sinu_norm > 0.0 ? SinCos{sinu / sinu_norm, cosu / sinu_norm} : SinCos{0.0, 1.0};
+  const SinCos sc_su = rotated(sc_u, delta_su, [&] { return std::atan2(sinu, cosu) + delta_su; });
+  const SinCos sc_xnode = node_sincos_known ? rotated(sc_node, delta_node, [&] { return xnode; })
+                                            : SinCos{std::sin(xnode), std::cos(xnode)};
+  const SinCos sc_xinc = rotated({sinip, cosip}, delta_inc, [&] { return xinc; });
+  const double sinsu = sc_su.s;
+  const double cossu = sc_su.c;
+  const double snod = sc_xnode.s;
+  const double cnod = sc_xnode.c;
+  const double sini = sc_xinc.s;
+  const double cosi = sc_xinc.c;
   const double xmx = -snod * cosi;
   const double xmy = cnod * cosi;
   const double ux = xmx * sinsu + cnod * cossu;

@@ -184,4 +184,32 @@ TEST(Sgp4, HyperbolicOrDegenerateElementsFailWithTheirCode) {
   EXPECT_EQ(Sgp4(e).propagate(10.0).error, Sgp4Error::MeanMotion);
 }
 
+// The caller-owned resonance cache must not change a single bit: forward, backward, jumping
+// across the epoch and back, and after being used with another object.
+TEST(Sgp4, ResonanceCacheGivesBitIdenticalStates) {
+  // 24 h resonance (ITALSAT 2) and a 12 h Molniya-like orbit (e = 0.7, half-day resonance).
+  const Sgp4 geo(italsat2());
+  const Sgp4 molniya(elements(20636.5, 0.0, 63.4, 120.0, 0.7, 270.0, 10.0, 2.00563));
+  ASSERT_TRUE(geo.is_deep_space());
+  ASSERT_TRUE(molniya.is_deep_space());
+  const double times[] = {0.0,   10.0,    719.0,   720.0,  1440.0, 5000.0, 4000.0,  20000.0,
+                          -30.0, -1500.0, -1400.0, 7200.5, 725.0,  0.0,    -7200.0, 86400.0};
+  argus::astro::Sgp4ResonanceCache cache;
+  for (const Sgp4* sgp4 : {&geo, &molniya, &geo}) {  // the cache moves between objects
+    for (double t : times) {
+      const auto plain = sgp4->propagate(t);
+      const auto cached = sgp4->propagate(t, cache);
+      ASSERT_TRUE(plain.ok()) << t;
+      EXPECT_EQ(plain.error, cached.error) << t;
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_EQ(plain.position_km[i], cached.position_km[i]) << "t = " << t << " i = " << i;
+        EXPECT_EQ(plain.velocity_kms[i], cached.velocity_kms[i]) << "t = " << t << " i = " << i;
+      }
+    }
+  }
+  EXPECT_TRUE(cache.valid);
+  EXPECT_EQ(cache.elements.mean_motion_radpmin, geo.elements().mean_motion_radpmin);
+  EXPECT_NE(cache.atime_min, 0.0);  // it did advance
+}
+
 }  // namespace

@@ -71,6 +71,20 @@ struct Sgp4State {
   bool ok() const { return error == Sgp4Error::None; }
 };
 
+// The state of the deep-space resonance integrator (12 h and 24 h orbits) between calls, owned
+// by the caller: Sgp4::propagate(t) integrates from the epoch in 720 min steps on every call;
+// propagate(t, cache) resumes from the last step boundary reached, as the reference's satrec
+// (and satellite.js) do, with bit-identical results. One cache per thread and object; a cache
+// last used with other mean elements (or never) is simply ignored and overwritten. It is keyed
+// on the elements, not on the object's address, so a new object at a reused address is safe.
+struct Sgp4ResonanceCache {
+  bool valid = false;
+  Sgp4Elements elements;        // of the object that filled it
+  double atime_min = 0.0;       // the step boundary [min since epoch]
+  double xli = 0.0, xni = 0.0;  // resonance longitude [rad] and mean motion [rad/min] there
+  double xndt = 0.0, xldot = 0.0, xnddt = 0.0;  // their rates there
+};
+
 class Sgp4 {
  public:
   // Precomputes every term that does not depend on time (Vallado 2006, sgp4init). Never throws:
@@ -80,6 +94,9 @@ class Sgp4 {
 
   // State at `minutes_since_epoch` (negative: before the epoch).
   Sgp4State propagate(double minutes_since_epoch) const;
+  // The same state (bit for bit), with the resonance integration resumed from `cache` (see
+  // Sgp4ResonanceCache): faster for resonant deep-space orbits propagated forward in time.
+  Sgp4State propagate(double minutes_since_epoch, Sgp4ResonanceCache& cache) const;
 
   // True for the SDP4 branch (orbital period >= 225 min).
   bool is_deep_space() const { return deep_space_; }
@@ -95,10 +112,13 @@ class Sgp4 {
   void init_deep_space(double eccsq, double xpidot);
   // Vallado 2006 dspace: secular lunar-solar rates and resonance integration.
   void deep_space_secular(double t_min, double& em, double& argpm, double& inclm, double& mm,
-                          double& nodem, double& nm) const;
-  // Vallado 2006 dpper: lunar-solar long-period periodics.
+                          double& nodem, double& nm, Sgp4ResonanceCache* cache) const;
+  Sgp4State propagate(double minutes_since_epoch, Sgp4ResonanceCache* cache) const;
+  // Vallado 2006 dpper: lunar-solar long-period periodics. Also returns sin and cos of the
+  // perturbed inclination and, when the Lyddane branch computed them, of the perturbed node.
   void deep_space_periodic(double t_min, double& ep, double& inclp, double& nodep, double& argpp,
-                           double& mp) const;
+                           double& mp, double& sinip, double& cosip, double& sin_node,
+                           double& cos_node, bool& node_sincos_known) const;
 
   Sgp4Elements elements_;
   bool deep_space_ = false;
