@@ -59,7 +59,7 @@ std::string make_report_id(const std::string& object_id, astro::Epoch before, as
 }
 
 CatalogPipeline::CatalogPipeline(PipelineConfig config)
-    : config_(std::move(config)),
+    : config_(config),
       propagator_(astro::make_force_model(config_.force_model), config_.integrator) {}
 
 void CatalogPipeline::restore_track(Track track) {

@@ -51,11 +51,21 @@ DaemonConfig load_daemon_config(const std::string& path) {
         throw std::invalid_argument(fmt::format("{}: unknown setting", key));
       }
     }
-    if (root["domain"]) config.domain_id = root["domain"].as<std::uint32_t>();
-    if (root["store"]) config.store_url = root["store"].as<std::string>();
-    if (root["http"]) config.http = parse_http_endpoint(root["http"].as<std::string>());
-    if (root["log_level"]) config.log_level = root["log_level"].as<std::string>();
-    if (root["max_batch"]) config.max_batch = root["max_batch"].as<std::size_t>();
+    if (root["domain"]) {
+      config.domain_id = root["domain"].as<std::uint32_t>();
+    }
+    if (root["store"]) {
+      config.store_url = root["store"].as<std::string>();
+    }
+    if (root["http"]) {
+      config.http = parse_http_endpoint(root["http"].as<std::string>());
+    }
+    if (root["log_level"]) {
+      config.log_level = root["log_level"].as<std::string>();
+    }
+    if (root["max_batch"]) {
+      config.max_batch = root["max_batch"].as<std::size_t>();
+    }
     config.pipeline = pipeline::parse_pipeline_config(root["pipeline"]);
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument(fmt::format("config '{}': {}", path, e.what()));

@@ -11,8 +11,12 @@ namespace {
 // Reads /v1/reports's query parameters into a store query. Throws std::invalid_argument.
 store::ReportQuery parse_report_query(const httplib::Request& request) {
   store::ReportQuery query;
-  if (request.has_param("object")) query.object_id = request.get_param_value("object");
-  if (request.has_param("model")) query.model = request.get_param_value("model");
+  if (request.has_param("object")) {
+    query.object_id = request.get_param_value("object");
+  }
+  if (request.has_param("model")) {
+    query.model = request.get_param_value("model");
+  }
   try {
     if (request.has_param("since")) {
       query.since = astro::Epoch::from_utc_iso(request.get_param_value("since"));

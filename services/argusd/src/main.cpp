@@ -6,6 +6,7 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <optional>
 #include <stop_token>
 #include <thread>
@@ -34,9 +35,7 @@ constexpr const char* kSettingsHelp = R"(Settings (YAML file given by --config; 
     absolute_tolerance: 1e-6
 See deploy/argusd.example.yaml. SIGTERM or SIGINT: drain what DDS delivered, store it, exit 0.)";
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run_argusd(int argc, char** argv) {
   // Block the stop signals in every thread (DDS and HTTP threads inherit the mask); a dedicated
   // thread receives them with sigtimedwait, so nothing runs inside a signal handler.
   sigset_t stop_signals;
@@ -67,11 +66,21 @@ int main(int argc, char** argv) {
 
   argus::argusd::DaemonConfig config;
   try {
-    if (!config_path.empty()) config = argus::argusd::load_daemon_config(config_path);
-    if (domain) config.domain_id = *domain;
-    if (!store_url.empty()) config.store_url = store_url;
-    if (!http.empty()) config.http = argus::argusd::parse_http_endpoint(http);
-    if (!log_level.empty()) config.log_level = log_level;
+    if (!config_path.empty()) {
+      config = argus::argusd::load_daemon_config(config_path);
+    }
+    if (domain) {
+      config.domain_id = *domain;
+    }
+    if (!store_url.empty()) {
+      config.store_url = store_url;
+    }
+    if (!http.empty()) {
+      config.http = argus::argusd::parse_http_endpoint(http);
+    }
+    if (!log_level.empty()) {
+      config.log_level = log_level;
+    }
   } catch (const std::invalid_argument& e) {
     spdlog::error("{}", e.what());
     return 2;
@@ -109,10 +118,24 @@ int main(int argc, char** argv) {
       }
     });
     daemon.run();
-    if (http_api) http_api->stop();
+    if (http_api) {
+      http_api->stop();
+    }
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Nothing may escape main: report it and exit with the runtime-failure code.
+  try {
+    return run_argusd(argc, argv);
+  } catch (...) {
+    std::fputs("argusd: fatal: unexpected exception\n", stderr);
+    return 1;
+  }
 }

@@ -2,9 +2,13 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <cstdio>
+
 #include "commands.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run_argus(int argc, char** argv) {
   // Diagnostics go to stderr; stdout carries only the command's output (CSV, JSON, tables).
   spdlog::set_default_logger(spdlog::stderr_color_mt("argus"));
   spdlog::set_pattern("argus: %^%l%$: %v");
@@ -29,4 +33,16 @@ int main(int argc, char** argv) {
     return argus::cli::kExitRuntimeFailure;
   }
   return exit_code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Nothing may escape main: report it and exit with the runtime-failure code.
+  try {
+    return run_argus(argc, argv);
+  } catch (...) {
+    std::fputs("argus: fatal: unexpected exception\n", stderr);
+    return argus::cli::kExitRuntimeFailure;
+  }
 }

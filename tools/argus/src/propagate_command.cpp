@@ -50,7 +50,9 @@ class CsvOut {
   ~CsvOut() { flush(); }
   fmt::memory_buffer& buffer() { return buffer_; }
   void maybe_flush() {
-    if (buffer_.size() > (1u << 16)) flush();
+    if (buffer_.size() > (1u << 16)) {
+      flush();
+    }
   }
   void flush() {
     std::fwrite(buffer_.data(), 1, buffer_.size(), stdout);
@@ -235,8 +237,12 @@ int run_state(const PropagateOptions& o) {
                                                 ? record.state
                                                 : astro::to_gcrf(record.state, record.frame);
       astro::ObjectParameters parameters;
-      if (record.drag_m2kg) parameters.drag_m2kg = *record.drag_m2kg;
-      if (record.srp_m2kg) parameters.srp_m2kg = *record.srp_m2kg;
+      if (record.drag_m2kg) {
+        parameters.drag_m2kg = *record.drag_m2kg;
+      }
+      if (record.srp_m2kg) {
+        parameters.srp_m2kg = *record.srp_m2kg;
+      }
       const astro::Propagator propagator(astro::make_force_model(*preset, parameters));
       // Output times: every --step seconds from the state's epoch towards the target, then the
       // target itself; each leg starts from the previous output state.
@@ -247,14 +253,18 @@ int run_state(const PropagateOptions& o) {
         const double direction = span_s >= 0.0 ? 1.0 : -1.0;
         for (long k = 1;; ++k) {
           const double offset_s = direction * static_cast<double>(k) * o.step_s;
-          if (std::fabs(offset_s) >= std::fabs(span_s) - 1e-6) break;
+          if (std::fabs(offset_s) >= std::fabs(span_s) - 1e-6) {
+            break;
+          }
           current = propagator.propagate_to(current, initial.epoch.plus_seconds(offset_s));
           emit(current);
         }
       }
       current = propagator.propagate_to(current, target);
       emit(current);
-      if (oem) write_oem_segment(out, record.object_id, std::move(segment_states));
+      if (oem) {
+        write_oem_segment(out, record.object_id, std::move(segment_states));
+      }
     } catch (const std::exception& e) {
       ++failed;
       out.flush();
@@ -267,7 +277,9 @@ int run_state(const PropagateOptions& o) {
     spdlog::error("{}: {} line(s) rejected", o.state_path, rejected);
     return kExitBadInput;
   }
-  if (failed > 0) return kExitRuntimeFailure;
+  if (failed > 0) {
+    return kExitRuntimeFailure;
+  }
   if (states == 0) {
     spdlog::error("{}: no states", o.state_path);
     return kExitBadInput;
@@ -324,10 +336,14 @@ void add_propagate_command(CLI::App& root, int& exit_code) {
       if (start->count() == 0 || stop->count() == 0 || step->count() == 0) {
         throw CLI::RequiredError("--tle needs --start, --stop and --step (minutes)");
       }
-      if (o.format != "csv") throw CLI::ValidationError("--format", "--tle writes csv only");
+      if (o.format != "csv") {
+        throw CLI::ValidationError("--format", "--tle writes csv only");
+      }
       exit_code = run_tle(o);
     } else if (state->count() > 0) {
-      if (to->count() == 0) throw CLI::RequiredError("--state needs --to UTC");
+      if (to->count() == 0) {
+        throw CLI::RequiredError("--state needs --to UTC");
+      }
       o.step_s = step->count() > 0 ? o.step_min : 0.0;  // --step is seconds with --state
       exit_code = run_state(o);
     } else {

@@ -62,15 +62,25 @@ void print_csv(const std::vector<io::ManeuverReport>& reports) {
 int run_query(const QueryOptions& o) {
   store::ReportQuery query;
   try {
-    if (!o.object_id.empty()) query.object_id = o.object_id;
-    if (!o.since_utc.empty()) query.since = astro::Epoch::from_utc_iso(o.since_utc);
-    if (!o.until_utc.empty()) query.until = astro::Epoch::from_utc_iso(o.until_utc);
+    if (!o.object_id.empty()) {
+      query.object_id = o.object_id;
+    }
+    if (!o.since_utc.empty()) {
+      query.since = astro::Epoch::from_utc_iso(o.since_utc);
+    }
+    if (!o.until_utc.empty()) {
+      query.until = astro::Epoch::from_utc_iso(o.until_utc);
+    }
   } catch (const astro::TimeError& e) {
     spdlog::error("{}", e.what());
     return kExitBadInput;
   }
-  if (!o.model.empty()) query.model = o.model;
-  if (o.min_dv_mps >= 0.0) query.min_dv_mps = o.min_dv_mps;
+  if (!o.model.empty()) {
+    query.model = o.model;
+  }
+  if (o.min_dv_mps >= 0.0) {
+    query.min_dv_mps = o.min_dv_mps;
+  }
   query.limit = o.limit;
 
   std::vector<io::ManeuverReport> reports;

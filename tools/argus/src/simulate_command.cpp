@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <cmath>
 #include <fstream>
 #include <random>
 
@@ -99,8 +100,9 @@ int run_simulate(const SimulateOptions& o) {
 
   std::size_t lines = 0;
   std::uint64_t sequence = 0;
-  for (double t = 0.0; t <= duration_s + 1e-6; t += interval_s) {
-    const astro::Epoch epoch = start.plus_seconds(t);
+  const auto od_count = static_cast<long>(std::floor(duration_s / interval_s + 1e-9)) + 1;
+  for (long k = 0; k < od_count; ++k) {
+    const astro::Epoch epoch = start.plus_seconds(static_cast<double>(k) * interval_s);
     for (auto& object : objects) {
       if (object.burns && object.state.epoch < burn_epoch && burn_epoch <= epoch) {
         // Impulse in the RTN frame of the state at the burn epoch.

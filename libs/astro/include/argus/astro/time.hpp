@@ -70,6 +70,7 @@ class Epoch {
   }
   Epoch plus_seconds(double seconds) const;
 
+  // NOLINTNEXTLINE(modernize-use-nullptr): clang-tidy 14 misreads a defaulted <=>.
   constexpr auto operator<=>(const Epoch&) const = default;
 
  private:

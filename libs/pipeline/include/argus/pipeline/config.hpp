@@ -8,7 +8,7 @@
 #include "argus/astro/propagator.hpp"
 #include "argus/maneuver/jump_test.hpp"
 
-namespace YAML {
+namespace YAML {  // NOLINT(readability-identifier-naming): yaml-cpp's namespace
 class Node;
 }
 
