@@ -51,6 +51,7 @@ function(argus_add_test_suite name)
     ARGUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ARGUS_BINARY_DIR="${PROJECT_BINARY_DIR}"
     ${ARG_DEFINITIONS})
+  target_include_directories(test_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_link_libraries(test_${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   gtest_discover_tests(test_${name}
     DISCOVERY_MODE PRE_TEST

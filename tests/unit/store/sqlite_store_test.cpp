@@ -18,33 +18,14 @@
 #include "argus/io/report_jsonl.hpp"
 #include "argus/io/state_jsonl.hpp"
 #include "argus/store/store.hpp"
+#include "argus/testing/temp_dir.hpp"
 
 namespace argus::store {
 namespace {
 
 namespace fs = std::filesystem;
 
-// A fresh directory under the system temp dir, removed with everything in it.
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "argus-store-test-XXXXXX").string();
-    if (mkdtemp(pattern.data()) == nullptr) {
-      throw std::runtime_error("mkdtemp failed");
-    }
-    path_ = pattern;
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  fs::path file(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
+using argus::testing::TempDir;
 
 std::string url_of(const fs::path& file) {
   return "sqlite://" + file.string();

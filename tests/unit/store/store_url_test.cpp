@@ -8,6 +8,7 @@
 #include <string>
 
 #include "argus/store/store.hpp"
+#include "argus/testing/temp_dir.hpp"
 
 namespace argus::store {
 namespace {
@@ -15,26 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 using Backend = StoreLocation::Backend;
 
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "argus-store-url-XXXXXX").string();
-    if (mkdtemp(pattern.data()) == nullptr) {
-      throw std::runtime_error("mkdtemp failed");
-    }
-    path_ = pattern;
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using argus::testing::TempDir;
 
 // Runs the test body with `dir` as the working directory, restoring the previous one after.
 class WorkingDirectory {
