@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <fstream>
 #include <limits>
 #include <thread>
 
 #include "argus/bus/endpoints.hpp"
 #include "argus/io/report_jsonl.hpp"
+#include "argus/io/state_jsonl.hpp"
 #include "argus/store/store.hpp"
 #include "child_process.hpp"
 #include "test_env.hpp"
@@ -22,7 +24,12 @@ using namespace std::chrono_literals;
 std::uint32_t test_domain() {
   const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
   const std::string name = test->name();
-  const std::uint32_t offset = name.rfind("OneBurn", 0) == 0 ? 0u : 1u;
+  std::uint32_t offset = 2;
+  if (name.rfind("OneBurn", 0) == 0) {
+    offset = 0;
+  } else if (name.rfind("BadInput", 0) == 0) {
+    offset = 1;
+  }
   return ARGUS_TEST_DOMAIN + offset;
 }
 
@@ -195,6 +202,50 @@ TEST_F(DaemonOverDds, BadInputIsRejectedWithAReasonAndTheDaemonKeepsGoing) {
   EXPECT_TRUE(store->track("95003").has_value());
   EXPECT_FALSE(store->track("95002").has_value());
   EXPECT_EQ(store->events(std::nullopt, 100).size(), 2u);
+}
+
+TEST_F(DaemonOverDds, RestartedDaemonResumesItsTracksFromTheStore) {
+  // The ODs before the burn go to a first daemon; a second daemon on the same store gets the
+  // rest. Only a track resumed from the store lets it compare the first OD after the burn.
+  const auto sim = (dir.path() / "sim.jsonl").string();
+  ASSERT_EQ(run_command({argus_bin, "simulate", "--out", sim}, dir.path(), "simulate", 60s), 0);
+  const auto before = dir.path() / "before.jsonl";
+  const auto after = dir.path() / "after.jsonl";
+  {
+    std::ifstream in(sim);
+    std::ofstream out_before(before);
+    std::ofstream out_after(after);
+    const auto burn_epoch = astro::Epoch::from_utc_iso("2026-03-02T07:00:00Z");
+    for (std::string line; std::getline(in, line);) {
+      const auto od = io::parse_state_line(line);
+      (od.state.epoch < burn_epoch ? out_before : out_after) << line << "\n";
+    }
+  }
+  {
+    auto first = start_daemon();
+    ASSERT_EQ(run_command(
+                  {argus_bin, "replay", before.string(), "--domain", std::to_string(test_domain())},
+                  dir.path(), "replay-before", 120s),
+              0);
+    stop_daemon(*first);
+    EXPECT_TRUE(store::open_store(store_url)->query_reports({}).empty());
+  }
+  auto second = std::make_unique<ChildProcess>(
+      std::vector<std::string>{argusd_bin, "--domain", std::to_string(test_domain()), "--store",
+                               store_url, "--http", "off"},
+      dir.path() / "argusd2.out", dir.path() / "argusd2.err");
+  ASSERT_TRUE(second->wait_for_log("argusd ready", 30s)) << second->stderr_text();
+  EXPECT_NE(second->stderr_text().find("2 tracks resumed"), std::string::npos)
+      << second->stderr_text();
+  ASSERT_EQ(
+      run_command({argus_bin, "replay", after.string(), "--domain", std::to_string(test_domain())},
+                  dir.path(), "replay-after", 120s),
+      0);
+  stop_daemon(*second);
+  const auto reports = store::open_store(store_url)->query_reports({});
+  ASSERT_EQ(reports.size(), 1u) << second->stderr_text();
+  EXPECT_EQ(reports.front().object_id, "90001");
+  EXPECT_EQ(reports.front().detected_before, astro::Epoch::from_utc_iso("2026-03-02T06:00:00Z"));
 }
 
 }  // namespace
