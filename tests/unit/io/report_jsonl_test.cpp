@@ -11,38 +11,14 @@
 #include <sstream>
 #include <string>
 
+#include "argus/testing/same_bits.hpp"
+
 namespace argus::io {
 namespace {
 
+using argus::testing::same_bits;
 using astro::Epoch;
 using nlohmann::json;
-
-::testing::AssertionResult same_bits(double a, double b) {
-  if (std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b)) {
-    return ::testing::AssertionSuccess();
-  }
-  std::ostringstream out;
-  out.precision(17);
-  out << a << " != " << b;
-  return ::testing::AssertionFailure() << out.str();
-}
-
-::testing::AssertionResult same_bits(const std::optional<double>& a,
-                                     const std::optional<double>& b) {
-  if (a.has_value() != b.has_value()) {
-    return ::testing::AssertionFailure() << "presence differs";
-  }
-  return a ? same_bits(*a, *b) : ::testing::AssertionSuccess();
-}
-
-::testing::AssertionResult same_bits(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  for (int i = 0; i < 3; ++i) {
-    if (auto r = same_bits(a[i], b[i]); !r) {
-      return r << " at " << i;
-    }
-  }
-  return ::testing::AssertionSuccess();
-}
 
 ManeuverReport sample_report() {
   ManeuverReport r;

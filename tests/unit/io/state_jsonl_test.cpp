@@ -13,21 +13,14 @@
 #include <utility>
 #include <vector>
 
+#include "argus/testing/same_bits.hpp"
+
 namespace argus::io {
 namespace {
 
+using argus::testing::same_bits;
 using astro::Epoch;
 using nlohmann::json;
-
-::testing::AssertionResult same_bits(double a, double b) {
-  if (std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b)) {
-    return ::testing::AssertionSuccess();
-  }
-  std::ostringstream out;
-  out.precision(17);
-  out << a << " != " << b;
-  return ::testing::AssertionFailure() << out.str();
-}
 
 // Any finite double, every exponent equally likely (random bit patterns).
 double random_finite(std::mt19937_64& rng) {
