@@ -5,9 +5,18 @@
 // The Earth-rotation nodes (12 h apart, ~60 us each) are cached per thread and shared by all
 // propagations over the same days; the "cold" variant clears that benefit by moving the epoch
 // by 30 days each iteration, so that it pays for them every time.
+//
+// One day of the LEO orbit takes ~9300 right-hand-side evaluations at the default tolerances
+// (rel 1e-12, abs 1e-6; two-body needs the same number: the count is set by the orbit and the
+// tolerance, not by the force model), so the figures divided by 9300 are the cost of one
+// evaluation. The spherical-harmonic terms run the AVX2/FMA kernel where the CPU has it; the
+// *_portable variants measure the portable recursion on the same CPU.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "argus/astro/constants.hpp"
 #include "argus/astro/force_model.hpp"
@@ -66,6 +75,30 @@ BENCHMARK_CAPTURE(BM_PropagateLeoOneDay, leo_stm, ForceModelPreset::Leo, true, f
 BENCHMARK_CAPTURE(BM_PropagateLeoOneDay, j2_stm, ForceModelPreset::J2, true, false)
     ->Unit(benchmark::kMillisecond);
 
+// The Leo preset's terms with the portable spherical-harmonic kernel, for comparison.
+void BM_PropagateLeoPortableOneDay(benchmark::State& state, bool with_stm) {
+  const Propagator propagator(
+      std::make_shared<const CompositeForceModel>(std::vector<std::shared_ptr<const ForceModel>>{
+          make_point_mass_gravity(),
+          make_spherical_harmonic_gravity(kLeoGravityDegree, kLeoGravityDegree,
+                                          GravityField::egm96(), HarmonicKernel::Portable),
+          make_drag(make_harris_priester_atmosphere(4), ObjectParameters{}.drag_m2kg),
+          make_sun_gravity(), make_moon_gravity()}));
+  const CartesianState start = leo_state(kEpoch);
+  for (auto _ : state) {
+    if (with_stm) {
+      benchmark::DoNotOptimize(propagator.propagate_with_stm(start, after(kEpoch, 86400.0)));
+    } else {
+      benchmark::DoNotOptimize(propagator.propagate_to(start, after(kEpoch, 86400.0)));
+    }
+  }
+  state.SetLabel(std::string("leo, portable harmonics kernel") + (with_stm ? " +STM" : ""));
+}
+BENCHMARK_CAPTURE(BM_PropagateLeoPortableOneDay, leo_portable, false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PropagateLeoPortableOneDay, leo_portable_stm, true)
+    ->Unit(benchmark::kMillisecond);
+
 void BM_ForceTerm(benchmark::State& state, std::shared_ptr<const ForceModel> term) {
   const CartesianState s = leo_state(kEpoch);
   int k = 0;
@@ -90,6 +123,30 @@ void BM_ForceTermPartials(benchmark::State& state, std::shared_ptr<const ForceMo
   state.SetLabel(std::string(term->name()));
 }
 
+// The acceleration and partials together, as the variational equations ask for them.
+void BM_ForceTermAccelerationAndPartials(benchmark::State& state,
+                                         std::shared_ptr<const ForceModel> term) {
+  const CartesianState s = leo_state(kEpoch);
+  Eigen::Vector3d a;
+  Eigen::Matrix3d da_dr;
+  Eigen::Matrix3d da_dv;
+  int k = 0;
+  for (auto _ : state) {
+    term->acceleration_and_partials(after(kEpoch, 0.37 * (++k % 1000)), s.position_m,
+                                    s.velocity_mps, a, da_dr, da_dv);
+    benchmark::DoNotOptimize(a);
+    benchmark::DoNotOptimize(da_dr);
+  }
+  state.SetLabel(std::string(term->name()));
+}
+
+BENCHMARK_CAPTURE(BM_ForceTermAccelerationAndPartials, egm96_12x12,
+                  make_spherical_harmonic_gravity(12, 12));
+BENCHMARK_CAPTURE(BM_ForceTermAccelerationAndPartials, leo_preset,
+                  make_force_model(ForceModelPreset::Leo));
+BENCHMARK_CAPTURE(BM_ForceTermAccelerationAndPartials, egm96_12x12_portable,
+                  make_spherical_harmonic_gravity(12, 12, GravityField::egm96(),
+                                                  HarmonicKernel::Portable));
 BENCHMARK_CAPTURE(BM_ForceTermPartials, egm96_12x12, make_spherical_harmonic_gravity(12, 12));
 BENCHMARK_CAPTURE(BM_ForceTermPartials, egm96_20x20, make_spherical_harmonic_gravity(20, 20));
 BENCHMARK_CAPTURE(BM_ForceTermPartials, drag_harris_priester,
@@ -99,6 +156,9 @@ BENCHMARK_CAPTURE(BM_ForceTerm, point_mass, make_point_mass_gravity());
 BENCHMARK_CAPTURE(BM_ForceTerm, j2, make_j2_gravity());
 BENCHMARK_CAPTURE(BM_ForceTerm, egm96_8x8, make_spherical_harmonic_gravity(8, 8));
 BENCHMARK_CAPTURE(BM_ForceTerm, egm96_12x12, make_spherical_harmonic_gravity(12, 12));
+BENCHMARK_CAPTURE(BM_ForceTerm, egm96_12x12_portable,
+                  make_spherical_harmonic_gravity(12, 12, GravityField::egm96(),
+                                                  HarmonicKernel::Portable));
 BENCHMARK_CAPTURE(BM_ForceTerm, egm96_20x20, make_spherical_harmonic_gravity(20, 20));
 BENCHMARK_CAPTURE(BM_ForceTerm, drag_exponential, make_drag(make_exponential_atmosphere(), 0.01));
 BENCHMARK_CAPTURE(BM_ForceTerm, drag_harris_priester,

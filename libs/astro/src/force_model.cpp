@@ -83,6 +83,25 @@ void CompositeForceModel::partials(Epoch t, const Eigen::Vector3d& position_m,
   }
 }
 
+void CompositeForceModel::acceleration_and_partials(Epoch t, const Eigen::Vector3d& position_m,
+                                                    const Eigen::Vector3d& velocity_mps,
+                                                    Eigen::Vector3d& acceleration_mps2,
+                                                    Eigen::Matrix3d& da_dr,
+                                                    Eigen::Matrix3d& da_dv) const {
+  acceleration_mps2.setZero();
+  da_dr.setZero();
+  da_dv.setZero();
+  Eigen::Vector3d term_a;
+  Eigen::Matrix3d term_dr;
+  Eigen::Matrix3d term_dv;
+  for (const auto& term : terms_) {
+    term->acceleration_and_partials(t, position_m, velocity_mps, term_a, term_dr, term_dv);
+    acceleration_mps2 += term_a;
+    da_dr += term_dr;
+    da_dv += term_dv;
+  }
+}
+
 void CompositeForceModel::discontinuities(Epoch from, Epoch to, std::vector<Epoch>& out) const {
   for (const auto& term : terms_) term->discontinuities(from, to, out);
 }
@@ -128,7 +147,8 @@ std::shared_ptr<const ForceModel> make_force_model(ForceModelPreset preset,
       // EGM96 12x12, Harris-Priester drag with the diurnal bulge, Sun and Moon. At 400 km the
       // field beyond 12x12 still moves the orbit by ~350 m per day (beyond 8x8: ~650 m, both
       // measured against 20x20), below what a 20 % density error does (~1 km): 12x12 is the
-      // balance between fidelity and the cost of the recursion (0.5 us of ~0.75 us/evaluation).
+      // balance between fidelity and the cost of the recursion (~0.1 us of ~0.25 us per
+      // evaluation with the AVX2 kernel, tools/bench/propagation_bench).
       terms.push_back(make_spherical_harmonic_gravity(kLeoGravityDegree, kLeoGravityDegree));
       terms.push_back(make_drag(make_harris_priester_atmosphere(4), object.drag_m2kg));
       terms.push_back(make_sun_gravity());

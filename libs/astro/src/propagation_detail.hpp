@@ -74,10 +74,11 @@ struct StateStmRhs {
     const Eigen::Vector3d r = y.segment<3>(0);
     const Eigen::Vector3d v = y.segment<3>(3);
     dydt.segment<3>(0) = v;
-    dydt.segment<3>(3) = force_model.acceleration(epoch, r, v);
+    Eigen::Vector3d a;
     Eigen::Matrix3d da_dr;
     Eigen::Matrix3d da_dv;
-    force_model.partials(epoch, r, v, da_dr, da_dv);
+    force_model.acceleration_and_partials(epoch, r, v, a, da_dr, da_dv);
+    dydt.segment<3>(3) = a;
     const Eigen::Map<const Matrix6d> phi(y.data() + 6);
     Eigen::Map<Matrix6d> dphi(dydt.data() + 6);
     dphi.topRows<3>() = phi.bottomRows<3>();

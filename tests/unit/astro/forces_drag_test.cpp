@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <vector>
 
 #include "argus/astro/constants.hpp"
 #include "argus/astro/forces/drag.hpp"
@@ -108,6 +110,101 @@ TEST(Drag, OpposesTheVelocityRelativeToTheCorotatingAir) {
   }
   EXPECT_LT((da_dr - numeric_dr).norm(), 1e-3 * numeric_dr.norm()) << da_dr << "\nvs\n"
                                                                    << numeric_dr;
+}
+
+// Central differences of the density, 10 m steps: truncation (h/H)^2 / 6 < 2e-8 for H >= 30 km,
+// which also bounds how much of the vertical gradient leaks into the horizontal components.
+Eigen::Vector3d density_gradient_by_differences(const Atmosphere& atmosphere, Epoch t,
+                                                const Eigen::Vector3d& r) {
+  Eigen::Vector3d gradient;
+  for (int j = 0; j < 3; ++j) {
+    Eigen::Vector3d d = Eigen::Vector3d::Zero();
+    d[j] = 10.0;
+    gradient[j] = (atmosphere.density_kgm3(t, r + d) - atmosphere.density_kgm3(t, r - d)) / 20.0;
+  }
+  return gradient;
+}
+
+// The analytic density gradients (which the drag partials use) against central differences,
+// the horizontal part (the diurnal bulge, ~1e-3 of the vertical one) checked on its own.
+TEST(Atmosphere, AnalyticDensityGradientsMatchDifferences) {
+  const Epoch t = test::after(5000.0);
+  const Eigen::Vector3d sun = sun_position_gcrf(t).normalized();
+  // Directions from the bulge to the anti-bulge side, and altitudes inside table layers (the
+  // profiles' slopes jump at the layer bases, where no gradient is defined).
+  const std::vector<Eigen::Vector3d> directions = {
+      sun, -sun, Eigen::Vector3d(0.3, -0.8, 0.5).normalized(), sun.cross(Eigen::Vector3d::UnitZ()),
+      Eigen::Vector3d(-0.2, 0.1, -0.97).normalized()};
+  const std::vector<std::shared_ptr<const Atmosphere>> atmospheres = {
+      make_exponential_atmosphere(), make_harris_priester_atmosphere(2),
+      make_harris_priester_atmosphere(3), make_harris_priester_atmosphere(4),
+      make_harris_priester_atmosphere(6)};
+  for (const auto& atmosphere : atmospheres) {
+    for (const Eigen::Vector3d& direction : directions) {
+      for (const double altitude_m : {215e3, 405e3, 467e3, 612e3}) {
+        const Eigen::Vector3d r = at_altitude(t, direction, altitude_m);
+        Eigen::Vector3d analytic;
+        const double rho = atmosphere->density_and_gradient(t, r, analytic);
+        EXPECT_EQ(rho, atmosphere->density_kgm3(t, r));
+        const Eigen::Vector3d numeric = density_gradient_by_differences(*atmosphere, t, r);
+        EXPECT_LT((analytic - numeric).norm(), 1e-6 * numeric.norm())
+            << atmosphere->name() << " at " << altitude_m << " m, " << direction.transpose();
+        const Eigen::Vector3d up = r.normalized();
+        const Eigen::Vector3d horizontal_analytic = analytic - analytic.dot(up) * up;
+        const Eigen::Vector3d horizontal_numeric = numeric - numeric.dot(up) * up;
+        EXPECT_LT((horizontal_analytic - horizontal_numeric).norm(),
+                  1e-4 * horizontal_numeric.norm() + 1e-7 * numeric.norm())
+            << atmosphere->name() << " at " << altitude_m << " m, " << direction.transpose();
+      }
+    }
+  }
+  // Above the Harris-Priester table: no density, no gradient.
+  Eigen::Vector3d above;
+  EXPECT_EQ(make_harris_priester_atmosphere(4)->density_and_gradient(t, at_altitude(t, sun, 1200e3),
+                                                                     above),
+            0.0);
+  EXPECT_EQ(above, Eigen::Vector3d::Zero());
+}
+
+// The drag partials (analytic: co-rotation, the quadratic law and the full density gradient)
+// against central differences of the acceleration, position and velocity.
+TEST(Drag, AnalyticPartialsMatchDifferencesOfTheAcceleration) {
+  const Epoch t = test::after(5000.0);
+  const Eigen::Vector3d sun = sun_position_gcrf(t).normalized();
+  for (const auto& atmosphere :
+       {make_exponential_atmosphere(), make_harris_priester_atmosphere(4)}) {
+    const auto drag = make_drag(atmosphere, 0.02);
+    for (const Eigen::Vector3d& direction :
+         {Eigen::Vector3d(sun), Eigen::Vector3d(0.3, -0.8, 0.5).normalized()}) {
+      const Eigen::Vector3d r = at_altitude(t, direction, 405e3);
+      // A circular-speed velocity across the radius.
+      const Eigen::Vector3d v =
+          7670.0 * direction.cross(Eigen::Vector3d(0.1, 0.2, 0.97)).normalized();
+      Eigen::Vector3d a;
+      Eigen::Matrix3d da_dr, da_dv;
+      drag->acceleration_and_partials(t, r, v, a, da_dr, da_dv);
+      EXPECT_LT((a - drag->acceleration(t, r, v)).norm(), 1e-15 * a.norm());
+      Eigen::Matrix3d separate_dr, separate_dv;
+      drag->partials(t, r, v, separate_dr, separate_dv);
+      EXPECT_EQ(separate_dr, da_dr);
+      EXPECT_EQ(separate_dv, da_dv);
+      Eigen::Matrix3d numeric_dr, numeric_dv;
+      for (int j = 0; j < 3; ++j) {
+        Eigen::Vector3d dr = Eigen::Vector3d::Zero();
+        dr[j] = 10.0;
+        numeric_dr.col(j) =
+            (drag->acceleration(t, r + dr, v) - drag->acceleration(t, r - dr, v)) / 20.0;
+        Eigen::Vector3d dv = Eigen::Vector3d::Zero();
+        dv[j] = 0.01;
+        numeric_dv.col(j) =
+            (drag->acceleration(t, r, v + dv) - drag->acceleration(t, r, v - dv)) / 0.02;
+      }
+      EXPECT_LT((da_dr - numeric_dr).norm(), 1e-6 * numeric_dr.norm()) << atmosphere->name() << "\n"
+                                                                       << da_dr << "\nvs\n"
+                                                                       << numeric_dr;
+      EXPECT_LT((da_dv - numeric_dv).norm(), 1e-8 * numeric_dv.norm()) << atmosphere->name();
+    }
+  }
 }
 
 }  // namespace

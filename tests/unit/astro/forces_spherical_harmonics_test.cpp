@@ -280,5 +280,51 @@ TEST(SphericalHarmonicGravity, ForceTermRotatesIntoItrf) {
   }
 }
 
+// The AVX2/FMA kernels (column-wise recursion) against the portable row-wise one: the same sums
+// in another order, so they agree to rounding, for every degree/order shape the column pairing
+// handles (even and odd order counts, order below degree, order 0).
+TEST(SphericalHarmonicGravity, SimdKernelsAgreeWithThePortableOne) {
+  if (!harmonic_simd_kernel_available()) GTEST_SKIP() << "no AVX2/FMA on this CPU";
+  const GravityField& field = GravityField::egm96();
+  const std::vector<std::pair<int, int>> shapes = {{2, 0},  {2, 2},  {3, 1},   {8, 8},   {12, 12},
+                                                   {12, 5}, {12, 0}, {13, 13}, {20, 20}, {20, 7}};
+  for (const auto& [degree, order] : shapes) {
+    for (const Eigen::Vector3d& r : kPositions) {
+      const Eigen::Vector3d fast =
+          spherical_harmonic_acceleration(field, degree, order, r, HarmonicKernel::Fastest);
+      const Eigen::Vector3d portable =
+          spherical_harmonic_acceleration(field, degree, order, r, HarmonicKernel::Portable);
+      EXPECT_LT((fast - portable).norm(), 1e-14 * portable.norm())
+          << degree << "x" << order << " at " << r.transpose();
+      const Eigen::Matrix3d fast_jacobian = spherical_harmonic_acceleration_jacobian(
+          field, degree, order, r, HarmonicKernel::Fastest);
+      const Eigen::Matrix3d portable_jacobian = spherical_harmonic_acceleration_jacobian(
+          field, degree, order, r, HarmonicKernel::Portable);
+      EXPECT_LT((fast_jacobian - portable_jacobian).norm(), 1e-14 * portable_jacobian.norm())
+          << degree << "x" << order << " at " << r.transpose();
+    }
+  }
+}
+
+// The STM path takes acceleration and partials from one recursion: they must be those of the
+// separate calls.
+TEST(SphericalHarmonicGravity, AccelerationAndPartialsTogetherMatchTheSeparateCalls) {
+  const Epoch t = test::after(43200.0 * 3 + 1234.5);
+  for (const int degree : {4, 12, 20}) {
+    const auto term = make_spherical_harmonic_gravity(degree, degree);
+    for (const Eigen::Vector3d& r : kPositions) {
+      Eigen::Vector3d a;
+      Eigen::Matrix3d da_dr, da_dv;
+      term->acceleration_and_partials(t, r, Eigen::Vector3d(1e3, 7e3, 0.0), a, da_dr, da_dv);
+      const Eigen::Vector3d expected = term->acceleration(t, r, {});
+      Eigen::Matrix3d expected_dr, expected_dv;
+      term->partials(t, r, {}, expected_dr, expected_dv);
+      EXPECT_LT((a - expected).norm(), 1e-14 * expected.norm()) << degree << " " << r.transpose();
+      EXPECT_LT((da_dr - expected_dr).norm(), 1e-14 * expected_dr.norm()) << degree;
+      EXPECT_EQ(da_dv, Eigen::Matrix3d::Zero());
+    }
+  }
+}
+
 }  // namespace
 }  // namespace argus::astro

@@ -87,5 +87,20 @@ TEST(ThirdBodyGravity, PartialsMatchFiniteDifferences) {
   }
 }
 
+TEST(ThirdBodyGravity, AccelerationAndPartialsTogetherMatchTheSeparateCalls) {
+  const Eigen::Vector3d r(6778e3, -200e3, 300e3);
+  for (const auto& body : {make_sun_gravity(), make_moon_gravity()}) {
+    Eigen::Vector3d a;
+    Eigen::Matrix3d da_dr, da_dv;
+    body->acceleration_and_partials(test::kTestEpoch, r, {}, a, da_dr, da_dv);
+    const Eigen::Vector3d expected = body->acceleration(test::kTestEpoch, r, {});
+    Eigen::Matrix3d expected_dr, expected_dv;
+    body->partials(test::kTestEpoch, r, {}, expected_dr, expected_dv);
+    EXPECT_LT((a - expected).norm(), 1e-12 * expected.norm()) << body->name();
+    EXPECT_LT((da_dr - expected_dr).norm(), 1e-14 * expected_dr.norm()) << body->name();
+    EXPECT_EQ(da_dv, Eigen::Matrix3d::Zero());
+  }
+}
+
 }  // namespace
 }  // namespace argus::astro

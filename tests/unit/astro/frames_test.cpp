@@ -4,11 +4,14 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "argus/astro/earth_orientation.hpp"
 
@@ -411,6 +414,40 @@ TEST(EarthOrientationTable, InstalledTableDrivesItrfConversions) {
   // And zero EOP is off by the ~0.44 s of UT1 - UTC and the polar motion: ~200 m here.
   EXPECT_GT((zero_eop.position_m - by_hand.position_m).norm(), 100.0);
   EXPECT_EQ(EarthOrientation::installed(), nullptr);
+}
+
+// The interpolated rotation of the force models (12 h nodes, cubic in the slow part, the Earth
+// rotation angle exact) against the full IAU 2006/2000A matrix, with zero EOP: within 1e-10 rad
+// everywhere (an orientation error of 1e-10 rad moves a LEO point by 0.7 mm), including at the
+// nodes and across the points where the interpolation switches nodes.
+TEST(GcrfToItrfInterpolated, StaysWithin1e10RadOfTheFullRotation) {
+  EarthOrientation::clear();
+  constexpr std::int64_t kNode_ns = 43'200'000'000'000LL;
+  constexpr Epoch kStart = Epoch::from_tai_ns(825'681'600'000'000'000LL);  // ~2026-03
+  const std::int64_t first_node = (kStart.tai_ns() / kNode_ns + 1) * kNode_ns;
+  std::vector<std::int64_t> epochs_ns;
+  for (int i = 0; i < 1000; ++i) {  // 3 days at an interval incommensurate with the nodes
+    epochs_ns.push_back(kStart.tai_ns() + static_cast<std::int64_t>(i) * 259'300'000'000LL);
+  }
+  for (int k = 0; k < 6; ++k) {
+    for (const std::int64_t at :
+         {first_node + k * kNode_ns, first_node + k * kNode_ns + kNode_ns / 2}) {
+      for (const std::int64_t d : {-1LL, 0LL, 1LL}) epochs_ns.push_back(at + d);
+    }
+  }
+  double worst_rad = 0.0;
+  for (const std::int64_t ns : epochs_ns) {
+    const Epoch t = Epoch::from_tai_ns(ns);
+    const Eigen::Matrix3d full = gcrf_to_itrf_matrix(t, EarthOrientationParameters{});
+    const Eigen::Matrix3d fast = gcrf_to_itrf_matrix_interpolated(t);
+    // For a small rotation R = I + [theta x] + O(theta^2), |R - I|_F = sqrt(2) theta.
+    const double angle_rad =
+        (fast * full.transpose() - Eigen::Matrix3d::Identity()).norm() / std::sqrt(2.0);
+    worst_rad = std::max(worst_rad, angle_rad);
+    EXPECT_LT((fast * fast.transpose() - Eigen::Matrix3d::Identity()).norm(), 1e-13);
+  }
+  EXPECT_LT(worst_rad, 1e-10);
+  EXPECT_GT(worst_rad, 1e-13);  // it is an interpolation, not the full matrix again
 }
 
 }  // namespace

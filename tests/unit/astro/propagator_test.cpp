@@ -415,5 +415,27 @@ TEST(FullModel, StmMatchesFiniteDifferencesWithDragAndHarmonics) {
   }
 }
 
+// The variational equations take acceleration and partials from one call per term; for the
+// composite presets that must be the sum of the separate calls.
+TEST(ForceModelPreset, AccelerationAndPartialsTogetherMatchTheSeparateCalls) {
+  const CartesianState s =
+      test::state_from_elements(kTestEpoch, Elements{6778e3, 0.001, 0.9, 0.3, 0.5, 0.2});
+  const Epoch t = test::after(777.7);
+  for (const auto preset : {ForceModelPreset::TwoBody, ForceModelPreset::J2, ForceModelPreset::Leo,
+                            ForceModelPreset::Geo}) {
+    const auto model = make_force_model(preset);
+    Eigen::Vector3d a;
+    Eigen::Matrix3d da_dr, da_dv;
+    model->acceleration_and_partials(t, s.position_m, s.velocity_mps, a, da_dr, da_dv);
+    const Eigen::Vector3d expected = model->acceleration(t, s.position_m, s.velocity_mps);
+    Eigen::Matrix3d expected_dr, expected_dv;
+    model->partials(t, s.position_m, s.velocity_mps, expected_dr, expected_dv);
+    EXPECT_LT((a - expected).norm(), 1e-14 * expected.norm()) << to_string(preset);
+    EXPECT_LT((da_dr - expected_dr).norm(), 1e-13 * expected_dr.norm()) << to_string(preset);
+    EXPECT_LT((da_dv - expected_dv).norm(), 1e-13 * expected_dv.norm() + 1e-30)
+        << to_string(preset);
+  }
+}
+
 }  // namespace
 }  // namespace argus::astro

@@ -44,14 +44,29 @@ namespace {
 // geocentric latitude, rho = a b / sqrt(b^2 cos^2 + a^2 sin^2). It differs from the geodetic
 // height by h (1 - cos delta), delta <= f sin 2 phi ~ 0.19 deg the angle between the normal and
 // the radius: < 3 m at 500 km, a 0.005 % density change, for one square root and no trigonometry.
-double density_altitude_m(Epoch t, const Eigen::Vector3d& position_gcrf_m) {
-  const Eigen::Vector3d r = detail::gcrf_to_itrf_fast(t) * position_gcrf_m;
+//
+// Only the ITRF z of the position enters (|r| is the same in both frames), so only the third
+// row of the rotation is applied. With `gradient`, also d(h)/d(r_gcrf): for q = z^2/r^2 and
+// D = b^2 (1 - q) + a^2 q, radius = a b D^(-1/2), d(radius)/dq = -radius (a^2 - b^2) / (2 D),
+// dq/dr = 2 z/r^2 dz/dr - 2 z^2/r^4 r, dz/dr = the rotation's third row.
+double density_altitude_m(Epoch t, const Eigen::Vector3d& position_gcrf_m,
+                          Eigen::Vector3d* gradient = nullptr) {
+  const Eigen::Vector3d z_axis = detail::gcrf_to_itrf_fast(t).row(2).transpose();
   constexpr double a = constants::kWgs84Radius_m;
   constexpr double b = a * (1.0 - constants::kWgs84Flattening);
-  const double r2 = r.squaredNorm();
-  const double sin2 = r.z() * r.z() / r2;
-  const double radius = a * b / std::sqrt(b * b * (1.0 - sin2) + a * a * sin2);
-  return std::sqrt(r2) - radius;
+  const double z = z_axis.dot(position_gcrf_m);
+  const double r2 = position_gcrf_m.squaredNorm();
+  const double r_norm = std::sqrt(r2);
+  const double sin2 = z * z / r2;
+  const double d = b * b * (1.0 - sin2) + a * a * sin2;
+  const double radius = a * b / std::sqrt(d);
+  if (gradient != nullptr) {
+    const double dradius_dq = -0.5 * radius * (a * a - b * b) / d;
+    const Eigen::Vector3d dq_dr =
+        (2.0 * z / r2) * z_axis - (2.0 * z * z / (r2 * r2)) * position_gcrf_m;
+    *gradient = position_gcrf_m / r_norm - dradius_dq * dq_dr;
+  }
+  return r_norm - radius;
 }
 
 struct ExponentialLayer {
@@ -79,6 +94,25 @@ class ExponentialAtmosphere final : public Atmosphere {
   std::string_view name() const override { return "exponential"; }
   double density_kgm3(Epoch t, const Eigen::Vector3d& position_gcrf_m) const override {
     return exponential_atmosphere_density_kgm3(density_altitude_m(t, position_gcrf_m));
+  }
+  // Within a layer d(rho)/dh = -rho / H (Vallado eq. 8-33 differentiated); zero below 0 km,
+  // where the table is held constant.
+  double density_and_gradient(Epoch t, const Eigen::Vector3d& position_gcrf_m,
+                              Eigen::Vector3d& gradient_kgm4) const override {
+    Eigen::Vector3d dh_dr;
+    const double altitude_m = density_altitude_m(t, position_gcrf_m, &dh_dr);
+    const double rho = exponential_atmosphere_density_kgm3(altitude_m);
+    if (altitude_m <= 0.0) {
+      gradient_kgm4.setZero();
+      return rho;
+    }
+    const double h_km = altitude_m * 1e-3;
+    std::size_t i = kExponentialLayers.size() - 1;
+    while (i > 0 && h_km < kExponentialLayers[i].base_km) {
+      --i;
+    }
+    gradient_kgm4 = (-rho / (kExponentialLayers[i].scale_height_km * 1e3)) * dh_dr;
+    return rho;
   }
   // The table is discontinuous by up to a few per cent at its layer bases.
   int boundary_count() const override { return static_cast<int>(kExponentialLayers.size()) - 1; }
@@ -135,15 +169,28 @@ class HarrisPriesterAtmosphere final : public Atmosphere {
   std::string_view name() const override { return "harris-priester"; }
 
   double density_kgm3(Epoch t, const Eigen::Vector3d& r) const override {
-    const double altitude_km = density_altitude_m(t, r) * 1e-3;
-    if (altitude_km >= kHarrisPriester.back().altitude_km) return 0.0;
-    // Layer i with h_i <= h < h_(i+1); below the table, extend its first layer.
-    const auto upper = std::upper_bound(
-        kHarrisPriester.begin(), kHarrisPriester.end(), altitude_km,
-        [](double h, const HarrisPriesterRow& row) { return h < row.altitude_km; });
-    const std::size_t i = upper == kHarrisPriester.begin()
-                              ? 0
-                              : static_cast<std::size_t>(upper - kHarrisPriester.begin()) - 1;
+    return evaluate(t, r, nullptr);
+  }
+  double density_and_gradient(Epoch t, const Eigen::Vector3d& r,
+                              Eigen::Vector3d& gradient_kgm4) const override {
+    return evaluate(t, r, &gradient_kgm4);
+  }
+
+ private:
+  // The density, and with `gradient` its exact gradient: with rho = rho_m + (rho_M - rho_m) w,
+  // d(rho_m)/dh = -rho_m / H_m per layer (likewise rho_M), w = c^(n/2), c = (1 + cos psi) / 2,
+  // dw/dr = (n/2) (w / c) dc/dr and d(cos psi)/dr = (u - cos psi r/|r|) / |r|, u the apex.
+  double evaluate(Epoch t, const Eigen::Vector3d& r, Eigen::Vector3d* gradient) const {
+    Eigen::Vector3d dh_dr;
+    const double altitude_km =
+        density_altitude_m(t, r, gradient != nullptr ? &dh_dr : nullptr) * 1e-3;
+    if (altitude_km >= kHarrisPriester.back().altitude_km) {
+      if (gradient != nullptr) {
+        gradient->setZero();
+      }
+      return 0.0;
+    }
+    const std::size_t i = layer_index(altitude_km);
     const HarrisPriesterRow& lo = kHarrisPriester[i];
     // Exponential interpolation with the layer's own scale heights (M&G eq. 3.103):
     // rho(h) = rho_i exp((h_i - h)/H_i), H_i = (h_i - h_(i+1)) / ln(rho_(i+1)/rho_i).
@@ -155,16 +202,53 @@ class HarrisPriesterAtmosphere final : public Atmosphere {
     const Eigen::Vector3d sun = detail::sun_position_fast(t).normalized();
     const Eigen::Vector3d apex(sun.x() * kCosLag - sun.y() * kSinLag,
                                sun.y() * kCosLag + sun.x() * kSinLag, sun.z());
-    // cos^n(psi/2) = ((1 + cos psi)/2)^(n/2) (M&G eq. 3.105), n even.
-    const double cos_psi = r.dot(apex) / r.norm();
+    // cos^n(psi/2) = ((1 + cos psi)/2)^(n/2) (M&G eq. 3.105).
+    const double inv_r = 1.0 / r.norm();
+    const double cos_psi = r.dot(apex) * inv_r;
     const double half = std::max(0.0, 0.5 * (1.0 + cos_psi));
     double weight = 1.0;
     for (int k = 0; k < cos_exponent_ / 2; ++k) weight *= half;
     if (cos_exponent_ % 2 == 1) weight *= std::sqrt(half);
+    if (gradient != nullptr) {
+      // inverse_scale_* are per km; h in m below.
+      const double drho_dh = -1e-3 * (inverse_scale_min_[i] * rho_min * (1.0 - weight) +
+                                      inverse_scale_max_[i] * rho_max * weight);
+      Eigen::Vector3d dweight_dr = Eigen::Vector3d::Zero();
+      if (half > 0.0) {
+        const Eigen::Vector3d dcos_dr = (apex - cos_psi * inv_r * r) * inv_r;
+        dweight_dr = (0.5 * cos_exponent_ * weight / half * 0.5) * dcos_dr;
+      }
+      *gradient = 1e-12 * (drho_dh * dh_dr + (rho_max - rho_min) * dweight_dr);
+    }
     return (rho_min + (rho_max - rho_min) * weight) * 1e-12;
   }
 
- private:
+  // Layer i with h_i <= h < h_(i+1); below the table, its first layer is extended. The table
+  // is uniform in three runs (10 km to 300 km, 20 km to 800 km, 40 km to 1000 km): the index is
+  // computed from those and then checked against the table's own altitudes (a binary search was
+  // ~3 % of a LEO right-hand side).
+  static std::size_t layer_index(double altitude_km) {
+    double guess = 0.0;
+    if (altitude_km >= 800.0) {
+      guess = 44.0 + (altitude_km - 800.0) / 40.0;
+    } else if (altitude_km >= 300.0) {
+      guess = 19.0 + (altitude_km - 300.0) / 20.0;
+    } else if (altitude_km >= 130.0) {
+      guess = 2.0 + (altitude_km - 130.0) / 10.0;
+    } else if (altitude_km >= 120.0) {
+      guess = 1.0;
+    }
+    constexpr std::size_t kLast = kHarrisPriester.size() - 2;  // the top layer's base
+    std::size_t i = std::min(static_cast<std::size_t>(std::max(guess, 0.0)), kLast);
+    while (i < kLast && altitude_km >= kHarrisPriester[i + 1].altitude_km) {
+      ++i;
+    }
+    while (i > 0 && altitude_km < kHarrisPriester[i].altitude_km) {
+      --i;
+    }
+    return i;
+  }
+
   // The bulge lags the sub-solar point by 30 deg in right ascension.
   static constexpr double kLag_rad = 30.0 * constants::kPi / 180.0;
   static inline const double kCosLag = std::cos(kLag_rad);
@@ -196,13 +280,22 @@ class Drag final : public ForceModel {
   // With v_r = v - w x r and a = -1/2 rho B |v_r| v_r (Montenbruck & Gill sec. 7.3.3):
   //   da/dv = -1/2 rho B (|v_r| I + v_r v_r^T / |v_r|),
   //   da/dr = -da/dv [w x] - 1/2 B |v_r| v_r (grad rho)^T,
-  // the density gradient by central differences along the radius (the horizontal gradient,
-  // the diurnal bulge, is ~1e-3 of it and left out). Two density evaluations instead of twelve
-  // accelerations.
+  // grad rho from the atmosphere (Atmosphere::density_and_gradient: exact for the two built-in
+  // ones, one density evaluation instead of the twelve accelerations of differences).
   void partials(Epoch t, const Eigen::Vector3d& position_m, const Eigen::Vector3d& velocity_mps,
                 Eigen::Matrix3d& da_dr, Eigen::Matrix3d& da_dv) const override {
-    const double rho = atmosphere_->density_kgm3(t, position_m);
+    Eigen::Vector3d acceleration_mps2;
+    acceleration_and_partials(t, position_m, velocity_mps, acceleration_mps2, da_dr, da_dv);
+  }
+
+  void acceleration_and_partials(Epoch t, const Eigen::Vector3d& position_m,
+                                 const Eigen::Vector3d& velocity_mps,
+                                 Eigen::Vector3d& acceleration_mps2, Eigen::Matrix3d& da_dr,
+                                 Eigen::Matrix3d& da_dv) const override {
+    Eigen::Vector3d grad_rho;
+    const double rho = atmosphere_->density_and_gradient(t, position_m, grad_rho);
     if (rho <= 0.0) {
+      acceleration_mps2.setZero();
       da_dr.setZero();
       da_dv.setZero();
       return;
@@ -210,17 +303,13 @@ class Drag final : public ForceModel {
     const Eigen::Vector3d omega(0.0, 0.0, constants::kEarthRotation_radps);
     const Eigen::Vector3d v_rel = velocity_mps - omega.cross(position_m);
     const double speed = v_rel.norm();
+    acceleration_mps2 = (-0.5 * rho * drag_m2kg_ * speed) * v_rel;
     da_dv = -0.5 * rho * drag_m2kg_ *
             (speed * Eigen::Matrix3d::Identity() + v_rel * v_rel.transpose() / speed);
     Eigen::Matrix3d omega_cross;
     omega_cross << 0.0, -omega.z(), omega.y(), omega.z(), 0.0, -omega.x(), -omega.y(), omega.x(),
         0.0;
-    const Eigen::Vector3d up = position_m.normalized();
-    constexpr double kStep_m = 100.0;
-    const double drho_dh = (atmosphere_->density_kgm3(t, position_m + kStep_m * up) -
-                            atmosphere_->density_kgm3(t, position_m - kStep_m * up)) /
-                           (2.0 * kStep_m);
-    da_dr = -da_dv * omega_cross - (0.5 * drag_m2kg_ * speed * drho_dh) * v_rel * up.transpose();
+    da_dr = -da_dv * omega_cross - (0.5 * drag_m2kg_ * speed) * v_rel * grad_rho.transpose();
   }
 
   int switching_function_count() const override { return atmosphere_->boundary_count(); }
@@ -236,6 +325,18 @@ class Drag final : public ForceModel {
 };
 
 }  // namespace
+
+double Atmosphere::density_and_gradient(Epoch t, const Eigen::Vector3d& position_gcrf_m,
+                                        Eigen::Vector3d& gradient_kgm4) const {
+  // Central differences over +-100 m: (100 m / H)^2 ~ 1e-6 truncation at H = 50 km.
+  const Eigen::Vector3d up = position_gcrf_m.normalized();
+  constexpr double kStep_m = 100.0;
+  const double drho_dh = (density_kgm3(t, position_gcrf_m + kStep_m * up) -
+                          density_kgm3(t, position_gcrf_m - kStep_m * up)) /
+                         (2.0 * kStep_m);
+  gradient_kgm4 = drho_dh * up;
+  return density_kgm3(t, position_gcrf_m);
+}
 
 double exponential_atmosphere_density_kgm3(double altitude_m) {
   const double h_km = std::max(0.0, altitude_m * 1e-3);

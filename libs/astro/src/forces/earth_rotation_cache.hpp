@@ -7,9 +7,11 @@
 // angle turns fast, and it is linear in UT1, so we write M(t) = W(t) R3(theta(t)) Q'(t) with
 // theta(t) = omega_ERA t (t in TAI seconds since J2000) and Q'(t) = R3(-theta) W^T M(t) holding
 // everything slow: precession-nutation, and ERA - theta (i.e. UT1 - TAI). Q' and the polar motion
-// W are computed exactly (frames.hpp) at nodes every 12 hours and interpolated quadratically
-// through the three nearest nodes; the interpolation error is below 1e-9 rad (the fastest
-// nutation terms with amplitude > 0.01" have periods of 9 to 14 days: A w^3 h^3 / 15.6 < 2e-4").
+// W are computed exactly (frames.hpp) at nodes every 12 hours and interpolated (cubic, through
+// the four nodes around t); the interpolation error is below 1e-10 rad (measured: 4.6e-11 rad; the
+// fastest nutation terms with amplitude > 0.01" have periods of 9 to 14 days). The Earth
+// rotation angle theta is exact: cos and sin of the node's angle composed with those of the
+// offset (a one-minute table and a short Taylor series, no libm call).
 //
 // Nodes are cached per thread (so the force models stay const and lock-free) and reused by every
 // later propagation over the same days. The installed EOP table is re-read every 1024 calls, so

@@ -15,4 +15,13 @@ namespace argus::astro::detail {
 Eigen::Vector3d sun_position_fast(Epoch epoch);
 Eigen::Vector3d moon_position_fast(Epoch epoch);
 
+// The interpolated position and s / |s|^3 (the indirect term of a third body's perturbation,
+// the same for every orbit at that epoch), kept for the last epoch asked for.
+struct EphemerisPoint {
+  Eigen::Vector3d position_m;
+  Eigen::Vector3d position_over_cube_m2;  // s / |s|^3 [1/m^2]
+};
+const EphemerisPoint& sun_point_fast(Epoch epoch);
+const EphemerisPoint& moon_point_fast(Epoch epoch);
+
 }  // namespace argus::astro::detail

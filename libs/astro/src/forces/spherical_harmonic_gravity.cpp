@@ -11,6 +11,16 @@
 #include "argus/astro/forces/gravity.hpp"
 #include "forces/earth_rotation_cache.hpp"
 
+// The x86-64 AVX2/FMA kernels (see harmonic_sums_avx2), chosen at run time; defining
+// ARGUS_HARMONICS_NO_SIMD builds the portable recursion only.
+#if !defined(ARGUS_HARMONICS_NO_SIMD) && defined(__x86_64__) && \
+    (defined(__GNUC__) || defined(__clang__))
+#define ARGUS_HARMONICS_AVX2 1
+#include <immintrin.h>
+#else
+#define ARGUS_HARMONICS_AVX2 0
+#endif
+
 namespace argus::astro {
 
 GravityField::GravityField(double mu_m3s2, double radius_m, int max_degree)
@@ -122,6 +132,11 @@ struct UnnormalisedField {
   std::vector<double> c;
   std::vector<double> s;
   std::vector<LinearForms> forms;  // at tri(p, k), p = 3 .. degree + 1, k = 0 .. order + 1
+  // The same forms as three flat arrays of (V weight, W weight) at 2 tri(p, k), so that one
+  // 4-lane load holds the weights of orders k and k + 1 (the AVX2 kernel).
+  std::vector<double> flat_x;
+  std::vector<double> flat_y;
+  std::vector<double> flat_z;
 
   UnnormalisedField(const GravityField& field, int degree_in, int order_in)
       : mu(field.mu_m3s2()), radius(field.radius_m()), degree(degree_in), order(order_in) {
@@ -157,6 +172,62 @@ struct UnnormalisedField {
         }
       }
     }
+    // Flat copies, padded with zeros to degree + 2 so that the Jacobian's sums (one degree
+    // higher) may run the acceleration's over the same table.
+    const std::size_t padded = 2 * (tri(degree + 2, degree + 2) + 1);
+    for (std::vector<double>* flat : {&flat_x, &flat_y, &flat_z}) flat->assign(padded, 0.0);
+    for (std::size_t i = 0; i < forms.size(); ++i) {
+      for (int lane = 0; lane < 2; ++lane) {
+        flat_x[2 * i + static_cast<std::size_t>(lane)] = forms[i].x[lane];
+        flat_y[2 * i + static_cast<std::size_t>(lane)] = forms[i].y[lane];
+        flat_z[2 * i + static_cast<std::size_t>(lane)] = forms[i].z[lane];
+      }
+    }
+    build_hessian_forms(padded);
+  }
+
+  // The Hessian as linear forms in V, W at degree p + 1 (see jacobian_unnormalised for the
+  // relations): the derivative of form (p, k) needs V, W at (p+1, k-1), (p+1, k), (p+1, k+1),
+  // so each table entry (n, j) collects the weights of every derivative it enters, for
+  // xx, xy, xz, yy, yz, zz. Then the Jacobian is six dot products with the table, like the
+  // acceleration, instead of ~15 operations per (p, k).
+  std::array<std::vector<double>, 6> hessian;  // (V, W) weights at 2 tri(n, j)
+  void build_hessian_forms(std::size_t padded) {
+    for (std::vector<double>& h : hessian) h.assign(padded, 0.0);
+    // K(l) = (l_W, -l_V): sum over lanes of l o (-u_W, u_V) = u o K(l).
+    auto add = [this](int component, int n, int j, double weight_v, double weight_w) {
+      const std::size_t i = 2 * tri(n, j);
+      hessian[static_cast<std::size_t>(component)][i] += weight_v;
+      hessian[static_cast<std::size_t>(component)][i + 1] += weight_w;
+    };
+    enum { kXX, kXY, kXZ, kYY, kYZ, kZZ };
+    const int top_p = degree + 1;
+    const int top_k = std::min(order + 1, top_p);
+    for (int p = 3; p <= top_p; ++p) {
+      for (int k = 1; k <= std::min(p, top_k); ++k) {
+        const LinearForms& l = forms[tri(p, k)];
+        const double hf = 0.5 * (p - k + 1.0) * (p - k + 2.0);
+        const double dz_factor = p - k + 1.0;
+        // dx = hf down - up/2; dy = J(hf down + up/2); dz = -c same.
+        add(kXX, p + 1, k - 1, hf * l.x[0], hf * l.x[1]);
+        add(kXX, p + 1, k + 1, -0.5 * l.x[0], -0.5 * l.x[1]);
+        add(kXY, p + 1, k - 1, hf * l.x[1], -hf * l.x[0]);
+        add(kXY, p + 1, k + 1, 0.5 * l.x[1], -0.5 * l.x[0]);
+        add(kXZ, p + 1, k, -dz_factor * l.x[0], -dz_factor * l.x[1]);
+        add(kYY, p + 1, k - 1, hf * l.y[1], -hf * l.y[0]);
+        add(kYY, p + 1, k + 1, 0.5 * l.y[1], -0.5 * l.y[0]);
+        add(kYZ, p + 1, k, -dz_factor * l.y[0], -dz_factor * l.y[1]);
+        add(kZZ, p + 1, k, -dz_factor * l.z[0], -dz_factor * l.z[1]);
+      }
+      // k = 0: W_p0 = 0; dx = -V(p+1,1), dy = -W(p+1,1), dz = -(p+1) V(p+1,0), V weights only.
+      const LinearForms& l0 = forms[tri(p, 0)];
+      add(kXX, p + 1, 1, -l0.x[0], 0.0);
+      add(kXY, p + 1, 1, 0.0, -l0.x[0]);
+      add(kXZ, p + 1, 0, -(p + 1.0) * l0.x[0], 0.0);
+      add(kYY, p + 1, 1, 0.0, -l0.y[0]);
+      add(kYZ, p + 1, 0, -(p + 1.0) * l0.y[0], 0.0);
+      add(kZZ, p + 1, 0, -(p + 1.0) * l0.z[0], 0.0);
+    }
   }
 };
 
@@ -178,6 +249,28 @@ const RecursionFactors& recursion_factors() {
   static const RecursionFactors factors;
   return factors;
 }
+
+#if ARGUS_HARMONICS_AVX2
+// The same factors, each twice, at 2 tri(n, m): the lanes of (V_nm, W_nm) take the same factor.
+// Also at n = m + 1, where eq. 3.30 (with V(n-2, m) = 0) continues a column from its sectoral.
+struct PairedRecursionFactors {
+  std::array<double, 2 * kTriangle> a{};
+  std::array<double, 2 * kTriangle> b{};
+  PairedRecursionFactors() {
+    for (int m = 0; m <= kMaxRecursionDegree; ++m) {
+      for (int n = m + 1; n <= kMaxRecursionDegree; ++n) {
+        const std::size_t i = 2 * tri(n, m);
+        a[i] = a[i + 1] = (2.0 * n - 1.0) / (n - m);
+        b[i] = b[i + 1] = (n + m - 1.0) / (n - m);
+      }
+    }
+  }
+};
+const PairedRecursionFactors& paired_recursion_factors() {
+  static const PairedRecursionFactors factors;
+  return factors;
+}
+#endif
 
 // (V_nm, W_nm) for n <= max_n, m <= min(n, max_m) (Montenbruck & Gill, eqs. 3.29-3.31),
 // computed row by row: within a row the entries are independent, so the loop over m pipelines
@@ -223,7 +316,7 @@ void cunningham(const Eigen::Vector3d& r, double radius, int max_n, int max_m, V
   }
 }
 
-Eigen::Vector3d acceleration_unnormalised(const UnnormalisedField& f, const Eigen::Vector3d& r) {
+Eigen::Vector3d acceleration_portable(const UnnormalisedField& f, const Eigen::Vector3d& r) {
   VwTable vw;
   const int top_p = f.degree + 1;
   const int top_k = std::min(f.order + 1, top_p);
@@ -245,6 +338,173 @@ Eigen::Vector3d acceleration_unnormalised(const UnnormalisedField& f, const Eige
   return (f.mu / (f.radius * f.radius)) * Eigen::Vector3d(ax.sum(), ay.sum(), az.sum());
 }
 
+#if ARGUS_HARMONICS_AVX2
+// The recursion reorganised for CPUs with AVX2 and FMA: column by column instead of row by row,
+// two orders (m, m + 1) per 4-lane register (V_nm, W_nm, V_n,m+1, W_n,m+1), nothing stored.
+// Profiling the LEO preset showed the row-wise kernel limited by latency, not arithmetic: each
+// row reloads the previous two from memory, and each store-to-load round trip sits on the
+// recursion's critical path. Down a column, eq. 3.30 keeps its two previous entries in
+// registers and the columns are independent chains the CPU overlaps. The seed of column m + 1
+// is the sectoral entry (eq. 3.29), and eq. 3.30 with V(m, m+1) = 0 gives V(m+2, m+1)
+// (PairedRecursionFactors holds the n = m + 1 factors for that).
+//
+// Each entry is consumed as soon as it is produced: `sums[c]` += coefficients[c](n, m) o (V, W)
+// for the K linear forms (3 for the acceleration, 9 for the Jacobian with the acceleration),
+// with coefficients as flat (V weight, W weight) arrays at 2 tri(n, m) covering the table. The
+// results differ from the portable kernel by rounding only (FMA, summation order; the tests
+// check 1e-14).
+__attribute__((target("avx2,fma"))) inline double horizontal_sum(__m256d wide, __m128d narrow) {
+  const __m128d sum2 =
+      _mm_add_pd(_mm_add_pd(_mm256_castpd256_pd128(wide), _mm256_extractf128_pd(wide, 1)), narrow);
+  return _mm_cvtsd_f64(_mm_add_sd(sum2, _mm_unpackhi_pd(sum2, sum2)));
+}
+
+template <int K>
+__attribute__((target("avx2,fma"))) void harmonic_sums_avx2(
+    const std::array<const double*, K>& coefficients, double radius, const Eigen::Vector3d& r,
+    int top_n, int top_m, std::array<double, K>& sums) {
+  const PairedRecursionFactors& factors = paired_recursion_factors();
+  const double r2 = r.squaredNorm();
+  const double inv_r2 = 1.0 / r2;
+  const double fx = r.x() * radius * inv_r2;
+  const double fy = r.y() * radius * inv_r2;
+  const double fz = r.z() * radius * inv_r2;
+  const double rho = radius * radius * inv_r2;
+  // Sectorals (eq. 3.29), two steps at a time with (x + iy)^2 R^2/r^4 as two independent chains
+  // (even and odd m): this chain of complex products is the kernel's longest dependency.
+  // Entries 0 .. 2 top_m + 1 are written before they are read; zeroing all would cost more
+  // than the short chain that fills them.
+  // NOLINTNEXTLINE(cppcoreguidelines-pro-type-member-init)
+  std::array<double, 2 * (kMaxRecursionDegree + 3)> sectoral;
+  sectoral[0] = radius / std::sqrt(r2);
+  sectoral[1] = 0.0;
+  if (top_m >= 1) {
+    sectoral[2] = fx * sectoral[0];
+    sectoral[3] = fy * sectoral[0];
+  }
+  const double qx = fx * fx - fy * fy;
+  const double qy = 2.0 * fx * fy;
+  for (int m = 2; m <= top_m; ++m) {
+    const std::size_t i = 2 * static_cast<std::size_t>(m);
+    const double odd = (2.0 * m - 1.0) * (2.0 * m - 3.0);
+    sectoral[i] = odd * (qx * sectoral[i - 4] - qy * sectoral[i - 3]);
+    sectoral[i + 1] = odd * (qx * sectoral[i - 3] + qy * sectoral[i - 4]);
+  }
+  const __m256d fz4 = _mm256_set1_pd(fz);
+  const __m256d rho4 = _mm256_set1_pd(rho);
+  // C arrays: std::array of a vector type drops its alignment attribute (and warns).
+  __m256d wide[K];    // NOLINT(cppcoreguidelines-avoid-c-arrays,modernize-avoid-c-arrays)
+  __m128d narrow[K];  // NOLINT(cppcoreguidelines-avoid-c-arrays,modernize-avoid-c-arrays)
+  for (int c = 0; c < K; ++c) {
+    wide[c] = _mm256_setzero_pd();
+    narrow[c] = _mm_setzero_pd();
+  }
+  int m = 0;
+  for (; m + 1 <= top_m; m += 2) {
+    // Row n = m: only order m exists.
+    const std::size_t diagonal = 2 * tri(m, m);
+    const __m128d seed = _mm_loadu_pd(&sectoral[2 * static_cast<std::size_t>(m)]);
+    for (int c = 0; c < K; ++c) {
+      narrow[c] = _mm_fmadd_pd(_mm_loadu_pd(coefficients[c] + diagonal), seed, narrow[c]);
+    }
+    // Row n = m + 1: V(m+1, m) = (2m + 1) z R/r^2 V(m, m) beside the sectoral of order m + 1.
+    const std::size_t first = 2 * tri(m + 1, m);
+    __m256d older = _mm256_zextpd128_pd256(seed);  // (V_mm, W_mm, 0, 0): V(m, m+1) = 0
+    __m256d previous =
+        _mm256_set_m128d(_mm_loadu_pd(&sectoral[2 * static_cast<std::size_t>(m + 1)]),
+                         _mm_mul_pd(_mm_set1_pd((2.0 * m + 1.0) * fz), seed));
+    for (int c = 0; c < K; ++c) {
+      wide[c] = _mm256_fmadd_pd(_mm256_loadu_pd(coefficients[c] + first), previous, wide[c]);
+    }
+    for (int n = m + 2; n <= top_n; ++n) {
+      const std::size_t i = 2 * tri(n, m);
+      const __m256d a = _mm256_mul_pd(_mm256_loadu_pd(&factors.a[i]), fz4);
+      const __m256d b = _mm256_mul_pd(_mm256_loadu_pd(&factors.b[i]), rho4);
+      const __m256d entry = _mm256_fmsub_pd(a, previous, _mm256_mul_pd(b, older));
+      for (int c = 0; c < K; ++c) {
+        wide[c] = _mm256_fmadd_pd(_mm256_loadu_pd(coefficients[c] + i), entry, wide[c]);
+      }
+      older = previous;
+      previous = entry;
+    }
+  }
+  if (m <= top_m) {
+    // The last column alone, two lanes.
+    const __m128d fz2 = _mm_set1_pd(fz);
+    const __m128d rho2 = _mm_set1_pd(rho);
+    __m128d previous = _mm_loadu_pd(&sectoral[2 * static_cast<std::size_t>(m)]);
+    __m128d older = _mm_setzero_pd();
+    const std::size_t diagonal = 2 * tri(m, m);
+    for (int c = 0; c < K; ++c) {
+      narrow[c] = _mm_fmadd_pd(_mm_loadu_pd(coefficients[c] + diagonal), previous, narrow[c]);
+    }
+    for (int n = m + 1; n <= top_n; ++n) {
+      const std::size_t i = 2 * tri(n, m);
+      const __m128d a = _mm_mul_pd(_mm_loadu_pd(&factors.a[i]), fz2);
+      const __m128d b = _mm_mul_pd(_mm_loadu_pd(&factors.b[i]), rho2);
+      const __m128d entry = _mm_fmsub_pd(a, previous, _mm_mul_pd(b, older));
+      for (int c = 0; c < K; ++c) {
+        narrow[c] = _mm_fmadd_pd(_mm_loadu_pd(coefficients[c] + i), entry, narrow[c]);
+      }
+      older = previous;
+      previous = entry;
+    }
+  }
+  for (int c = 0; c < K; ++c) {
+    sums[static_cast<std::size_t>(c)] = horizontal_sum(wide[c], narrow[c]);
+  }
+}
+
+Eigen::Vector3d acceleration_avx2(const UnnormalisedField& f, const Eigen::Vector3d& r) {
+  const int top_p = f.degree + 1;
+  std::array<double, 3> sums{};
+  harmonic_sums_avx2<3>({f.flat_x.data(), f.flat_y.data(), f.flat_z.data()}, f.radius, r, top_p,
+                        std::min(f.order + 1, top_p), sums);
+  return (f.mu / (f.radius * f.radius)) * Eigen::Vector3d(sums[0], sums[1], sums[2]);
+}
+
+// The Jacobian (and the acceleration) from one column-wise pass two degrees up.
+Eigen::Matrix3d jacobian_avx2(const UnnormalisedField& f, const Eigen::Vector3d& r,
+                              Eigen::Vector3d* acceleration) {
+  const int top_n = f.degree + 2;
+  std::array<double, 9> sums{};
+  harmonic_sums_avx2<9>(
+      {f.hessian[0].data(), f.hessian[1].data(), f.hessian[2].data(), f.hessian[3].data(),
+       f.hessian[4].data(), f.hessian[5].data(), f.flat_x.data(), f.flat_y.data(), f.flat_z.data()},
+      f.radius, r, top_n, std::min(f.order + 2, top_n), sums);
+  if (acceleration != nullptr) {
+    *acceleration = (f.mu / (f.radius * f.radius)) * Eigen::Vector3d(sums[6], sums[7], sums[8]);
+  }
+  const double scale = f.mu / (f.radius * f.radius * f.radius);
+  Eigen::Matrix3d out;
+  out << sums[0], sums[1], sums[2], sums[1], sums[3], sums[4], sums[2], sums[4], sums[5];
+  return scale * out;
+}
+
+bool cpu_has_avx2_fma() {
+  static const bool has = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  }();
+  return has;
+}
+#else
+bool cpu_has_avx2_fma() {
+  return false;
+}
+#endif
+
+Eigen::Vector3d acceleration_unnormalised(const UnnormalisedField& f, const Eigen::Vector3d& r,
+                                          HarmonicKernel kernel = HarmonicKernel::Fastest) {
+#if ARGUS_HARMONICS_AVX2
+  if (kernel != HarmonicKernel::Portable && cpu_has_avx2_fma()) {
+    return acceleration_avx2(f, r);
+  }
+#endif
+  (void)kernel;
+  return acceleration_portable(f, r);
+}
+
 // R grad V_pk and R grad W_pk from degree p + 1 (Cunningham 1970; Montenbruck & Gill, eq. 3.33
 // is these relations applied to U = GM/R sum C V + S W): for k > 0, with f = (p-k+1)(p-k+2),
 //   R dV/dx = 1/2 (-V(p+1,k+1) + f V(p+1,k-1)),  R dW/dx = 1/2 (-W(p+1,k+1) + f W(p+1,k-1)),
@@ -252,66 +512,45 @@ Eigen::Vector3d acceleration_unnormalised(const UnnormalisedField& f, const Eige
 //   R dV/dz = -(p-k+1) V(p+1,k),                 R dW/dz = -(p-k+1) W(p+1,k);
 // for k = 0: R grad V_p0 = (-V(p+1,1), -W(p+1,1), -(p+1) V(p+1,0)), and W_p0 = 0.
 // The Jacobian is the Hessian of U, symmetric: only its upper triangle is summed.
-Eigen::Matrix3d jacobian_unnormalised(const UnnormalisedField& f, const Eigen::Vector3d& r) {
+// The Hessian's linear forms (UnnormalisedField::hessian) are built from these relations.
+// With `acceleration` given, also the acceleration from the same table (the STM path needs
+// both; the Jacobian's table, one degree higher, contains the acceleration's).
+Eigen::Matrix3d jacobian_unnormalised(const UnnormalisedField& f, const Eigen::Vector3d& r,
+                                      Eigen::Vector3d* acceleration = nullptr,
+                                      HarmonicKernel kernel = HarmonicKernel::Fastest) {
+#if ARGUS_HARMONICS_AVX2
+  if (kernel != HarmonicKernel::Portable && cpu_has_avx2_fma()) {
+    return jacobian_avx2(f, r, acceleration);
+  }
+#endif
+  (void)kernel;
   VwTable vw;
-  const int top_p = f.degree + 1;
-  const int top_k = std::min(f.order + 1, top_p);
-  // Sums of form_i . d(V, W)/dr_c in units of 1/R, for (i, c) = xx, xy, xz, yy, yz, zz;
-  // degree p is summed as soon as row p + 1 is complete.
-  VwPair xx = VwPair::Zero(), xy = VwPair::Zero(), xz = VwPair::Zero();
-  VwPair yy = VwPair::Zero(), yz = VwPair::Zero(), zz = VwPair::Zero();
-  cunningham(r, f.radius, top_p + 1, top_k + 1, vw, [&](int n) {
-    const int p = n - 1;
-    if (p < 3) return;
-    const std::size_t row = tri(p, 0);
-    const std::size_t next = tri(p + 1, 0);
-    VwPair rxx = VwPair::Zero(), rxy = VwPair::Zero(), rxz = VwPair::Zero();
-    VwPair ryy = VwPair::Zero(), ryz = VwPair::Zero(), rzz = VwPair::Zero();
-    for (int k = std::min(p, top_k); k >= 1; --k) {
-      const LinearForms& l = f.forms[row + static_cast<std::size_t>(k)];
-      const std::size_t same = next + static_cast<std::size_t>(k);
-      const double half_f = 0.5 * (p - k + 1.0) * (p - k + 2.0);
-      const VwPair up = vw[same + 1];
-      const VwPair down = vw[same - 1];
-      const VwPair a = half_f * down;
-      const VwPair b = 0.5 * up;
-      const VwPair dx = a - b;
-      const VwPair dy = (a + b).reverse() * VwPair(-1.0, 1.0);  // (-(W), V) of a + b
-      const VwPair dz = -(p - k + 1.0) * vw[same];
-      rxx += l.x * dx;
-      rxy += l.x * dy;
-      rxz += l.x * dz;
-      ryy += l.y * dy;
-      ryz += l.y * dz;
-      rzz += l.z * dz;
+  const int top_n = f.degree + 2;
+  const int top_m = std::min(f.order + 2, top_n);
+  cunningham(r, f.radius, top_n, top_m, vw, [](int) {});
+  std::array<VwPair, 6> h;
+  h.fill(VwPair::Zero());
+  VwPair ax = VwPair::Zero(), ay = VwPair::Zero(), az = VwPair::Zero();
+  for (int n = 0; n <= top_n; ++n) {
+    for (int j = 0; j <= std::min(n, top_m); ++j) {
+      const std::size_t i = tri(n, j);
+      const VwPair entry = vw[i];
+      for (std::size_t c = 0; c < 6; ++c) {
+        h[c] += VwPair(f.hessian[c][2 * i], f.hessian[c][2 * i + 1]) * entry;
+      }
+      ax += VwPair(f.flat_x[2 * i], f.flat_x[2 * i + 1]) * entry;
+      ay += VwPair(f.flat_y[2 * i], f.flat_y[2 * i + 1]) * entry;
+      az += VwPair(f.flat_z[2 * i], f.flat_z[2 * i + 1]) * entry;
     }
-    // k = 0: W_p0 = 0, so only the V weights (lane 0) enter.
-    const LinearForms& l0 = f.forms[row];
-    const double dx0 = -vw[next + 1][0];
-    const double dy0 = -vw[next + 1][1];
-    const double dz0 = -(p + 1.0) * vw[next][0];
-    rxx[0] += l0.x[0] * dx0;
-    rxy[0] += l0.x[0] * dy0;
-    rxz[0] += l0.x[0] * dz0;
-    ryy[0] += l0.y[0] * dy0;
-    ryz[0] += l0.y[0] * dz0;
-    rzz[0] += l0.z[0] * dz0;
-    xx += rxx;
-    xy += rxy;
-    xz += rxz;
-    yy += ryy;
-    yz += ryz;
-    zz += rzz;
-  });
+  }
+  if (acceleration != nullptr) {
+    *acceleration = (f.mu / (f.radius * f.radius)) * Eigen::Vector3d(ax.sum(), ay.sum(), az.sum());
+  }
   const double scale = f.mu / (f.radius * f.radius * f.radius);
   Eigen::Matrix3d out;
-  out(0, 0) = scale * xx.sum();
-  out(0, 1) = out(1, 0) = scale * xy.sum();
-  out(0, 2) = out(2, 0) = scale * xz.sum();
-  out(1, 1) = scale * yy.sum();
-  out(1, 2) = out(2, 1) = scale * yz.sum();
-  out(2, 2) = scale * zz.sum();
-  return out;
+  out << h[0].sum(), h[1].sum(), h[2].sum(), h[1].sum(), h[3].sum(), h[4].sum(), h[2].sum(),
+      h[4].sum(), h[5].sum();
+  return scale * out;
 }
 
 void check_degree_order(const GravityField& field, int degree, int order) {
@@ -326,8 +565,9 @@ void check_degree_order(const GravityField& field, int degree, int order) {
 
 class SphericalHarmonicGravity final : public ForceModel {
  public:
-  SphericalHarmonicGravity(const GravityField& field, int degree, int order)
+  SphericalHarmonicGravity(const GravityField& field, int degree, int order, HarmonicKernel kernel)
       : field_(field, degree, order),
+        kernel_(kernel),
         name_("gravity-" + std::to_string(degree) + "x" + std::to_string(order)) {}
 
   std::string_view name() const override { return name_; }
@@ -335,7 +575,8 @@ class SphericalHarmonicGravity final : public ForceModel {
   Eigen::Vector3d acceleration(Epoch t, const Eigen::Vector3d& position_m,
                                const Eigen::Vector3d&) const override {
     const Eigen::Matrix3d gcrf_to_itrf = detail::gcrf_to_itrf_fast(t);
-    return gcrf_to_itrf.transpose() * acceleration_unnormalised(field_, gcrf_to_itrf * position_m);
+    return gcrf_to_itrf.transpose() *
+           acceleration_unnormalised(field_, gcrf_to_itrf * position_m, kernel_);
   }
 
   // The analytic Jacobian of the recursion in ITRF (see jacobian_unnormalised), rotated back:
@@ -343,28 +584,47 @@ class SphericalHarmonicGravity final : public ForceModel {
   void partials(Epoch t, const Eigen::Vector3d& position_m, const Eigen::Vector3d&,
                 Eigen::Matrix3d& da_dr, Eigen::Matrix3d& da_dv) const override {
     const Eigen::Matrix3d m = detail::gcrf_to_itrf_fast(t);
-    da_dr = m.transpose() * jacobian_unnormalised(field_, m * position_m) * m;
+    da_dr = m.transpose() * jacobian_unnormalised(field_, m * position_m, nullptr, kernel_) * m;
+    da_dv.setZero();
+  }
+
+  // Both from one table (see jacobian_unnormalised): the STM path's cost is that of the
+  // Jacobian alone.
+  void acceleration_and_partials(Epoch t, const Eigen::Vector3d& position_m, const Eigen::Vector3d&,
+                                 Eigen::Vector3d& acceleration_mps2, Eigen::Matrix3d& da_dr,
+                                 Eigen::Matrix3d& da_dv) const override {
+    const Eigen::Matrix3d m = detail::gcrf_to_itrf_fast(t);
+    Eigen::Vector3d acceleration_itrf;
+    da_dr = m.transpose() *
+            jacobian_unnormalised(field_, m * position_m, &acceleration_itrf, kernel_) * m;
+    acceleration_mps2 = m.transpose() * acceleration_itrf;
     da_dv.setZero();
   }
 
  private:
   UnnormalisedField field_;
+  HarmonicKernel kernel_;
   std::string name_;
 };
 
 }  // namespace
 
 Eigen::Vector3d spherical_harmonic_acceleration(const GravityField& field, int degree, int order,
-                                                const Eigen::Vector3d& r_itrf_m) {
+                                                const Eigen::Vector3d& r_itrf_m,
+                                                HarmonicKernel kernel) {
   check_degree_order(field, degree, order);
-  return acceleration_unnormalised(UnnormalisedField(field, degree, order), r_itrf_m);
+  return acceleration_unnormalised(UnnormalisedField(field, degree, order), r_itrf_m, kernel);
+}
+
+bool harmonic_simd_kernel_available() {
+  return cpu_has_avx2_fma();
 }
 
 Eigen::Matrix3d spherical_harmonic_acceleration_jacobian(const GravityField& field, int degree,
-                                                         int order,
-                                                         const Eigen::Vector3d& r_itrf_m) {
+                                                         int order, const Eigen::Vector3d& r_itrf_m,
+                                                         HarmonicKernel kernel) {
   check_degree_order(field, degree, order);
-  return jacobian_unnormalised(UnnormalisedField(field, degree, order), r_itrf_m);
+  return jacobian_unnormalised(UnnormalisedField(field, degree, order), r_itrf_m, nullptr, kernel);
 }
 
 double spherical_harmonic_potential(const GravityField& field, int degree, int order,
@@ -384,9 +644,10 @@ double spherical_harmonic_potential(const GravityField& field, int degree, int o
 }
 
 std::shared_ptr<const ForceModel> make_spherical_harmonic_gravity(int degree, int order,
-                                                                  const GravityField& field) {
+                                                                  const GravityField& field,
+                                                                  HarmonicKernel kernel) {
   check_degree_order(field, degree, order);
-  return std::make_shared<const SphericalHarmonicGravity>(field, degree, order);
+  return std::make_shared<const SphericalHarmonicGravity>(field, degree, order, kernel);
 }
 
 }  // namespace argus::astro

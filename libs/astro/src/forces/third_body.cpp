@@ -34,28 +34,39 @@ double radians_mod(double degrees) {
 
 class ThirdBodyGravity final : public ForceModel {
  public:
-  using Ephemeris = Eigen::Vector3d (*)(Epoch);
+  using Ephemeris = const detail::EphemerisPoint& (*)(Epoch);
   ThirdBodyGravity(std::string_view name, double mu, Ephemeris ephemeris)
       : name_(name), mu_(mu), ephemeris_(ephemeris) {}
-
   std::string_view name() const override { return name_; }
-
+  // The indirect term s/|s|^3 comes with the interpolated ephemeris, computed once per epoch.
   Eigen::Vector3d acceleration(Epoch t, const Eigen::Vector3d& position_m,
                                const Eigen::Vector3d&) const override {
-    const Eigen::Vector3d s = ephemeris_(t);
-    const Eigen::Vector3d d = s - position_m;
+    const detail::EphemerisPoint& body = ephemeris_(t);
+    const Eigen::Vector3d d = body.position_m - position_m;
     const double d_norm = d.norm();
-    const double s_norm = s.norm();
-    return mu_ * (d / (d_norm * d_norm * d_norm) - s / (s_norm * s_norm * s_norm));
+    // Written as the indirect term is (ephemeris_cache.cpp), so that the two cancel exactly at
+    // the geocentre.
+    return mu_ * (d / (d_norm * d_norm * d_norm) - body.position_over_cube_m2);
   }
-
   // d/dr of mu (s - r)/|s - r|^3 = -mu/|d|^3 (I - 3 d d^T/|d|^2), d = s - r (Montenbruck & Gill,
   // eq. 7.75); the indirect term does not depend on r.
   void partials(Epoch t, const Eigen::Vector3d& position_m, const Eigen::Vector3d&,
                 Eigen::Matrix3d& da_dr, Eigen::Matrix3d& da_dv) const override {
-    const Eigen::Vector3d d = ephemeris_(t) - position_m;
+    const Eigen::Vector3d d = ephemeris_(t).position_m - position_m;
     const double d2 = d.squaredNorm();
     const double d_norm = std::sqrt(d2);
+    da_dr = -mu_ / (d2 * d_norm) * (Eigen::Matrix3d::Identity() - (3.0 / d2) * d * d.transpose());
+    da_dv.setZero();
+  }
+  void acceleration_and_partials(Epoch t, const Eigen::Vector3d& position_m, const Eigen::Vector3d&,
+                                 Eigen::Vector3d& acceleration_mps2, Eigen::Matrix3d& da_dr,
+                                 Eigen::Matrix3d& da_dv) const override {
+    const detail::EphemerisPoint& body = ephemeris_(t);
+    const Eigen::Vector3d d = body.position_m - position_m;
+    const double d_norm = d.norm();
+    const double d2 = d_norm * d_norm;
+    // The same expression as acceleration(): the direct and indirect terms cancel to ~1e-4.
+    acceleration_mps2 = mu_ * (d / (d_norm * d_norm * d_norm) - body.position_over_cube_m2);
     da_dr = -mu_ / (d2 * d_norm) * (Eigen::Matrix3d::Identity() - (3.0 / d2) * d * d.transpose());
     da_dv.setZero();
   }
@@ -122,13 +133,13 @@ Eigen::Vector3d moon_position_gcrf(Epoch epoch) {
 // The force terms read the interpolated ephemerides (forces/ephemeris_cache.hpp).
 std::shared_ptr<const ForceModel> make_sun_gravity() {
   static const auto instance = std::make_shared<const ThirdBodyGravity>(
-      "sun", constants::kSunMu_m3s2, &detail::sun_position_fast);
+      "sun", constants::kSunMu_m3s2, &detail::sun_point_fast);
   return instance;
 }
 
 std::shared_ptr<const ForceModel> make_moon_gravity() {
   static const auto instance = std::make_shared<const ThirdBodyGravity>(
-      "moon", constants::kMoonMu_m3s2, &detail::moon_position_fast);
+      "moon", constants::kMoonMu_m3s2, &detail::moon_point_fast);
   return instance;
 }
 

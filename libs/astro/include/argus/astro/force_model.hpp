@@ -24,6 +24,16 @@ class ForceModel {
   virtual void partials(Epoch t, const Eigen::Vector3d& position_m,
                         const Eigen::Vector3d& velocity_mps, Eigen::Matrix3d& da_dr,
                         Eigen::Matrix3d& da_dv) const;
+  // acceleration() and partials() at once, which the variational equations need at every
+  // evaluation: terms whose two share most of their work (a recursion, a density) override it.
+  // Default: the two calls.
+  virtual void acceleration_and_partials(Epoch t, const Eigen::Vector3d& position_m,
+                                         const Eigen::Vector3d& velocity_mps,
+                                         Eigen::Vector3d& acceleration_mps2, Eigen::Matrix3d& da_dr,
+                                         Eigen::Matrix3d& da_dv) const {
+    acceleration_mps2 = acceleration(t, position_m, velocity_mps);
+    partials(t, position_m, velocity_mps, da_dr, da_dv);
+  }
   // Epochs strictly between `from` and `to` (either order) where the acceleration jumps, such as
   // a thrust switching on or off. The propagator ends a step exactly at each, so that no
   // Runge-Kutta step straddles a discontinuity (which would cost accuracy and many rejected
@@ -58,6 +68,10 @@ class CompositeForceModel final : public ForceModel {
                                const Eigen::Vector3d& velocity_mps) const override;
   void partials(Epoch t, const Eigen::Vector3d& position_m, const Eigen::Vector3d& velocity_mps,
                 Eigen::Matrix3d& da_dr, Eigen::Matrix3d& da_dv) const override;
+  void acceleration_and_partials(Epoch t, const Eigen::Vector3d& position_m,
+                                 const Eigen::Vector3d& velocity_mps,
+                                 Eigen::Vector3d& acceleration_mps2, Eigen::Matrix3d& da_dr,
+                                 Eigen::Matrix3d& da_dv) const override;
   void discontinuities(Epoch from, Epoch to, std::vector<Epoch>& out) const override;
   int switching_function_count() const override { return switching_count_; }
   void switching_functions(Epoch t, const Eigen::Vector3d& position_m,

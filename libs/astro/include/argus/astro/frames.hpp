@@ -44,4 +44,11 @@ Eigen::Matrix3d gcrf_to_teme_matrix(Epoch epoch);
 // polar motion and UT1 - UTC of `eop`.
 Eigen::Matrix3d gcrf_to_itrf_matrix(Epoch epoch, const EarthOrientationParameters& eop);
 
+// The GCRF -> ITRF rotation the force models use at every right-hand-side evaluation:
+// gcrf_to_itrf_matrix with the installed EOP (EarthOrientation::installed) at nodes 12 h apart,
+// its slow part (precession-nutation, polar motion, UT1 - TAI) interpolated between them and the
+// Earth rotation angle applied exactly. Within 1e-9 rad of gcrf_to_itrf_matrix (the tests
+// measure it), at about 1/1000 of its cost; nodes are cached per thread.
+Eigen::Matrix3d gcrf_to_itrf_matrix_interpolated(Epoch epoch);
+
 }  // namespace argus::astro

@@ -22,6 +22,12 @@ class Atmosphere {
   virtual ~Atmosphere() = default;
   virtual std::string_view name() const = 0;
   virtual double density_kgm3(Epoch t, const Eigen::Vector3d& position_gcrf_m) const = 0;
+  // The density and its gradient d(rho)/d(r) [kg/m^4] in GCRF, for the drag partials of the
+  // variational equations. Default: central differences of density_kgm3 along the radius only
+  // (the vertical gradient dominates, by ~1e3 at 400 km); the two atmospheres below override
+  // it with their exact gradients.
+  virtual double density_and_gradient(Epoch t, const Eigen::Vector3d& position_gcrf_m,
+                                      Eigen::Vector3d& gradient_kgm4) const;
   // Functions whose zeros are where the density jumps (a table's layer boundaries), passed on
   // as the drag term's ForceModel::switching_functions. Default: none.
   virtual int boundary_count() const { return 0; }
@@ -51,7 +57,8 @@ double exponential_atmosphere_density_kgm3(double altitude_m);
 std::shared_ptr<const Atmosphere> make_harris_priester_atmosphere(int cos_exponent = 4);
 
 // Drag a = -1/2 rho (Cd A/m) |v_r| v_r with v_r = v - omega_E x r, the velocity relative to an
-// atmosphere co-rotating with the Earth (Montenbruck & Gill eq. 3.97, 3.98).
+// atmosphere co-rotating with the Earth (Montenbruck & Gill eq. 3.97, 3.98). Analytic partials,
+// with the atmosphere's density_and_gradient.
 std::shared_ptr<const ForceModel> make_drag(std::shared_ptr<const Atmosphere> atmosphere,
                                             double drag_m2kg);
 
