@@ -17,6 +17,7 @@ packages=(
   # service plumbing
   libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libyaml-cpp-dev
   libcpp-httplib-dev prometheus-cpp-dev libsystemd-dev
+  libtinyxml2-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   # Vallado's SGP4 verification data ships here (tests/data keeps a copy)

@@ -18,3 +18,13 @@ argus_add_benchmark(propagation_bench LIBS argus::astro)
 # SGP4 initialisations and propagations per second (own main: same method as satellite_js/bench.js;
 # run both with sgp4_compare.sh).
 argus_add_benchmark(sgp4_bench LIBS argus::astro argus::io)
+# Maneuver estimation: analytic first guess and Ceres refinement time per maneuver (issue 5).
+argus_add_benchmark(estimation_bench LIBS argus::maneuver)
+# Jump detection: OD pairs and TLE pairs tested per second, detection curve (issue 4).
+argus_add_benchmark(detection_bench LIBS argus::pipeline argus::maneuver argus::io)
+# Atmospheric entry: analytic against numeric time per trajectory (issue 8).
+if(TARGET argus::entry)
+  argus_add_benchmark(entry_bench LIBS argus::entry)
+endif()
+# Archive readers: TLE lines and OEM states parsed per second (issue 7).
+argus_add_benchmark(io_bench LIBS argus::io)

@@ -202,4 +202,124 @@ std::string format_oem(const OemHeader& header, const std::vector<OemSegment>& s
   return out;
 }
 
+namespace {
+
+// XML text content: the five predefined entities (XML 1.0 sect. 2.4).
+std::string xml_escape(std::string_view text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+void xml_element(std::string& out, int indent, std::string_view name, std::string_view value,
+                 std::string_view units = {}) {
+  require_printable(value, name);
+  out.append(static_cast<std::size_t>(indent), ' ');
+  out += '<';
+  out += name;
+  if (!units.empty()) {
+    out += " units=\"";
+    out += units;
+    out += '"';
+  }
+  out += '>';
+  out += xml_escape(value);
+  out += "</";
+  out += name;
+  out += ">\n";
+}
+
+void xml_comments(std::string& out, int indent, const std::vector<std::string>& comments) {
+  for (const std::string& c : comments) xml_element(out, indent, "COMMENT", c);
+}
+
+}  // namespace
+
+std::string format_oem_xml(const OemHeader& header, const std::vector<OemSegment>& segments,
+                           const OemFormat& format) {
+  require(!segments.empty(), "a message needs at least one segment");
+  require(format.epoch_decimals >= 0 && format.epoch_decimals <= 9, "epoch decimals must be 0..9");
+  require(format.position_decimals >= 1 && format.velocity_decimals >= 1,
+          "position and velocity need at least one decimal (7.5.6)");
+  require(header.originator.find_first_not_of(' ') != std::string::npos,
+          "ORIGINATOR must not be empty");
+  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out += "<oem id=\"CCSDS_OEM_VERS\" version=\"2.0\">\n  <header>\n";
+  xml_comments(out, 4, header.comments);
+  xml_element(out, 4, "CREATION_DATE", format_epoch(header.creation_date, 0));
+  xml_element(out, 4, "ORIGINATOR", header.originator);
+  out += "  </header>\n  <body>\n";
+  for (const OemSegment& segment : segments) {
+    // The KVN writer checks the segment (order, spans, values); the XML says the same things.
+    (void)format_oem_segment(segment, format);
+    out += "    <segment>\n      <metadata>\n";
+    xml_comments(out, 8, segment.metadata_comments);
+    xml_element(out, 8, "OBJECT_NAME", segment.object_name);
+    xml_element(out, 8, "OBJECT_ID", segment.object_id);
+    xml_element(out, 8, "CENTER_NAME", segment.center_name);
+    xml_element(out, 8, "REF_FRAME", oem_ref_frame(segment.frame));
+    xml_element(out, 8, "TIME_SYSTEM", "UTC");
+    xml_element(out, 8, "START_TIME",
+                format_epoch(segment.states.front().epoch, format.epoch_decimals));
+    if (segment.useable_start) {
+      xml_element(out, 8, "USEABLE_START_TIME",
+                  format_epoch(*segment.useable_start, format.epoch_decimals));
+    }
+    if (segment.useable_stop) {
+      xml_element(out, 8, "USEABLE_STOP_TIME",
+                  format_epoch(*segment.useable_stop, format.epoch_decimals));
+    }
+    xml_element(out, 8, "STOP_TIME",
+                format_epoch(segment.states.back().epoch, format.epoch_decimals));
+    if (segment.interpolation) {
+      xml_element(out, 8, "INTERPOLATION", segment.interpolation->method);
+      xml_element(out, 8, "INTERPOLATION_DEGREE", std::to_string(segment.interpolation->degree));
+    }
+    out += "      </metadata>\n      <data>\n";
+    xml_comments(out, 8, segment.data_comments);
+    static constexpr const char* kPosition[3] = {"X", "Y", "Z"};
+    static constexpr const char* kVelocity[3] = {"X_DOT", "Y_DOT", "Z_DOT"};
+    for (const astro::CartesianState& state : segment.states) {
+      out += "        <stateVector>\n";
+      xml_element(out, 10, "EPOCH", format_epoch(state.epoch, format.epoch_decimals));
+      for (int axis = 0; axis < 3; ++axis) {
+        xml_element(
+            out, 10, kPosition[axis],
+            format_fixed(state.position_m[axis] * 1e-3, format.position_decimals, "position"),
+            "km");
+      }
+      for (int axis = 0; axis < 3; ++axis) {
+        xml_element(
+            out, 10, kVelocity[axis],
+            format_fixed(state.velocity_mps[axis] * 1e-3, format.velocity_decimals, "velocity"),
+            "km/s");
+      }
+      out += "        </stateVector>\n";
+    }
+    out += "      </data>\n    </segment>\n";
+  }
+  out += "  </body>\n</oem>\n";
+  return out;
+}
+
 }  // namespace argus::io

@@ -99,4 +99,11 @@ std::string format_oem_segment(const OemSegment& segment, const OemFormat& forma
 std::string format_oem(const OemHeader& header, const std::vector<OemSegment>& segments,
                        const OemFormat& format = {});
 
+// The same message in the NDM/XML form (CCSDS 505.0-B-3, 502.0-B-3 sect. 8): <oem id=
+// "CCSDS_OEM_VERS" version="2.0"> with <header>, and per segment <metadata> and <data> of
+// <stateVector> elements (units="km", "km/s"), numbers and epochs written as in the KVN. Text is
+// escaped (&lt; &amp; ...). Throws as format_oem. parse_oem (ccsds.hpp) reads it back.
+std::string format_oem_xml(const OemHeader& header, const std::vector<OemSegment>& segments,
+                           const OemFormat& format = {});
+
 }  // namespace argus::io
