@@ -21,15 +21,62 @@ log_level: info
 max_batch: 256
 
 pipeline:
-  # Dynamics of the prediction from the last OD to the new one: twobody, j2, leo, geo.
-  force_model: j2
-  # A jump when the new OD is farther than this from the prediction...
-  position_threshold_m: 5000
-  # ... or its velocity differs by more than this.
-  velocity_threshold_mps: 5
-  # 1-sigma OD uncertainty assumed when an OD has no covariance (sets the chi-square scale).
-  default_position_sigma_m: 100
-  default_velocity_sigma_mps: 0.1
+  # Dynamics of the prediction from the last OD to the new one: auto (the orbit regime's: leo =
+  # EGM96 12x12 + Harris-Priester drag + Sun + Moon for LEO; geo = EGM96 8x8 + Sun + Moon + SRP
+  # for MEO, GEO and HEO), or one preset for all: twobody, j2, leo, geo.
+  force_model: auto
+  # Probability that a quiet OD pair is flagged. The test: squared Mahalanobis distance of the
+  # RTN residual against predicted (STM + process noise) + new covariance, compared with the
+  # chi-square quantile (6 dof) of this probability (27.86 at 1e-4).
+  false_alarm_probability: 1.0e-4
+  # true: a jump is held until the object's next OD: continuing the post-jump orbit -> maneuver
+  # (confirmed report); continuing the old track -> the jump OD was an outlier ("outlier" event,
+  # no report); neither -> "cross-tag" event. Costs one OD of latency, but a bad OD never becomes
+  # a maneuver report. false (argus detect --no-confirm): report every jump at once, unconfirmed.
+  confirm: true
+  # A jump pending this long without an OD of its object (in OD time: the newest epoch seen) is
+  # reported as an unconfirmed maneuver; never dropped.
+  pending_timeout_days: 3
+  # ODs kept per track to check ODs that arrive out of order.
+  history_length: 8
+  # Per-regime uncertainties (defaults shown; the reasons are in libs/maneuver jump_test.hpp).
+  # od_*: 1-sigma OD errors in RTN for ODs without covariance; unmodelled_accel: 1-sigma of an
+  # unmodelled acceleration (drag, SRP) in RTN, the process noise of the prediction.
+  regimes:
+    leo:
+      od_position_sigma_rtn_m: [30, 100, 30]
+      od_velocity_sigma_rtn_mps: [0.1, 0.03, 0.03]
+      unmodelled_accel_sigma_rtn_mps2: [1.0e-8, 1.0e-7, 1.0e-8]
+    meo:
+      od_position_sigma_rtn_m: [20, 100, 50]
+      od_velocity_sigma_rtn_mps: [0.02, 0.005, 0.005]
+      unmodelled_accel_sigma_rtn_mps2: [5.0e-9, 5.0e-9, 5.0e-9]
+    geo:
+      od_position_sigma_rtn_m: [100, 500, 200]
+      od_velocity_sigma_rtn_mps: [0.04, 0.01, 0.015]
+      unmodelled_accel_sigma_rtn_mps2: [5.0e-9, 5.0e-9, 5.0e-9]
+    heo:
+      od_position_sigma_rtn_m: [200, 1000, 200]
+      od_velocity_sigma_rtn_mps: [0.1, 0.05, 0.05]
+      unmodelled_accel_sigma_rtn_mps2: [3.0e-8, 3.0e-8, 3.0e-8]
+  # TLE-to-TLE test (SGP4 space, plus mean semi-major axis and inclination jumps): sigmas at zero
+  # gap plus growth per day of gap, for the SGP4 (near_earth) and SDP4 (deep_space) branches.
+  tle:
+    false_alarm_probability: 1.0e-3
+    near_earth:
+      position_sigma_rtn_m: [150, 400, 150]
+      position_growth_rtn_m_per_day: [50, 1000, 50]
+      semi_major_axis_sigma_m: 20
+      semi_major_axis_growth_m_per_day: 10
+      inclination_sigma_deg: 0.002
+      inclination_growth_deg_per_day: 0.0005
+    deep_space:
+      position_sigma_rtn_m: [2000, 5000, 2000]
+      position_growth_rtn_m_per_day: [500, 3000, 500]
+      semi_major_axis_sigma_m: 300
+      semi_major_axis_growth_m_per_day: 100
+      inclination_sigma_deg: 0.005
+      inclination_growth_deg_per_day: 0.002
   # ODs farther apart than this are not compared; the track restarts ("lost" event).
   max_prediction_gap_days: 10
   # Integrator tolerances (relative; absolute in m and m/s).

@@ -54,9 +54,128 @@ TEST_F(ArgusCli, DetectFindsTheSimulatedBurnAndNothingElse) {
   EXPECT_LE(report.detected_before, burn_epoch);
   EXPECT_GE(report.detected_after, burn_epoch);
   EXPECT_NEAR(report.dv_total_mps, 0.5, 0.1);
-  // --explain prints one line per OD pair of the object: 12 pairs over 3 days at 6 h.
-  EXPECT_EQ(std::count(explain.begin(), explain.end(), '\n'), 12);
-  EXPECT_NE(explain.find(": jump"), std::string::npos);
+  // The report was held until the next OD confirmed it.
+  EXPECT_TRUE(report.confirmed);
+  // --explain prints one line per OD pair of the object: 12 consecutive pairs over 3 days at
+  // 6 h, and at the confirming OD also the pair against the old track: 13.
+  std::size_t pairs = 0;
+  for (std::size_t at = explain.find("pair 90001"); at != std::string::npos;
+       at = explain.find("pair 90001", at + 1)) {
+    ++pairs;
+  }
+  EXPECT_EQ(pairs, 13u) << explain;
+  EXPECT_NE(explain.find(": jump-pending"), std::string::npos) << explain;
+  EXPECT_NE(explain.find(": maneuver-confirmed"), std::string::npos) << explain;
+  EXPECT_NE(explain.find("threshold"), std::string::npos) << explain;
+}
+
+// The acceptance scenario on a fixed seed: burns of 0.05..5 m/s, quiet objects, injected
+// outliers; detection rate >= 0.95 for burns whose effect after one OD gap exceeds 5 sigma, <= 1
+// false alarm per 1000 quiet OD pairs, every outlier classified as an outlier. LEO (EGM96, drag,
+// Sun, Moon) and GEO (EGM96, Sun, Moon, SRP).
+struct ScenarioScore {
+  int strong_burns = 0;  // effect_sigma > 5
+  int strong_detected = 0;
+  int quiet_pairs = 0;
+  int false_alarms = 0;  // reports on objects that did not burn
+  int outliers = 0;
+  int outliers_classified = 0;
+};
+
+class DetectScenario : public ArgusCli {
+ protected:
+  ScenarioScore run_scenario(const std::vector<std::string>& extra, int burning, int quiet,
+                             int ods_per_object) {
+    const auto sim = dir.path() / "scenario.jsonl";
+    const auto truth = dir.path() / "scenario-truth.jsonl";
+    const auto reports_path = dir.path() / "scenario-reports.jsonl";
+    const auto events_path = dir.path() / "scenario-events.jsonl";
+    std::vector<std::string> args = {"simulate",
+                                     "--out",
+                                     sim.string(),
+                                     "--truth",
+                                     truth.string(),
+                                     "--seed",
+                                     "11",
+                                     "--burning-objects",
+                                     std::to_string(burning),
+                                     "--quiet-objects",
+                                     std::to_string(quiet)};
+    args.insert(args.end(), extra.begin(), extra.end());
+    std::string err;
+    EXPECT_EQ(argus(args, nullptr, &err), 0) << err;
+    EXPECT_EQ(argus({"detect", sim.string(), "--out", reports_path.string(), "--events",
+                     events_path.string()},
+                    nullptr, &err),
+              0)
+        << err;
+    const auto reports = read_jsonl(reports_path);
+    const auto events = read_jsonl(events_path);
+    ScenarioScore score;
+    std::set<std::string> burning_ids;
+    for (const auto& line : read_jsonl(truth)) {
+      const auto id = line["object_id"].get<std::string>();
+      const auto epoch = astro::Epoch::from_utc_iso(line["epoch"].get<std::string>());
+      if (line["kind"] == "burn") {
+        burning_ids.insert(id);
+        if (line["effect_sigma"].get<double>() <= 5.0) {
+          continue;
+        }
+        ++score.strong_burns;
+        for (const auto& r : reports) {
+          const auto report = io::report_from_json(r);
+          if (report.object_id == id && report.detected_before <= epoch &&
+              epoch <= report.detected_after) {
+            ++score.strong_detected;
+            break;
+          }
+        }
+      } else {
+        ++score.outliers;
+        for (const auto& e : events) {
+          if (e["kind"] == "outlier" && e["object_id"] == id &&
+              astro::Epoch::from_utc_iso(e["epoch"].get<std::string>()) == epoch) {
+            ++score.outliers_classified;
+            break;
+          }
+        }
+      }
+    }
+    for (const auto& r : reports) {
+      if (!burning_ids.contains(r["object_id"].get<std::string>())) {
+        ++score.false_alarms;
+      }
+    }
+    score.quiet_pairs = quiet * (ods_per_object - 1);
+    return score;
+  }
+};
+
+TEST_F(DetectScenario, LeoWithDragMeetsTheDetectionTargets) {
+  // 3 days of ODs every 3 h: 25 per object; 42 quiet objects -> 1008 quiet OD pairs.
+  const auto score =
+      run_scenario({"--regime", "leo", "--days", "3", "--od-interval-hours", "3", "--outliers", "8",
+                    "--burn-min-mps", "0.05", "--burn-max-mps", "5", "--burn-dv-rtn-mps", "0,1,0"},
+                   20, 42, 25);
+  EXPECT_GE(score.strong_burns, 15);
+  EXPECT_GE(score.strong_detected, 0.95 * score.strong_burns)
+      << score.strong_detected << " of " << score.strong_burns;
+  EXPECT_GE(score.quiet_pairs, 1000);
+  EXPECT_LE(score.false_alarms * 1000, score.quiet_pairs) << score.false_alarms << " false alarms";
+  EXPECT_EQ(score.outliers, 8);
+  EXPECT_EQ(score.outliers_classified, score.outliers);
+}
+
+TEST_F(DetectScenario, GeoWithSunMoonAndSrpMeetsTheDetectionTargets) {
+  const auto score = run_scenario(
+      {"--regime", "geo", "--days", "4", "--od-interval-hours", "8", "--outliers", "4",
+       "--burn-min-mps", "0.05", "--burn-max-mps", "5", "--burn-dv-rtn-mps", "0,0.6,0.8"},
+      10, 12, 13);
+  EXPECT_GE(score.strong_burns, 8);
+  EXPECT_GE(score.strong_detected, 0.95 * score.strong_burns)
+      << score.strong_detected << " of " << score.strong_burns;
+  EXPECT_EQ(score.false_alarms, 0);
+  EXPECT_EQ(score.outliers_classified, score.outliers);
 }
 
 TEST_F(ArgusCli, DetectRejectsBadLinesWithLineNumbersAndGoesOn) {
@@ -219,9 +338,10 @@ TEST_F(ArgusCli, ArgusdHelpListsEverySettingAndBadConfigExitsTwo) {
   const auto argusd = argusd_binary();
   std::string help;
   ASSERT_EQ(run_command({argusd, "--help"}, dir.path(), "argusd-help", 30s, &help), 0);
-  for (const char* key :
-       {"domain", "store", "http", "log_level", "max_batch", "force_model", "position_threshold_m",
-        "velocity_threshold_mps", "max_prediction_gap_days"}) {
+  for (const char* key : {"domain", "store", "http", "log_level", "max_batch", "force_model",
+                          "false_alarm_probability", "confirm", "pending_timeout_days",
+                          "history_length", "regimes", "od_position_sigma_rtn_m",
+                          "unmodelled_accel_sigma_rtn_mps2", "tle", "max_prediction_gap_days"}) {
     EXPECT_NE(help.find(key), std::string::npos) << key;
   }
   const auto config = dir.path() / "argusd.yaml";

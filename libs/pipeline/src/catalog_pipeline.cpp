@@ -2,6 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
+#include "argus/io/report_jsonl.hpp"
+#include "argus/io/state_jsonl.hpp"
 #include "argus/maneuver/single_impulse.hpp"
 #include "argus/pipeline/validate.hpp"
 #include "frame_conversion.hpp"
@@ -31,6 +36,122 @@ io::TrackEvent make_event(const io::StateRecord& od, std::string kind, std::stri
   return event;
 }
 
+maneuver::OdSample sample_of(const io::StateRecord& od) {
+  return {od.state, od.covariance, od.drag_m2kg, od.srp_m2kg};
+}
+
+// The TLE path's result on the state path's scale: distance^2 as chi2, threshold^2.
+maneuver::JumpTestResult as_jump_test(const maneuver::TleJumpResult& tle) {
+  maneuver::JumpTestResult test;
+  test.test = "tle-sgp4";
+  test.position_residual_rtn_m = tle.position_residual_rtn_m;
+  test.velocity_residual_rtn_mps = tle.velocity_residual_rtn_mps;
+  test.position_residual_m = tle.position_residual_rtn_m.norm();
+  test.velocity_residual_mps = tle.velocity_residual_rtn_mps.norm();
+  test.distance = tle.distance;
+  test.chi2 = tle.distance * tle.distance;
+  test.threshold_chi2 = tle.element_threshold_sigma * tle.element_threshold_sigma;
+  test.is_jump = tle.is_jump;
+  test.driver = tle.driver;
+  return test;
+}
+
+nlohmann::json decision_json(const Decision& d) {
+  nlohmann::json j = {
+      {"test", d.test.test},
+      {"comparison", d.comparison},
+      {"from", d.previous_epoch.to_utc_iso(6)},
+      {"to", d.epoch.to_utc_iso(6)},
+      {"distance", d.test.distance},
+      {"chi2", d.test.chi2},
+      {"threshold_chi2", d.test.threshold_chi2},
+      {"position_residual_rtn_m", to_json_array(d.test.position_residual_rtn_m)},
+      {"velocity_residual_rtn_mps", to_json_array(d.test.velocity_residual_rtn_mps)},
+      {"driver", d.test.driver},
+      {"verdict", d.verdict}};
+  if (d.tle) {
+    j["semi_major_axis_jump_m"] = d.tle->semi_major_axis_jump_m;
+    j["semi_major_axis_sigma_m"] = d.tle->semi_major_axis_sigma_m;
+    j["inclination_jump_deg"] = d.tle->inclination_jump_deg;
+    j["inclination_sigma_deg"] = d.tle->inclination_sigma_deg;
+    j["position_chi2"] = d.tle->position_chi2;
+    j["position_threshold_chi2"] = d.tle->position_threshold_chi2;
+  }
+  return j;
+}
+
+std::string describe(const Decision& d) {
+  return fmt::format("{} -> {}: distance {:.2f} (threshold {:.2f}), driver {}",
+                     d.previous_epoch.to_utc_iso(), d.epoch.to_utc_iso(), d.test.distance,
+                     std::sqrt(d.test.threshold_chi2), d.test.driver);
+}
+
+// --- track state JSON ---------------------------------------------------------------------
+
+nlohmann::json tle_to_json(const io::Tle& t) {
+  return {{"name", t.name},
+          {"catalog_number", t.catalog_number},
+          {"classification", std::string(1, t.classification)},
+          {"international_designator", t.international_designator},
+          {"epoch_year", t.epoch_year},
+          {"epoch_day_of_year", t.epoch_day_of_year},
+          {"mean_motion_dot_revpd2", t.mean_motion_dot_revpd2},
+          {"mean_motion_ddot_revpd3", t.mean_motion_ddot_revpd3},
+          {"bstar_per_earth_radii", t.bstar_per_earth_radii},
+          {"ephemeris_type", t.ephemeris_type},
+          {"element_set_number", t.element_set_number},
+          {"inclination_deg", t.inclination_deg},
+          {"raan_deg", t.raan_deg},
+          {"eccentricity", t.eccentricity},
+          {"arg_perigee_deg", t.arg_perigee_deg},
+          {"mean_anomaly_deg", t.mean_anomaly_deg},
+          {"mean_motion_revpd", t.mean_motion_revpd},
+          {"revolution_number", t.revolution_number}};
+}
+
+io::Tle tle_from_json(const nlohmann::json& j) {
+  io::Tle t;
+  t.name = j.at("name").get<std::string>();
+  t.catalog_number = j.at("catalog_number").get<std::uint32_t>();
+  const auto classification = j.at("classification").get<std::string>();
+  t.classification = classification.empty() ? 'U' : classification.front();
+  t.international_designator = j.at("international_designator").get<std::string>();
+  t.epoch_year = j.at("epoch_year").get<int>();
+  t.epoch_day_of_year = j.at("epoch_day_of_year").get<double>();
+  t.mean_motion_dot_revpd2 = j.at("mean_motion_dot_revpd2").get<double>();
+  t.mean_motion_ddot_revpd3 = j.at("mean_motion_ddot_revpd3").get<double>();
+  t.bstar_per_earth_radii = j.at("bstar_per_earth_radii").get<double>();
+  t.ephemeris_type = j.at("ephemeris_type").get<int>();
+  t.element_set_number = j.at("element_set_number").get<int>();
+  t.inclination_deg = j.at("inclination_deg").get<double>();
+  t.raan_deg = j.at("raan_deg").get<double>();
+  t.eccentricity = j.at("eccentricity").get<double>();
+  t.arg_perigee_deg = j.at("arg_perigee_deg").get<double>();
+  t.mean_anomaly_deg = j.at("mean_anomaly_deg").get<double>();
+  t.mean_motion_revpd = j.at("mean_motion_revpd").get<double>();
+  t.revolution_number = j.at("revolution_number").get<int>();
+  return t;
+}
+
+// States go through the state-line codec, which round-trips every double bit for bit.
+nlohmann::json track_od_to_json(const TrackOd& od) {
+  nlohmann::json j = {{"od", io::format_state_line(od.od)}, {"origin", od.origin}};
+  if (od.tle) {
+    j["tle"] = tle_to_json(*od.tle);
+  }
+  return j;
+}
+
+TrackOd track_od_from_json(const nlohmann::json& j) {
+  TrackOd od;
+  od.od = io::parse_state_line(j.at("od").get<std::string>());
+  od.origin = j.at("origin").get<std::string>();
+  if (j.contains("tle")) {
+    od.tle = tle_from_json(j.at("tle"));
+  }
+  return od;
+}
+
 }  // namespace
 
 io::TrackEvent make_rejection_event(std::string object_id, std::string reason, std::string detail,
@@ -58,11 +179,68 @@ std::string make_report_id(const std::string& object_id, astro::Epoch before, as
   return fmt::format("{}-{:016x}", object_id, hash);
 }
 
+nlohmann::json track_state_to_json(const Track& track) {
+  nlohmann::json state = nlohmann::json::object();
+  state["version"] = kTrackStateVersion;
+  state["last_origin"] = track.last_origin;
+  if (track.last_tle) {
+    state["last_tle"] = tle_to_json(*track.last_tle);
+  }
+  nlohmann::json history = nlohmann::json::array();
+  for (const auto& od : track.history) {
+    history.push_back(track_od_to_json(od));
+  }
+  state["history"] = std::move(history);
+  if (track.pending) {
+    state["pending"] = {{"jump", track_od_to_json(track.pending->jump)},
+                        {"report", io::format_report_line(track.pending->report)}};
+  }
+  state["duplicate_count"] = track.duplicate_count;
+  state["outlier_count"] = track.outlier_count;
+  return state;
+}
+
+void restore_track_state(Track& track, const nlohmann::json& state, int version) {
+  if (version == 0 || state.empty()) {
+    return;  // a track stored before issue 4: head only
+  }
+  if (version != kTrackStateVersion) {
+    throw std::invalid_argument(
+        fmt::format("track '{}': pipeline state version {} unknown", track.object_id, version));
+  }
+  try {
+    track.last_origin = state.value("last_origin", std::string{});
+    if (state.contains("last_tle")) {
+      track.last_tle = tle_from_json(state.at("last_tle"));
+    }
+    track.history.clear();
+    for (const auto& od : state.at("history")) {
+      track.history.push_back(track_od_from_json(od));
+    }
+    if (state.contains("pending")) {
+      const auto& pending = state.at("pending");
+      track.pending = PendingJump{track_od_from_json(pending.at("jump")),
+                                  io::parse_report_line(pending.at("report").get<std::string>())};
+    }
+    track.duplicate_count = state.value("duplicate_count", std::uint64_t{0});
+    track.outlier_count = state.value("outlier_count", std::uint64_t{0});
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(
+        fmt::format("track '{}': pipeline state unreadable: {}", track.object_id, e.what()));
+  }
+}
+
 CatalogPipeline::CatalogPipeline(PipelineConfig config)
-    : config_(config),
-      propagator_(astro::make_force_model(config_.force_model), config_.integrator) {}
+    : config_(config), detector_(config_.test, config_.integrator), tle_detector_(config_.tle) {}
 
 void CatalogPipeline::restore_track(Track track) {
+  auto newest = track.last_od.state.epoch;
+  if (track.pending && track.pending->jump.od.state.epoch > newest) {
+    newest = track.pending->jump.od.state.epoch;
+  }
+  if (!latest_epoch_ || newest > *latest_epoch_) {
+    latest_epoch_ = newest;
+  }
   std::string id = track.object_id;
   tracks_.insert_or_assign(std::move(id), std::move(track));
 }
@@ -72,15 +250,9 @@ const Track* CatalogPipeline::track(const std::string& object_id) const {
   return it == tracks_.end() ? nullptr : &it->second;
 }
 
-astro::Matrix6d CatalogPipeline::covariance_or_default(const io::StateRecord& od) const {
-  if (od.covariance) {
-    return *od.covariance;
-  }
-  astro::Matrix6d c = astro::Matrix6d::Zero();
-  const double sp = config_.default_position_sigma_m;
-  const double sv = config_.default_velocity_sigma_mps;
-  c.diagonal() << sp * sp, sp * sp, sp * sp, sv * sv, sv * sv, sv * sv;
-  return c;
+std::size_t CatalogPipeline::pending_count() const {
+  return static_cast<std::size_t>(std::count_if(
+      tracks_.begin(), tracks_.end(), [](const auto& entry) { return entry.second.pending; }));
 }
 
 StepResult CatalogPipeline::ingest(const io::StateRecord& input, const std::string& origin) {
@@ -90,9 +262,10 @@ StepResult CatalogPipeline::ingest(const io::StateRecord& input, const std::stri
         make_event(input, "rejected", rejection->reason, rejection->detail, origin));
     return result;
   }
-  io::StateRecord od;
+  TrackOd od;
+  od.origin = origin;
   try {
-    od = detail::record_in_gcrf(input);
+    od.od = detail::record_in_gcrf(input);
   } catch (const std::exception& e) {
     StepResult result;
     result.events.push_back(
@@ -100,15 +273,58 @@ StepResult CatalogPipeline::ingest(const io::StateRecord& input, const std::stri
                    fmt::format("frame {}: {}", astro::to_string(input.frame), e.what()), origin));
     return result;
   }
-  const auto it = tracks_.find(od.object_id);
+  return ingest_od(std::move(od));
+}
+
+StepResult CatalogPipeline::ingest_tle(const io::Tle& tle, const std::string& origin) {
+  io::StateRecord record;
+  record.object_id = std::to_string(tle.catalog_number);
+  record.frame = astro::Frame::TEME;
+  record.source = "tle";
+  record.state.epoch = tle.epoch();
+  const astro::Sgp4 sgp4(io::to_sgp4_elements(tle));
+  const astro::Sgp4State at_epoch = sgp4.propagate(0.0);
+  if (!at_epoch.ok()) {
+    StepResult result;
+    result.events.push_back(make_event(
+        record, "rejected", "sgp4-error",
+        fmt::format("SGP4 at the TLE's epoch: {}", astro::describe(at_epoch.error)), origin));
+    return result;
+  }
+  record.state.position_m = at_epoch.position_km * 1e3;
+  record.state.velocity_mps = at_epoch.velocity_kms * 1e3;
+  if (auto rejection = validate_state(record)) {
+    StepResult result;
+    result.events.push_back(
+        make_event(record, "rejected", rejection->reason, rejection->detail, origin));
+    return result;
+  }
+  TrackOd od;
+  od.od = detail::record_in_gcrf(record);
+  od.tle = tle;
+  od.origin = origin;
+  return ingest_od(std::move(od));
+}
+
+StepResult CatalogPipeline::ingest_od(TrackOd od) {
+  const astro::Epoch epoch = od.od.state.epoch;
+  if (!latest_epoch_ || epoch > *latest_epoch_) {
+    latest_epoch_ = epoch;
+  }
+  const auto it = tracks_.find(od.od.object_id);
   if (it == tracks_.end()) {
     return start_track(std::move(od));
   }
-  return compare_with_track(it->second, std::move(od), origin);
+  return compare_with_track(it->second, std::move(od));
 }
 
-StepResult CatalogPipeline::start_track(io::StateRecord od) {
-  Track track{od.object_id, std::move(od), 1};
+StepResult CatalogPipeline::start_track(TrackOd od) {
+  Track track;
+  track.object_id = od.od.object_id;
+  track.accepted_count = 1;
+  track.last_tle = od.tle;
+  track.last_origin = od.origin;
+  track.last_od = std::move(od.od);
   StepResult result;
   result.accepted = true;
   result.updated_track = track;
@@ -117,106 +333,309 @@ StepResult CatalogPipeline::start_track(io::StateRecord od) {
   return result;
 }
 
-StepResult CatalogPipeline::compare_with_track(Track& track, io::StateRecord od,
-                                               const std::string& origin) {
-  StepResult result;
-  const astro::Epoch previous_epoch = track.last_od.state.epoch;
-  const astro::Epoch epoch = od.state.epoch;
+void CatalogPipeline::advance_head(Track& track, TrackOd od) const {
+  track.history.push_back(
+      TrackOd{std::move(track.last_od), std::move(track.last_tle), std::move(track.last_origin)});
+  while (track.history.size() > config_.history_length) {
+    track.history.pop_front();
+  }
+  track.last_od = std::move(od.od);
+  track.last_tle = std::move(od.tle);
+  track.last_origin = std::move(od.origin);
+  track.accepted_count += 1;
+}
 
-  if (epoch == previous_epoch) {
-    if (same_state(track.last_od.state, od.state, config_)) {
-      result.events.push_back(make_event(od, "duplicate", "duplicate",
-                                         "same epoch and state as the track's last OD", origin));
-    } else {
-      result.events.push_back(
-          make_event(od, "rejected", "conflicting-epoch",
-                     fmt::format("same epoch as the track's last OD, but {:.3f} m away",
-                                 (track.last_od.state.position_m - od.state.position_m).norm()),
-                     origin));
+Decision CatalogPipeline::test_pair(const TrackOd& from, const TrackOd& to,
+                                    std::string comparison) const {
+  Decision decision;
+  decision.object_id = to.od.object_id;
+  decision.previous_epoch = from.od.state.epoch;
+  decision.epoch = to.od.state.epoch;
+  decision.comparison = std::move(comparison);
+  if (from.tle && to.tle) {
+    const maneuver::TleSample previous{astro::Sgp4(io::to_sgp4_elements(*from.tle)),
+                                       from.tle->mean_motion_dot_revpd2};
+    const maneuver::TleSample next{astro::Sgp4(io::to_sgp4_elements(*to.tle)),
+                                   to.tle->mean_motion_dot_revpd2};
+    decision.tle = tle_detector_.test(previous, next);
+    decision.test = as_jump_test(*decision.tle);
+  } else {
+    decision.test = detector_.test(sample_of(from.od), sample_of(to.od));
+  }
+  decision.verdict = decision.test.is_jump ? "jump" : "consistent";
+  return decision;
+}
+
+io::ManeuverReport CatalogPipeline::estimate_maneuver(const TrackOd& before, const TrackOd& after,
+                                                      const Decision& decision) const {
+  const astro::Propagator& propagator = detector_.propagator_for(sample_of(before.od));
+  const auto impulse =
+      maneuver::estimate_impulse_at_orbit_intersection(propagator, before.od.state, after.od.state);
+  const astro::Matrix6d residual_covariance =
+      detector_.predict(sample_of(before.od), after.od.state.epoch).covariance +
+      detector_.od_covariance(sample_of(after.od));
+  io::ManeuverReport report;
+  report.report_id =
+      make_report_id(after.od.object_id, before.od.state.epoch, after.od.state.epoch);
+  report.object_id = after.od.object_id;
+  report.detected_before = before.od.state.epoch;
+  report.detected_after = after.od.state.epoch;
+  report.model = "impulsive-1";
+  io::Burn burn;
+  burn.start = impulse.epoch;
+  burn.dv_rtn_mps = impulse.dv_rtn_mps;
+  report.burns.push_back(burn);
+  report.dv_total_mps = impulse.dv_mps();
+  report.fit.chi2_before = decision.test.chi2;
+  // The prior OD through the estimated impulse, compared with the new OD: what one impulse
+  // leaves unexplained (0 when the orbits intersect exactly).
+  report.fit.chi2_after =
+      maneuver::residual_chi2(maneuver::apply_impulse(propagator, impulse, after.od.state.epoch),
+                              after.od.state, residual_covariance)
+          .value_or(0.0);
+  report.fit.iterations = 0;
+  report.fit.method = maneuver::kOrbitIntersectionMethod;
+  report.post_state = io::PostState{astro::Frame::GCRF, after.od.state, after.od.covariance};
+  report.confirmed = false;
+  nlohmann::json detection = decision_json(decision);
+  detection["false_alarm_probability"] =
+      decision.tle ? config_.tle.false_alarm_probability : config_.test.false_alarm_probability;
+  detection["orbit_miss_distance_m"] = impulse.miss_distance_m;
+  detection["origin"] = after.origin;
+  detection["confirmation"] = {{"status", config_.confirm ? "pending" : "not-requested"}};
+  report.extensions["detection"] = std::move(detection);
+  return report;
+}
+
+StepResult CatalogPipeline::compare_with_track(Track& track, TrackOd od) {
+  StepResult result;
+  const astro::Epoch epoch = od.od.state.epoch;
+
+  // A pending jump whose timeout passed before this OD arrived is reported first; the new OD
+  // then continues from the jump OD like any other.
+  if (track.pending &&
+      epoch.seconds_since(track.pending->jump.od.state.epoch) > config_.pending_timeout_s) {
+    report_unconfirmed(track, "timeout", result);
+  }
+
+  // Same epoch as an OD the track holds: a duplicate, or a conflicting OD.
+  std::vector<const TrackOd*> held;
+  TrackOd head{track.last_od, track.last_tle, track.last_origin};
+  held.push_back(&head);
+  if (track.pending) {
+    held.push_back(&track.pending->jump);
+  }
+  for (const auto& h : track.history) {
+    held.push_back(&h);
+  }
+  for (const TrackOd* h : held) {
+    if (h->od.state.epoch != epoch) {
+      continue;
     }
+    if (same_state(h->od.state, od.od.state, config_)) {
+      track.duplicate_count += 1;
+      result.events.push_back(make_event(
+          od.od, "duplicate", "duplicate",
+          fmt::format("same epoch and state as the OD from {} ({} duplicates on this track)",
+                      h->origin, track.duplicate_count),
+          od.origin));
+    } else {
+      result.events.push_back(make_event(
+          od.od, "rejected", "conflicting-epoch",
+          fmt::format("same epoch as the track's OD from {}, but {:.3f} m away", h->origin,
+                      (h->od.state.position_m - od.od.state.position_m).norm()),
+          od.origin));
+    }
+    result.updated_track = track;
     return result;
   }
-  if (epoch < previous_epoch) {
-    // The skeleton keeps only the last OD; the track history that lets an older OD be checked
-    // arrives with the statistical detector (issue 4). Until then it is rejected, never dropped
-    // silently.
-    result.events.push_back(make_event(od, "rejected", "older-than-track",
-                                       fmt::format("epoch {} is before the track's last OD at {}",
-                                                   epoch.to_utc_iso(), previous_epoch.to_utc_iso()),
-                                       origin));
-    return result;
+
+  const astro::Epoch head_epoch =
+      track.pending ? track.pending->jump.od.state.epoch : track.last_od.state.epoch;
+  if (epoch < head_epoch) {
+    auto history_result = check_against_history(track, od);
+    for (auto& event : result.events) {  // a timeout report made above comes first
+      history_result.events.insert(history_result.events.begin(), std::move(event));
+    }
+    for (auto& report : result.reports) {
+      history_result.reports.insert(history_result.reports.begin(), std::move(report));
+    }
+    if (!result.reports.empty()) {
+      history_result.updated_track = track;
+    }
+    return history_result;
   }
-  const double gap_s = epoch.seconds_since(previous_epoch);
+  if (track.pending) {
+    return resolve_pending(track, std::move(od));
+  }
+
+  const double gap_s = epoch.seconds_since(track.last_od.state.epoch);
   if (gap_s > config_.max_prediction_gap_s) {
     result.events.push_back(
-        make_event(od, "lost", "gap-too-long",
+        make_event(od.od, "lost", "gap-too-long",
                    fmt::format("{:.1f} days since the last OD (limit {:.1f}); track restarted",
                                gap_s / 86400, config_.max_prediction_gap_s / 86400),
-                   origin));
-    track = Track{od.object_id, od, track.accepted_count + 1};
+                   od.origin));
+    track.history.clear();
+    advance_head(track, std::move(od));
+    track.history.clear();
     result.accepted = true;
     result.updated_track = track;
     return result;
   }
 
-  // Predict the prior OD to the new epoch; carry its covariance through the STM.
-  const astro::StateWithStm predicted = propagator_.propagate_with_stm(track.last_od.state, epoch);
-  const astro::Matrix6d residual_covariance =
-      propagator_.propagate_covariance(covariance_or_default(track.last_od), predicted.stm) +
-      covariance_or_default(od);
-  Decision decision{od.object_id,
-                    previous_epoch,
-                    epoch,
-                    maneuver::test_jump_fixed_thresholds(predicted.state, od.state,
-                                                         residual_covariance, config_.thresholds),
-                    config_.thresholds,
-                    "consistent"};
-
-  if (decision.test.is_jump) {
-    decision.verdict = "jump";
-    const auto impulse = maneuver::estimate_impulse_at_orbit_intersection(
-        propagator_, track.last_od.state, od.state);
-    io::ManeuverReport report;
-    report.report_id = make_report_id(od.object_id, previous_epoch, epoch);
-    report.object_id = od.object_id;
-    report.detected_before = previous_epoch;
-    report.detected_after = epoch;
-    report.model = "impulsive-1";
-    io::Burn burn;
-    burn.start = impulse.epoch;
-    burn.dv_rtn_mps = impulse.dv_rtn_mps;
-    report.burns.push_back(burn);
-    report.dv_total_mps = impulse.dv_mps();
-    report.fit.chi2_before = decision.test.chi2;
-    // The prior OD through the estimated impulse, compared with the new OD: what one impulse
-    // leaves unexplained (0 when the orbits intersect exactly).
-    report.fit.chi2_after =
-        maneuver::residual_chi2(maneuver::apply_impulse(propagator_, impulse, epoch), od.state,
-                                residual_covariance)
-            .value_or(0.0);
-    report.fit.iterations = 0;
-    report.fit.method = maneuver::kOrbitIntersectionMethod;
-    report.post_state = io::PostState{astro::Frame::GCRF, od.state, od.covariance};
-    // Reported at once: confirmation by the following OD arrives with issue 4.
-    report.confirmed = false;
-    report.extensions["detection"] = {
-        {"test", "fixed-thresholds"},
-        {"position_residual_rtn_m", to_json_array(decision.test.position_residual_rtn_m)},
-        {"velocity_residual_rtn_mps", to_json_array(decision.test.velocity_residual_rtn_mps)},
-        {"position_threshold_m", config_.thresholds.position_m},
-        {"velocity_threshold_mps", config_.thresholds.velocity_mps},
-        {"driver", decision.test.driver},
-        {"orbit_miss_distance_m", impulse.miss_distance_m},
-        {"origin", origin}};
-    result.reports.push_back(std::move(report));
-  }
-  // Either way the new OD heads the track: after a jump it is the post-maneuver orbit.
-  track.last_od = std::move(od);
-  track.accepted_count += 1;
+  Decision decision = test_pair(head, od, "track");
   result.accepted = true;
+  if (!decision.test.is_jump) {
+    advance_head(track, std::move(od));
+  } else if (config_.confirm) {
+    decision.verdict = "jump-pending";
+    track.pending = PendingJump{od, estimate_maneuver(head, od, decision)};
+  } else {
+    decision.verdict = "jump";
+    result.reports.push_back(estimate_maneuver(head, od, decision));
+    // The new OD heads the track: after a jump it is the post-maneuver orbit.
+    advance_head(track, std::move(od));
+  }
+  result.decisions.push_back(std::move(decision));
   result.updated_track = track;
-  result.decision = std::move(decision);
   return result;
+}
+
+StepResult CatalogPipeline::check_against_history(Track& track, const TrackOd& od) {
+  StepResult result;
+  const astro::Epoch epoch = od.od.state.epoch;
+  // The latest OD of the track older than this one: the history, then the head.
+  const TrackOd* base = nullptr;
+  TrackOd head{track.last_od, track.last_tle, track.last_origin};
+  for (const auto& h : track.history) {
+    if (h.od.state.epoch < epoch) {
+      base = &h;
+    }
+  }
+  if (head.od.state.epoch < epoch) {
+    base = &head;
+  }
+  if (base == nullptr) {
+    result.events.push_back(make_event(
+        od.od, "rejected", "older-than-track",
+        fmt::format("epoch {} is before every OD the track keeps (oldest {})", epoch.to_utc_iso(),
+                    (track.history.empty() ? track.last_od : track.history.front().od)
+                        .state.epoch.to_utc_iso()),
+        od.origin));
+    return result;
+  }
+  Decision decision = test_pair(*base, od, "history");
+  decision.verdict =
+      decision.test.is_jump ? "out-of-order-inconsistent" : "out-of-order-consistent";
+  // The track's head stays: a late OD never rewinds it. Whether it agreed is on record.
+  result.events.push_back(
+      make_event(od.od, "out-of-order",
+                 decision.test.is_jump ? "inconsistent-with-history" : "consistent-with-history",
+                 fmt::format("older than the track's head ({}); against the OD of {}",
+                             track.last_od.state.epoch.to_utc_iso(), describe(decision)),
+                 od.origin));
+  result.decisions.push_back(std::move(decision));
+  return result;
+}
+
+StepResult CatalogPipeline::resolve_pending(Track& track, TrackOd od) {
+  StepResult result;
+  result.accepted = true;
+  PendingJump pending = std::move(*track.pending);
+  track.pending.reset();
+  const TrackOd old_head{track.last_od, track.last_tle, track.last_origin};
+  Decision post_jump = test_pair(pending.jump, od, "post-jump");
+  Decision old_track = test_pair(old_head, od, "old-track");
+  const bool continues_jump = !post_jump.test.is_jump;
+  const bool continues_old = !old_track.test.is_jump;
+
+  if (continues_jump && (!continues_old || post_jump.test.chi2 <= old_track.test.chi2)) {
+    // A maneuver: the jump OD and this one agree on the new orbit.
+    post_jump.verdict = "maneuver-confirmed";
+    old_track.verdict = "not-continued";
+    io::ManeuverReport report = std::move(pending.report);
+    report.confirmed = true;
+    report.extensions["detection"]["confirmation"] = {
+        {"status", "confirmed"},
+        {"by_epoch", od.od.state.epoch.to_utc_iso(6)},
+        {"by_origin", od.origin},
+        {"distance", post_jump.test.distance},
+        {"old_track_distance", old_track.test.distance}};
+    result.reports.push_back(std::move(report));
+    advance_head(track, std::move(pending.jump));
+    advance_head(track, std::move(od));
+  } else if (continues_old) {
+    // The jump OD was an outlier: the old track goes on, the jump OD is set aside.
+    old_track.verdict = "consistent";
+    post_jump.verdict = "outlier";
+    track.outlier_count += 1;
+    result.events.push_back(make_event(
+        pending.jump.od, "outlier", "not-confirmed-by-next-od",
+        fmt::format("the OD from {} jumped ({}), but the next OD ({}) continues the old track "
+                    "(distance {:.2f}) and not the jump (distance {:.2f}); no maneuver",
+                    pending.jump.origin, pending.report.extensions["detection"].value("driver", ""),
+                    od.origin, old_track.test.distance, post_jump.test.distance),
+        pending.jump.origin));
+    advance_head(track, std::move(od));
+  } else {
+    // Neither orbit explains the next OD: the ODs are not of one object (cross-tag), or the
+    // object moved again. The track restarts at the new OD.
+    post_jump.verdict = "cross-tag";
+    old_track.verdict = "cross-tag";
+    result.events.push_back(make_event(
+        od.od, "cross-tag", "neither-orbit-continues",
+        fmt::format("after the jump at {} (from {}), this OD continues neither the old track "
+                    "(distance {:.2f}) nor the jump (distance {:.2f}, threshold {:.2f}); track "
+                    "restarted here",
+                    pending.jump.od.state.epoch.to_utc_iso(), pending.jump.origin,
+                    old_track.test.distance, post_jump.test.distance,
+                    std::sqrt(post_jump.test.threshold_chi2)),
+        od.origin));
+    advance_head(track, std::move(od));
+  }
+  result.decisions.push_back(std::move(old_track));
+  result.decisions.push_back(std::move(post_jump));
+  result.updated_track = track;
+  return result;
+}
+
+void CatalogPipeline::report_unconfirmed(Track& track, const std::string& why, StepResult& result) {
+  PendingJump pending = std::move(*track.pending);
+  track.pending.reset();
+  io::ManeuverReport report = std::move(pending.report);
+  report.confirmed = false;
+  report.extensions["detection"]["confirmation"] = {{"status", "unconfirmed-" + why}};
+  result.reports.push_back(std::move(report));
+  // The jump OD heads the track: a maneuver is the likelier reading of a jump nobody refuted.
+  advance_head(track, std::move(pending.jump));
+}
+
+std::vector<StepResult> CatalogPipeline::flush_expired(astro::Epoch now) {
+  std::vector<StepResult> results;
+  for (auto& [id, track] : tracks_) {
+    if (track.pending &&
+        now.seconds_since(track.pending->jump.od.state.epoch) > config_.pending_timeout_s) {
+      StepResult result;
+      report_unconfirmed(track, "timeout", result);
+      result.updated_track = track;
+      results.push_back(std::move(result));
+    }
+  }
+  return results;
+}
+
+std::vector<StepResult> CatalogPipeline::finish() {
+  std::vector<StepResult> results;
+  for (auto& [id, track] : tracks_) {
+    if (track.pending) {
+      StepResult result;
+      report_unconfirmed(track, "end-of-input", result);
+      result.updated_track = track;
+      results.push_back(std::move(result));
+    }
+  }
+  return results;
 }
 
 }  // namespace argus::pipeline

@@ -3,24 +3,145 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <set>
 #include <stdexcept>
 
 namespace argus::pipeline {
 namespace {
 
-double positive_number(const YAML::Node& node, const std::string& key) {
-  double value = 0.0;
+double number(const YAML::Node& node, const std::string& key) {
   try {
-    value = node.as<double>();
+    const double value = node.as<double>();
+    if (!std::isfinite(value)) {
+      throw std::invalid_argument(fmt::format("pipeline.{}: must be finite", key));
+    }
+    return value;
   } catch (const YAML::Exception&) {
     throw std::invalid_argument(fmt::format("pipeline.{}: not a number", key));
   }
-  if (!(value > 0.0) || !std::isfinite(value)) {
+}
+
+double positive_number(const YAML::Node& node, const std::string& key) {
+  const double value = number(node, key);
+  if (!(value > 0.0)) {
     throw std::invalid_argument(
         fmt::format("pipeline.{}: must be a positive number, got {}", key, value));
   }
   return value;
+}
+
+// [a, b, c] of non-negative numbers (sigmas: zero is allowed, it says "known exactly").
+Eigen::Vector3d sigma_triple(const YAML::Node& node, const std::string& key) {
+  if (!node.IsSequence() || node.size() != 3) {
+    throw std::invalid_argument(fmt::format("pipeline.{}: must be a list of 3 numbers", key));
+  }
+  Eigen::Vector3d v;
+  for (std::size_t i = 0; i < 3; ++i) {
+    v(static_cast<Eigen::Index>(i)) = number(node[i], key);
+    if (v(static_cast<Eigen::Index>(i)) < 0.0) {
+      throw std::invalid_argument(fmt::format("pipeline.{}: sigmas must be >= 0", key));
+    }
+  }
+  return v;
+}
+
+void check_keys(const YAML::Node& node, const std::set<std::string>& known,
+                const std::string& prefix) {
+  if (!node.IsMap()) {
+    throw std::invalid_argument(fmt::format("pipeline{}: must be a mapping", prefix));
+  }
+  for (const auto& entry : node) {
+    const auto key = entry.first.as<std::string>();
+    if (!known.contains(key)) {
+      throw std::invalid_argument(fmt::format("pipeline{}.{}: unknown setting", prefix, key));
+    }
+  }
+}
+
+double probability(const YAML::Node& node, const std::string& key) {
+  const double p = number(node, key);
+  if (!(p > 0.0 && p < 1.0)) {
+    throw std::invalid_argument(fmt::format("pipeline.{}: must be in (0, 1), got {}", key, p));
+  }
+  return p;
+}
+
+void parse_regimes(const YAML::Node& node, maneuver::StatisticalTestSettings& test) {
+  check_keys(node, {"leo", "meo", "geo", "heo"}, ".regimes");
+  for (const auto& entry : node) {
+    const auto name = entry.first.as<std::string>();
+    const auto regime = *maneuver::parse_orbit_regime(name);
+    const YAML::Node settings = entry.second;
+    const std::string prefix = ".regimes." + name;
+    check_keys(
+        settings,
+        {"od_position_sigma_rtn_m", "od_velocity_sigma_rtn_mps", "unmodelled_accel_sigma_rtn_mps2"},
+        prefix);
+    auto& noise = test.noise(regime);
+    if (settings["od_position_sigma_rtn_m"]) {
+      noise.od_position_sigma_rtn_m = sigma_triple(settings["od_position_sigma_rtn_m"],
+                                                   prefix.substr(1) + ".od_position_sigma_rtn_m");
+    }
+    if (settings["od_velocity_sigma_rtn_mps"]) {
+      noise.od_velocity_sigma_rtn_mps = sigma_triple(
+          settings["od_velocity_sigma_rtn_mps"], prefix.substr(1) + ".od_velocity_sigma_rtn_mps");
+    }
+    if (settings["unmodelled_accel_sigma_rtn_mps2"]) {
+      noise.unmodelled_accel_sigma_rtn_mps2 =
+          sigma_triple(settings["unmodelled_accel_sigma_rtn_mps2"],
+                       prefix.substr(1) + ".unmodelled_accel_sigma_rtn_mps2");
+    }
+    if ((noise.od_position_sigma_rtn_m.array() <= 0.0).any() ||
+        (noise.od_velocity_sigma_rtn_mps.array() <= 0.0).any()) {
+      throw std::invalid_argument(
+          fmt::format("pipeline{}: OD sigmas must be > 0 (a zero sigma makes every OD "
+                      "without covariance a jump)",
+                      prefix));
+    }
+  }
+}
+
+void parse_tle(const YAML::Node& node, maneuver::TleJumpSettings& tle) {
+  check_keys(node, {"false_alarm_probability", "near_earth", "deep_space"}, ".tle");
+  if (node["false_alarm_probability"]) {
+    tle.false_alarm_probability =
+        probability(node["false_alarm_probability"], "tle.false_alarm_probability");
+  }
+  for (const char* name : {"near_earth", "deep_space"}) {
+    const YAML::Node s = node[name];
+    if (!s) {
+      continue;
+    }
+    const std::string prefix = std::string(".tle.") + name;
+    check_keys(s,
+               {"position_sigma_rtn_m", "position_growth_rtn_m_per_day", "semi_major_axis_sigma_m",
+                "semi_major_axis_growth_m_per_day", "inclination_sigma_deg",
+                "inclination_growth_deg_per_day"},
+               prefix);
+    auto& sigmas = std::string(name) == "near_earth" ? tle.near_earth : tle.deep_space;
+    const std::string key = prefix.substr(1) + ".";
+    if (s["position_sigma_rtn_m"]) {
+      sigmas.position_rtn_m = sigma_triple(s["position_sigma_rtn_m"], key + "position_sigma_rtn_m");
+    }
+    if (s["position_growth_rtn_m_per_day"]) {
+      sigmas.position_growth_rtn_m_per_day =
+          sigma_triple(s["position_growth_rtn_m_per_day"], key + "position_growth_rtn_m_per_day");
+    }
+    auto set = [&](const char* k, double& target) {
+      if (s[k]) {
+        target = positive_number(s[k], key + k);
+      }
+    };
+    set("semi_major_axis_sigma_m", sigmas.semi_major_axis_m);
+    set("semi_major_axis_growth_m_per_day", sigmas.semi_major_axis_growth_m_per_day);
+    set("inclination_sigma_deg", sigmas.inclination_deg);
+    set("inclination_growth_deg_per_day", sigmas.inclination_growth_deg_per_day);
+    if ((sigmas.position_rtn_m.array() <= 0.0).any()) {
+      throw std::invalid_argument(
+          fmt::format("pipeline{}.position_sigma_rtn_m: must be > 0", prefix));
+    }
+  }
 }
 
 }  // namespace
@@ -30,53 +151,66 @@ PipelineConfig parse_pipeline_config(const YAML::Node& node) {
   if (!node || node.IsNull()) {
     return config;
   }
-  if (!node.IsMap()) {
-    throw std::invalid_argument("pipeline: must be a mapping");
-  }
-  static const std::set<std::string> known = {"force_model",
-                                              "position_threshold_m",
-                                              "velocity_threshold_mps",
-                                              "default_position_sigma_m",
-                                              "default_velocity_sigma_mps",
-                                              "max_prediction_gap_days",
-                                              "relative_tolerance",
-                                              "absolute_tolerance"};
-  for (const auto& entry : node) {
-    const auto key = entry.first.as<std::string>();
-    if (!known.contains(key)) {
-      throw std::invalid_argument(fmt::format("pipeline.{}: unknown setting", key));
-    }
-  }
+  check_keys(node,
+             {"force_model", "false_alarm_probability", "confirm", "pending_timeout_days",
+              "history_length", "max_prediction_gap_days", "relative_tolerance",
+              "absolute_tolerance", "regimes", "tle"},
+             "");
   if (node["force_model"]) {
     const auto text = node["force_model"].as<std::string>();
-    const auto preset = astro::parse_force_model_preset(text);
-    if (!preset) {
-      throw std::invalid_argument(
-          fmt::format("pipeline.force_model: '{}' is not one of twobody, j2, leo, geo", text));
+    if (text == "auto") {
+      config.test.force_model.reset();
+    } else {
+      const auto preset = astro::parse_force_model_preset(text);
+      if (!preset) {
+        throw std::invalid_argument(fmt::format(
+            "pipeline.force_model: '{}' is not one of auto, twobody, j2, leo, geo", text));
+      }
+      config.test.force_model = *preset;
     }
-    config.force_model = *preset;
   }
-  auto set = [&node](const char* key, double& target) {
-    if (node[key]) {
-      target = positive_number(node[key], key);
+  if (node["false_alarm_probability"]) {
+    config.test.false_alarm_probability =
+        probability(node["false_alarm_probability"], "false_alarm_probability");
+  }
+  if (node["confirm"]) {
+    try {
+      config.confirm = node["confirm"].as<bool>();
+    } catch (const YAML::Exception&) {
+      throw std::invalid_argument("pipeline.confirm: must be true or false");
     }
-  };
-  set("position_threshold_m", config.thresholds.position_m);
-  set("velocity_threshold_mps", config.thresholds.velocity_mps);
-  set("default_position_sigma_m", config.default_position_sigma_m);
-  set("default_velocity_sigma_mps", config.default_velocity_sigma_mps);
-  set("relative_tolerance", config.integrator.relative_tolerance);
-  set("absolute_tolerance", config.integrator.absolute_tolerance);
+  }
+  if (node["pending_timeout_days"]) {
+    config.pending_timeout_s =
+        positive_number(node["pending_timeout_days"], "pending_timeout_days") * 86400.0;
+  }
+  if (node["history_length"]) {
+    const double n = positive_number(node["history_length"], "history_length");
+    if (n != std::floor(n) || n > 1000) {
+      throw std::invalid_argument("pipeline.history_length: must be an integer 1..1000");
+    }
+    config.history_length = static_cast<std::size_t>(n);
+  }
   if (node["max_prediction_gap_days"]) {
     config.max_prediction_gap_s =
         positive_number(node["max_prediction_gap_days"], "max_prediction_gap_days") * 86400.0;
   }
+  if (node["relative_tolerance"]) {
+    config.integrator.relative_tolerance =
+        positive_number(node["relative_tolerance"], "relative_tolerance");
+  }
+  if (node["absolute_tolerance"]) {
+    config.integrator.absolute_tolerance =
+        positive_number(node["absolute_tolerance"], "absolute_tolerance");
+  }
+  if (node["regimes"]) {
+    parse_regimes(node["regimes"], config.test);
+  }
+  if (node["tle"]) {
+    parse_tle(node["tle"], config.tle);
+  }
   return config;
 }
-
-}  // namespace argus::pipeline
-
-namespace argus::pipeline {
 
 PipelineConfig load_pipeline_config_file(const std::string& path) {
   YAML::Node root;
@@ -88,6 +222,8 @@ PipelineConfig load_pipeline_config_file(const std::string& path) {
   try {
     return parse_pipeline_config(root["pipeline"]);
   } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(fmt::format("config '{}': {}", path, e.what()));
+  } catch (const YAML::Exception& e) {
     throw std::invalid_argument(fmt::format("config '{}': {}", path, e.what()));
   }
 }

@@ -49,19 +49,24 @@ CREATE TABLE events (
 CREATE INDEX events_by_object ON events (object_id, id);
 )sql";
 
+// Version 2 (issue 4): tracks carry the statistical detector's state. pipeline_state_json keeps
+// the history and the pending jump (opaque to the store); pipeline_state_version says which
+// layout it holds (0: the skeleton's empty object, which every row of version 1 has, so old
+// tracks stay readable); pending_epoch_tai_ns, the epoch of the pending jump's OD (NULL: none),
+// lets operators list what waits for confirmation without parsing JSON.
+constexpr std::string_view kSchemaV2 = R"sql(
+ALTER TABLE tracks ADD COLUMN pipeline_state_version INTEGER NOT NULL DEFAULT 0
+  CHECK (pipeline_state_version >= 0);
+ALTER TABLE tracks ADD COLUMN pending_epoch_tai_ns INTEGER;
+)sql";
+
 constexpr std::array kMigrations = {
     Migration{1, "create reports, tracks and events", kSchemaV1},
+    Migration{2, "track pipeline state version and pending jump epoch", kSchemaV2},
 };
 
-constexpr bool versions_are_consecutive() {
-  for (std::size_t i = 0; i < kMigrations.size(); ++i) {
-    if (kMigrations[i].version != static_cast<int>(i) + 1) {
-      return false;
-    }
-  }
-  return true;
-}
-static_assert(versions_are_consecutive(), "migration versions must be 1, 2, 3... in order");
+static_assert(versions_are_consecutive(kMigrations),
+              "migration versions must be 1, 2, 3... in order");
 
 }  // namespace
 

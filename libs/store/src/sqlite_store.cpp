@@ -48,14 +48,17 @@ ON CONFLICT (report_id) DO UPDATE SET
 
 // updated_at is the wall-clock (UTC) time of the write, for operators; nothing computes on it.
 constexpr std::string_view kUpsertTrack = R"sql(
-INSERT INTO tracks (object_id, last_od_json, accepted_count, pipeline_state_json, updated_at)
+INSERT INTO tracks (object_id, last_od_json, accepted_count, pipeline_state_json, updated_at,
+                    pipeline_state_version, pending_epoch_tai_ns)
 VALUES (:object_id, :last_od_json, :accepted_count, :pipeline_state_json,
-        strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))
+        strftime('%Y-%m-%dT%H:%M:%fZ', 'now'), :pipeline_state_version, :pending_epoch_tai_ns)
 ON CONFLICT (object_id) DO UPDATE SET
   last_od_json = excluded.last_od_json,
   accepted_count = excluded.accepted_count,
   pipeline_state_json = excluded.pipeline_state_json,
-  updated_at = excluded.updated_at
+  updated_at = excluded.updated_at,
+  pipeline_state_version = excluded.pipeline_state_version,
+  pending_epoch_tai_ns = excluded.pending_epoch_tai_ns
 )sql";
 
 constexpr std::string_view kInsertEvent = R"sql(
@@ -172,10 +175,11 @@ class SqliteStore final : public Store {
 
   std::optional<TrackRecord> track(const std::string& object_id) override {
     const std::lock_guard lock(mutex_);
-    Statement select(db_,
-                     "SELECT object_id, last_od_json, accepted_count, pipeline_state_json "
-                     "FROM tracks WHERE object_id = :object_id",
-                     "read track");
+    Statement select(
+        db_,
+        "SELECT object_id, last_od_json, accepted_count, pipeline_state_json, "
+        "pipeline_state_version, pending_epoch_tai_ns FROM tracks WHERE object_id = :object_id",
+        "read track");
     select.bind(":object_id", object_id);
     if (!select.step()) {
       return std::nullopt;
@@ -186,8 +190,8 @@ class SqliteStore final : public Store {
   std::vector<TrackRecord> tracks() override {
     const std::lock_guard lock(mutex_);
     Statement select(db_,
-                     "SELECT object_id, last_od_json, accepted_count, pipeline_state_json "
-                     "FROM tracks ORDER BY object_id",
+                     "SELECT object_id, last_od_json, accepted_count, pipeline_state_json, "
+                     "pipeline_state_version, pending_epoch_tai_ns FROM tracks ORDER BY object_id",
                      "read tracks");
     std::vector<TrackRecord> result;
     while (select.step()) {
@@ -280,6 +284,16 @@ class SqliteStore final : public Store {
                     to_sql_count(t.accepted_count, "sqlite store " + db_.path() +
                                                        ": commit: track '" + t.object_id + "'"));
         upsert.bind(":pipeline_state_json", to_column_json(t.pipeline_state));
+        if (t.pipeline_state_version < 0) {
+          throw StoreError("sqlite store " + db_.path() + ": commit: track '" + t.object_id +
+                           "': negative pipeline_state_version");
+        }
+        upsert.bind(":pipeline_state_version", std::int64_t{t.pipeline_state_version});
+        if (t.pending_epoch) {
+          upsert.bind(":pending_epoch_tai_ns", t.pending_epoch->tai_ns());
+        } else {
+          upsert.bind_null(":pending_epoch_tai_ns");
+        }
         upsert.run();
       });
     }
@@ -341,6 +355,10 @@ class SqliteStore final : public Store {
                        "': stored JSON unreadable: " + e.what());
     }
     track.accepted_count = static_cast<std::uint64_t>(row.column_int64(2));
+    track.pipeline_state_version = static_cast<int>(row.column_int64(4));
+    if (!row.column_is_null(5)) {
+      track.pending_epoch = astro::Epoch::from_tai_ns(row.column_int64(5));
+    }
     return track;
   }
 

@@ -3,11 +3,31 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <cmath>
 
 namespace argus::argusd {
 
 pipeline::Track to_pipeline_track(const store::TrackRecord& record) {
-  return {record.object_id, record.last_od, record.accepted_count};
+  pipeline::Track track;
+  track.object_id = record.object_id;
+  track.last_od = record.last_od;
+  track.accepted_count = record.accepted_count;
+  // The layout version is in the JSON too, so a backend that does not keep the column (or a
+  // row written before it existed, version 0 and an empty object) still restores correctly.
+  const int version = record.pipeline_state.is_object()
+                          ? record.pipeline_state.value("version", record.pipeline_state_version)
+                          : record.pipeline_state_version;
+  try {
+    pipeline::restore_track_state(track, record.pipeline_state, version);
+  } catch (const std::invalid_argument& e) {
+    // One unreadable track must not keep the daemon from starting: resume it from its head.
+    spdlog::error("{}; resuming the track from its last OD only", e.what());
+    track = pipeline::Track{};
+    track.object_id = record.object_id;
+    track.last_od = record.last_od;
+    track.accepted_count = record.accepted_count;
+  }
+  return track;
 }
 
 store::TrackRecord to_track_record(const pipeline::Track& track) {
@@ -15,8 +35,34 @@ store::TrackRecord to_track_record(const pipeline::Track& track) {
   record.object_id = track.object_id;
   record.last_od = track.last_od;
   record.accepted_count = track.accepted_count;
+  record.pipeline_state = pipeline::track_state_to_json(track);
+  record.pipeline_state_version = pipeline::kTrackStateVersion;
+  if (track.pending) {
+    record.pending_epoch = track.pending->jump.od.state.epoch;
+  }
   return record;
 }
+
+namespace {
+
+// Adds one pipeline step to a batch: one record per object per batch (the latest state of the
+// track wins), reports and events appended.
+void add_step(store::StoreBatch& batch, pipeline::StepResult& step) {
+  if (step.updated_track) {
+    std::erase_if(batch.tracks, [&](const store::TrackRecord& t) {
+      return t.object_id == step.updated_track->object_id;
+    });
+    batch.tracks.push_back(to_track_record(*step.updated_track));
+  }
+  for (auto& report : step.reports) {
+    batch.reports.push_back(std::move(report));
+  }
+  for (auto& event : step.events) {
+    batch.events.push_back(std::move(event));
+  }
+}
+
+}  // namespace
 
 Daemon::Daemon(DaemonConfig config, std::unique_ptr<store::Store> store)
     : config_(std::move(config)),
@@ -60,26 +106,27 @@ std::size_t Daemon::process_available() {
     if (step.accepted) {
       counters_.states_accepted++;
     }
-    if (step.decision) {
-      const auto& d = *step.decision;
-      spdlog::debug("{} {} -> {}: |dr| {:.3f} m |dv| {:.6f} m/s chi2 {:.3f}: {}", d.object_id,
-                    d.previous_epoch.to_utc_iso(), d.epoch.to_utc_iso(), d.test.position_residual_m,
-                    d.test.velocity_residual_mps, d.test.chi2, d.verdict);
+    for (const auto& d : step.decisions) {
+      spdlog::debug(
+          "{} {} -> {} ({}): |dr| {:.3f} m |dv| {:.6f} m/s distance {:.3f} "
+          "(threshold {:.3f}) driven by {}: {}",
+          d.object_id, d.previous_epoch.to_utc_iso(), d.epoch.to_utc_iso(), d.comparison,
+          d.test.position_residual_m, d.test.velocity_residual_mps, d.test.distance,
+          std::sqrt(d.test.threshold_chi2), d.test.driver, d.verdict);
     }
-    if (step.updated_track) {
-      // One record per object per batch: the latest state of the track wins.
-      std::erase_if(batch.tracks, [&](const store::TrackRecord& t) {
-        return t.object_id == step.updated_track->object_id;
-      });
-      batch.tracks.push_back(to_track_record(*step.updated_track));
-    }
-    for (auto& report : step.reports) {
-      batch.reports.push_back(std::move(report));
-    }
-    for (auto& event : step.events) {
-      batch.events.push_back(std::move(event));
+    add_step(batch, step);
+  }
+  // Pending jumps the catalog's clock has passed by more than the timeout: unconfirmed reports.
+  if (const auto now = pipeline_.latest_epoch()) {
+    for (auto& step : pipeline_.flush_expired(*now)) {
+      add_step(batch, step);
     }
   }
+  commit_and_publish(batch);
+  return samples.size();
+}
+
+void Daemon::commit_and_publish(const store::StoreBatch& batch) {
   // Durable first, then visible: a report on DDS is always in the store.
   store_->commit(batch);
   for (const auto& event : batch.events) {
@@ -102,16 +149,24 @@ std::size_t Daemon::process_available() {
                  report.detected_after.to_utc_iso(), report.model, report.dv_total_mps);
     reports_.write(report);
   }
-  return samples.size();
 }
 
 void Daemon::run() {
   bus::WaitSet waitset(participant_);
   waitset.attach(states_.read_condition());
   waitset.attach(stop_);
+  // Tracks resumed with a pending jump the catalog's clock already passed: report them now.
+  if (const auto now = pipeline_.latest_epoch()) {
+    store::StoreBatch batch;
+    for (auto& step : pipeline_.flush_expired(*now)) {
+      add_step(batch, step);
+    }
+    commit_and_publish(batch);
+  }
   ready_ = true;
-  spdlog::info("argusd ready: domain {}, store {}, {} tracks resumed", config_.domain_id,
-               config_.store_url, pipeline_.track_count());
+  spdlog::info("argusd ready: domain {}, store {}, {} tracks resumed ({} with a pending jump)",
+               config_.domain_id, config_.store_url, pipeline_.track_count(),
+               pipeline_.pending_count());
   while (!stop_requested_) {
     const auto triggered = waitset.wait(std::chrono::seconds(1));
     if (triggered.contains(stop_)) {

@@ -39,6 +39,8 @@ class Daemon {
 
  private:
   std::size_t process_available();
+  // Commits one batch, then logs and publishes its events and reports.
+  void commit_and_publish(const store::StoreBatch& batch);
   void count_rejection(const std::string& reason);
 
   DaemonConfig config_;

@@ -25,11 +25,17 @@ constexpr const char* kSettingsHelp = R"(Settings (YAML file given by --config; 
   log_level: info                 trace, debug, info, warn, error (--log-level)
   max_batch: 256                  DDS samples per pipeline step / store transaction
   pipeline:
-    force_model: j2               twobody, j2, leo, geo: dynamics of the prediction
-    position_threshold_m: 5000    a jump when |dr| (new OD - prediction) exceeds this
-    velocity_threshold_mps: 5     ... or when |dv| exceeds this
-    default_position_sigma_m: 100 1-sigma assumed for ODs without covariance
-    default_velocity_sigma_mps: 0.1
+    force_model: auto             auto (the orbit regime's: leo for LEO, geo for MEO/GEO/HEO),
+                                  twobody, j2, leo, geo: dynamics of the prediction
+    false_alarm_probability: 1e-4 per OD pair; sets the chi-square (6 dof) threshold
+    confirm: true                 hold a jump until the next OD confirms it (maneuver) or
+                                  refutes it (outlier); false reports at once, unconfirmed
+    pending_timeout_days: 3       a jump pending this long (OD time) is reported unconfirmed
+    history_length: 8             ODs kept per track to check out-of-order ODs
+    regimes: {leo|meo|geo|heo: {od_position_sigma_rtn_m: [R,T,N], od_velocity_sigma_rtn_mps:
+              [R,T,N], unmodelled_accel_sigma_rtn_mps2: [R,T,N]}}  OD sigmas for ODs
+                                  without covariance; process noise of the prediction
+    tle: {false_alarm_probability: 1e-3, near_earth: {...}, deep_space: {...}}  the TLE test
     max_prediction_gap_days: 10   farther apart ODs restart the track ("lost" event)
     relative_tolerance: 1e-12     integrator tolerances
     absolute_tolerance: 1e-6

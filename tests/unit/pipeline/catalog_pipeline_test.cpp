@@ -30,6 +30,22 @@ astro::CartesianState leo_start() {
 
 class CatalogPipelineTest : public ::testing::Test {
  protected:
+  CatalogPipelineTest() {
+    // J2 for the truth and the prediction: fast, and a quiet object's residual is integration
+    // noise only. (The regime models are exercised by the simulate/detect integration tests.)
+    config.test.force_model = astro::ForceModelPreset::J2;
+  }
+  // The state `dv_rtn` after a burn `burn_s` after `start`, propagated to `at_s` after it.
+  astro::CartesianState burned(const astro::CartesianState& start, double burn_s,
+                               const Eigen::Vector3d& dv_rtn, double at_s) const {
+    auto at_burn = truth.propagate_to(start, start.epoch.plus_seconds(burn_s));
+    const Eigen::Matrix3d to_rtn = astro::rtn_frame(at_burn.position_m, at_burn.velocity_mps);
+    at_burn.velocity_mps += to_rtn.transpose() * dv_rtn;
+    return truth.propagate_to(at_burn, start.epoch.plus_seconds(at_s));
+  }
+  astro::CartesianState quiet(const astro::CartesianState& start, double at_s) const {
+    return truth.propagate_to(start, start.epoch.plus_seconds(at_s));
+  }
   PipelineConfig config;
   astro::Propagator truth{astro::make_force_model(astro::ForceModelPreset::J2)};
 };
@@ -43,16 +59,19 @@ TEST_F(CatalogPipelineTest, QuietObjectGivesNoReport) {
     EXPECT_TRUE(step.reports.empty());
     EXPECT_TRUE(step.events.empty());
     if (k > 0) {
-      ASSERT_TRUE(step.decision);
-      EXPECT_EQ(step.decision->verdict, "consistent");
-      EXPECT_LT(step.decision->test.position_residual_m, 1e-2);
+      ASSERT_EQ(step.decisions.size(), 1u);
+      EXPECT_EQ(step.decisions[0].verdict, "consistent");
+      EXPECT_EQ(step.decisions[0].test.test, "mahalanobis");
+      EXPECT_LT(step.decisions[0].test.position_residual_m, 1e-2);
+      EXPECT_LT(step.decisions[0].test.chi2, 1e-3);
     }
     state = truth.propagate_to(state, state.epoch.plus_seconds(6 * 3600.0));
   }
   EXPECT_EQ(pipeline.track("1")->accepted_count, 5u);
 }
 
-TEST_F(CatalogPipelineTest, BurnBetweenTwoOdsGivesOneReport) {
+TEST_F(CatalogPipelineTest, NoConfirmReportsABurnAtOnceUnconfirmed) {
+  config.confirm = false;
   CatalogPipeline pipeline(config);
   const auto start = leo_start();
   ASSERT_TRUE(pipeline.ingest(od("7", start), "test").accepted);
@@ -80,8 +99,9 @@ TEST_F(CatalogPipelineTest, BurnBetweenTwoOdsGivesOneReport) {
   EXPECT_GT(report.fit.chi2_before, 100.0 * report.fit.chi2_after);
   EXPECT_EQ(report.post_state.state.epoch, after.epoch);
   EXPECT_TRUE(report.extensions.contains("detection"));
-  ASSERT_TRUE(step.decision);
-  EXPECT_EQ(step.decision->verdict, "jump");
+  ASSERT_EQ(step.decisions.size(), 1u);
+  EXPECT_EQ(step.decisions[0].verdict, "jump");
+  EXPECT_EQ(report.extensions["detection"]["confirmation"]["status"], "not-requested");
   // The track continues from the post-maneuver OD: the next OD on that orbit is consistent.
   const auto later = truth.propagate_to(after, after.epoch.plus_seconds(6 * 3600.0));
   EXPECT_TRUE(pipeline.ingest(od("7", later), "test").reports.empty());
@@ -152,18 +172,36 @@ TEST(ReportId, IsDeterministicAndDistinguishesInputs) {
 }
 
 TEST(PipelineConfigYaml, ReadsSettingsAndRejectsUnknownOnes) {
-  const auto config = parse_pipeline_config(
-      YAML::Load("force_model: twobody\nposition_threshold_m: 250\nvelocity_threshold_mps: 0.05\n"
-                 "max_prediction_gap_days: 3\n"));
-  EXPECT_EQ(config.force_model, astro::ForceModelPreset::TwoBody);
-  EXPECT_DOUBLE_EQ(config.thresholds.position_m, 250.0);
-  EXPECT_DOUBLE_EQ(config.thresholds.velocity_mps, 0.05);
+  const auto config = parse_pipeline_config(YAML::Load(
+      "force_model: twobody\nfalse_alarm_probability: 1.0e-6\nconfirm: false\n"
+      "pending_timeout_days: 2\nhistory_length: 4\nmax_prediction_gap_days: 3\n"
+      "regimes:\n  geo:\n    od_position_sigma_rtn_m: [1, 2, 3]\n"
+      "    unmodelled_accel_sigma_rtn_mps2: [0, 1.0e-9, 0]\n"
+      "tle:\n  false_alarm_probability: 0.01\n  near_earth:\n    semi_major_axis_sigma_m: 15\n"));
+  EXPECT_EQ(config.test.force_model, astro::ForceModelPreset::TwoBody);
+  EXPECT_DOUBLE_EQ(config.test.false_alarm_probability, 1e-6);
+  EXPECT_FALSE(config.confirm);
+  EXPECT_DOUBLE_EQ(config.pending_timeout_s, 2 * 86400.0);
+  EXPECT_EQ(config.history_length, 4u);
   EXPECT_DOUBLE_EQ(config.max_prediction_gap_s, 3 * 86400.0);
-  EXPECT_THROW(parse_pipeline_config(YAML::Load("position_treshold_m: 3\n")),
-               std::invalid_argument);
-  EXPECT_THROW(parse_pipeline_config(YAML::Load("force_model: nbody\n")), std::invalid_argument);
-  EXPECT_THROW(parse_pipeline_config(YAML::Load("velocity_threshold_mps: -1\n")),
-               std::invalid_argument);
+  EXPECT_EQ(config.test.noise(maneuver::OrbitRegime::Geo).od_position_sigma_rtn_m,
+            Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(config.test.noise(maneuver::OrbitRegime::Geo).unmodelled_accel_sigma_rtn_mps2,
+            Eigen::Vector3d(0, 1e-9, 0));
+  // Untouched regimes keep their defaults.
+  EXPECT_EQ(config.test.noise(maneuver::OrbitRegime::Leo).od_position_sigma_rtn_m,
+            maneuver::default_regime_noise(maneuver::OrbitRegime::Leo).od_position_sigma_rtn_m);
+  EXPECT_DOUBLE_EQ(config.tle.false_alarm_probability, 0.01);
+  EXPECT_DOUBLE_EQ(config.tle.near_earth.semi_major_axis_m, 15.0);
+  EXPECT_FALSE(parse_pipeline_config(YAML::Load("force_model: auto\n")).test.force_model);
+  EXPECT_TRUE(parse_pipeline_config(YAML::Load("{}")).confirm);
+  for (const char* bad :
+       {"position_treshold_m: 3\n", "force_model: nbody\n", "false_alarm_probability: 1.5\n",
+        "pending_timeout_days: -1\n", "history_length: 2.5\n", "confirm: maybe\n",
+        "regimes: {lunar: {}}\n", "regimes: {leo: {od_position_sigma_rtn_m: [1, 2]}}\n",
+        "regimes: {leo: {od_position_sigma_rtn_m: [0, 1, 1]}}\n", "tle: {far: 1}\n"}) {
+    EXPECT_THROW(parse_pipeline_config(YAML::Load(bad)), std::invalid_argument) << bad;
+  }
 }
 
 }  // namespace

@@ -1,8 +1,10 @@
 // `argus detect INPUT... --out REPORTS.jsonl [--config FILE] [--events EVENTS.jsonl]
-//  [--explain OBJECT]`: the catalog pipeline offline, on files, without DDS.
+//  [--explain OBJECT] [--no-confirm]`: the catalog pipeline offline, on state JSON Lines and TLE
+// files, without DDS. Jumps still pending when the input ends are reported unconfirmed.
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <cmath>
 #include <fstream>
 #include <iostream>
 
@@ -20,20 +22,30 @@ struct DetectOptions {
   std::string config_path;
   std::string events_path;
   std::string explain_object;
+  bool no_confirm = false;
 };
 
+std::string vector_text(const Eigen::Vector3d& v, int decimals) {
+  return fmt::format("[{:.{}f}, {:.{}f}, {:.{}f}]", v.x(), decimals, v.y(), decimals, v.z(),
+                     decimals);
+}
+
+// One line per OD pair: what was compared, the RTN residual, the distance against its threshold,
+// what drove it, and the verdict.
 void print_decision(const pipeline::Decision& d) {
   const auto& t = d.test;
+  std::string extra;
+  if (d.tle) {
+    extra = fmt::format(", da {:.1f} m (sigma {:.1f}), di {:.5f} deg (sigma {:.5f})",
+                        d.tle->semi_major_axis_jump_m, d.tle->semi_major_axis_sigma_m,
+                        d.tle->inclination_jump_deg, d.tle->inclination_sigma_deg);
+  }
   std::cout << fmt::format(
-      "{} {} -> {}: dr_rtn_m [{:.3f}, {:.3f}, {:.3f}] |dr| {:.3f} m (threshold {:.3f}), "
-      "dv_rtn_mps [{:.6f}, {:.6f}, {:.6f}] |dv| {:.6f} m/s (threshold {:.6f}), chi2 {:.3f}: {}"
-      "{}\n",
-      d.object_id, d.previous_epoch.to_utc_iso(), d.epoch.to_utc_iso(),
-      t.position_residual_rtn_m.x(), t.position_residual_rtn_m.y(), t.position_residual_rtn_m.z(),
-      t.position_residual_m, d.thresholds.position_m, t.velocity_residual_rtn_mps.x(),
-      t.velocity_residual_rtn_mps.y(), t.velocity_residual_rtn_mps.z(), t.velocity_residual_mps,
-      d.thresholds.velocity_mps, t.chi2, d.verdict,
-      t.is_jump ? fmt::format(" (driven by {})", t.driver) : "");
+      "pair {} {} -> {} [{} {}]: dr_rtn_m {} dv_rtn_mps {}{}, distance {:.3f} (threshold "
+      "{:.3f}), driven by {}: {}\n",
+      d.object_id, d.previous_epoch.to_utc_iso(), d.epoch.to_utc_iso(), d.comparison, t.test,
+      vector_text(t.position_residual_rtn_m, 3), vector_text(t.velocity_residual_rtn_mps, 6), extra,
+      t.distance, std::sqrt(t.threshold_chi2), t.driver, d.verdict);
 }
 
 int run_detect(const DetectOptions& options) {
@@ -45,6 +57,9 @@ int run_detect(const DetectOptions& options) {
   } catch (const std::invalid_argument& e) {
     spdlog::error("{}", e.what());
     return kExitBadInput;
+  }
+  if (options.no_confirm) {
+    config.confirm = false;
   }
   std::ofstream out(options.out_path);
   if (!out) {
@@ -69,7 +84,7 @@ int run_detect(const DetectOptions& options) {
 
   std::vector<InputState> states;
   try {
-    states = read_state_files(options.inputs, [&](const InputRejection& r) {
+    states = read_od_inputs(options.inputs, [&](const InputRejection& r) {
       write_event(pipeline::make_rejection_event("", r.reason, r.message, r.origin));
     });
   } catch (const std::runtime_error& e) {
@@ -80,27 +95,45 @@ int run_detect(const DetectOptions& options) {
   pipeline::CatalogPipeline pipeline(config);
   std::size_t accepted = 0;
   std::size_t report_count = 0;
-  for (const auto& input : states) {
-    const auto step = pipeline.ingest(input.record, input.origin);
+  std::size_t unconfirmed_count = 0;
+  auto handle = [&](const pipeline::StepResult& step) {
     accepted += step.accepted ? 1 : 0;
     for (const auto& event : step.events) {
       write_event(event);
+      if (event.object_id == options.explain_object) {
+        std::cout << fmt::format("event {} {}: {} ({}): {}\n", event.object_id,
+                                 event.epoch ? event.epoch->to_utc_iso() : "-", event.kind,
+                                 event.reason, event.detail);
+      }
     }
     for (const auto& report : step.reports) {
       out << io::format_report_line(report) << '\n';
       ++report_count;
+      unconfirmed_count += report.confirmed ? 0 : 1;
     }
-    if (step.decision && step.decision->object_id == options.explain_object) {
-      print_decision(*step.decision);
+    for (const auto& decision : step.decisions) {
+      if (decision.object_id == options.explain_object) {
+        print_decision(decision);
+      }
     }
+  };
+  for (const auto& input : states) {
+    handle(input.tle ? pipeline.ingest_tle(*input.tle, input.origin)
+                     : pipeline.ingest(input.record, input.origin));
+  }
+  // End of input: what is still pending is reported, unconfirmed, never dropped.
+  for (const auto& step : pipeline.finish()) {
+    handle(step);
   }
   out.flush();
   if (!out) {
     spdlog::error("writing '{}' failed", options.out_path);
     return kExitRuntimeFailure;
   }
-  spdlog::info("{} states read, {} accepted, {} objects, {} maneuver reports written to {}",
-               states.size(), accepted, pipeline.track_count(), report_count, options.out_path);
+  spdlog::info(
+      "{} states read, {} accepted, {} objects, {} maneuver reports ({} unconfirmed) written to {}",
+      states.size(), accepted, pipeline.track_count(), report_count, unconfirmed_count,
+      options.out_path);
   return kExitOk;
 }
 
@@ -110,9 +143,10 @@ void add_detect_command(CLI::App& root, int& exit_code) {
   auto options = std::make_shared<DetectOptions>();
   auto* cmd = root.add_subcommand(
       "detect",
-      "Run the catalog pipeline offline on state JSON Lines files and write maneuver "
+      "Run the catalog pipeline offline on state JSON Lines and TLE files and write maneuver "
       "reports (the same code path as argusd, without DDS)");
-  cmd->add_option("inputs", options->inputs, "State JSON Lines files (DESIGN.md contract)")
+  cmd->add_option("inputs", options->inputs,
+                  "State JSON Lines (DESIGN.md contract) or TLE files, recognised by content")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", options->out_path, "Maneuver report JSON Lines to write")->required();
@@ -123,7 +157,12 @@ void add_detect_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--events", options->events_path,
                   "Also write track events (rejections, duplicates, lost tracks) as JSON Lines");
   cmd->add_option("--explain", options->explain_object,
-                  "Print every decision about this object: residual, thresholds, verdict");
+                  "Print every decision about this object, one line per OD pair: RTN residual, "
+                  "distance, threshold, driver, verdict; and its track events");
+  cmd->add_flag("--no-confirm", options->no_confirm,
+                "Report every jump at once (unconfirmed) instead of waiting for the next OD to "
+                "tell a maneuver from an outlier: faster, but each bad OD becomes a report "
+                "(the config key pipeline.confirm: false does the same)");
   cmd->callback([options, &exit_code] { exit_code = run_detect(*options); });
 }
 

@@ -1,13 +1,21 @@
-// `argus simulate`: a scenario generator with a known maneuver, for the demo and the tests.
+// `argus simulate`: a scenario generator with known maneuvers and bad ODs, for the demo, the
+// tests and the detection bench.
 //
-// Object 90001 flies a near-circular LEO orbit and makes one impulsive burn; objects 90002...
-// fly quiet orbits. ODs are sampled at a fixed interval from the truth propagated with the
-// chosen force model, perturbed by Gaussian noise whose covariance each OD reports.
+// Objects 90001..9000N (--burning-objects, default 1) fly near-circular LEO (or GEO: --regime)
+// orbits and make one impulsive burn each; the objects after them fly quiet orbits. ODs are
+// sampled at a fixed interval from the truth propagated with the regime's force model (LEO:
+// EGM96 12x12, drag, Sun, Moon; GEO: EGM96 8x8, Sun, Moon, SRP; --force-model overrides),
+// perturbed by Gaussian noise drawn from the covariance each OD reports. --outliers replaces that
+// many ODs of quiet objects by bad ones (displaced by --outlier-offset-m in a random direction).
+// The truth file lists every burn, with "effect_sigma": the burn's effect on the first OD after
+// it, as a Mahalanobis distance against the covariance the detector uses (what a burn "exceeds
+// 5 sigma after one OD gap" means), and every outlier.
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <random>
 
 #include "argus/astro/constants.hpp"
@@ -15,6 +23,7 @@
 #include "argus/astro/frames.hpp"
 #include "argus/astro/propagator.hpp"
 #include "argus/io/state_jsonl.hpp"
+#include "argus/maneuver/jump_test.hpp"
 #include "commands.hpp"
 
 namespace argus::cli {
@@ -32,7 +41,13 @@ struct SimulateOptions {
   double noise_m = 10.0;
   double noise_mps = 0.002;
   unsigned seed = 1;
-  std::string force_model = "j2";
+  std::string force_model = "auto";
+  std::string regime = "leo";
+  int burning_objects = 1;
+  double burn_min_mps = 0.05;  // with several burning objects: magnitudes log-spaced over
+  double burn_max_mps = 5.0;   // [min, max], along the --burn-dv-rtn-mps direction
+  int outliers = 0;
+  double outlier_offset_m = 5000.0;
 };
 
 // A circular orbit of radius `radius_m`, inclination, ascending node and argument of latitude,
@@ -49,10 +64,18 @@ astro::CartesianState circular_orbit(astro::Epoch epoch, double radius_m, double
 }
 
 int run_simulate(const SimulateOptions& o) {
-  const auto preset = astro::parse_force_model_preset(o.force_model);
-  if (!preset) {
-    spdlog::error("--force-model '{}' is not one of twobody, j2, leo, geo", o.force_model);
+  const auto regime = maneuver::parse_orbit_regime(o.regime);
+  if (!regime || (*regime != maneuver::OrbitRegime::Leo && *regime != maneuver::OrbitRegime::Geo)) {
+    spdlog::error("--regime '{}' is not one of leo, geo", o.regime);
     return kExitBadInput;
+  }
+  std::optional<astro::ForceModelPreset> preset;
+  if (o.force_model != "auto") {
+    preset = astro::parse_force_model_preset(o.force_model);
+    if (!preset) {
+      spdlog::error("--force-model '{}' is not one of auto, twobody, j2, leo, geo", o.force_model);
+      return kExitBadInput;
+    }
   }
   astro::Epoch start;
   try {
@@ -68,60 +91,164 @@ int run_simulate(const SimulateOptions& o) {
     spdlog::error("need --days > 0, --od-interval-hours > 0 and 0 <= --burn-at-hours <= days*24");
     return kExitBadInput;
   }
+  const Eigen::Vector3d burn_direction_rtn(o.burn_dv_rtn_mps[0], o.burn_dv_rtn_mps[1],
+                                           o.burn_dv_rtn_mps[2]);
+  if (o.burning_objects > 1 && (!(o.burn_min_mps > 0.0) || o.burn_max_mps < o.burn_min_mps ||
+                                burn_direction_rtn.norm() == 0.0)) {
+    spdlog::error(
+        "several burning objects need 0 < --burn-min-mps <= --burn-max-mps and a "
+        "non-zero --burn-dv-rtn-mps direction");
+    return kExitBadInput;
+  }
   std::ofstream out(o.out_path);
   if (!out) {
     spdlog::error("cannot write '{}'", o.out_path);
     return kExitRuntimeFailure;
   }
-  const astro::Propagator propagator(astro::make_force_model(*preset));
+  const astro::ForceModelPreset truth_model =
+      preset.value_or(maneuver::regime_force_model(*regime));
+  const astro::Propagator propagator(astro::make_force_model(truth_model));
+  // The detector's own view of the covariance, for each burn's effect_sigma.
+  maneuver::StatisticalTestSettings detector_settings;
+  detector_settings.force_model = truth_model;
+  const maneuver::JumpDetector detector(detector_settings);
+
   std::mt19937_64 rng(o.seed);
   std::normal_distribution<double> unit_normal(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
   astro::Matrix6d covariance = astro::Matrix6d::Zero();
   covariance.diagonal() << Eigen::Vector3d::Constant(o.noise_m * o.noise_m),
       Eigen::Vector3d::Constant(o.noise_mps * o.noise_mps);
+  const bool noisy = o.noise_m > 0.0 && o.noise_mps > 0.0;
+  // Noise drawn from the reported covariance: x = L z, L L^T = C (Cholesky), z ~ N(0, I).
+  const astro::Matrix6d noise_factor =
+      noisy ? astro::Matrix6d(covariance.llt().matrixL()) : astro::Matrix6d::Zero();
 
-  const Eigen::Vector3d burn_dv_rtn(o.burn_dv_rtn_mps[0], o.burn_dv_rtn_mps[1],
-                                    o.burn_dv_rtn_mps[2]);
-  const astro::Epoch burn_epoch = start.plus_seconds(burn_s);
-  const bool burn_enabled = burn_dv_rtn.norm() > 0.0;
-
+  const auto od_count = static_cast<long>(std::floor(duration_s / interval_s + 1e-9)) + 1;
   struct SimObject {
     std::string id;
     astro::CartesianState state;  // truth at the last sample
-    bool burns;
+    std::optional<astro::Epoch> burn_epoch;
+    Eigen::Vector3d burn_dv_rtn = Eigen::Vector3d::Zero();
+    std::optional<long> outlier_index;                   // which OD is replaced by an outlier
+    std::optional<astro::CartesianState> last_od_state;  // for effect_sigma
+    double effect_sigma = 0.0;
+  };
+  const bool leo = *regime == maneuver::OrbitRegime::Leo;
+  auto orbit = [&](int k, bool burning) {
+    if (leo) {
+      return burning && k == 0
+                 ? circular_orbit(start, 7000e3, 51.6, 30.0, 0.0)
+                 : circular_orbit(start, 7000e3 + 25e3 * (k % 20), burning ? 51.6 : 98.0,
+                                  120.0 + 17.0 * k, 45.0 + 7.0 * k);
+    }
+    return circular_orbit(start, 42164e3 + 1e3 * (k % 10), 0.05 + 0.01 * (k % 5), 10.0 * k,
+                          13.0 * k);
   };
   std::vector<SimObject> objects;
-  objects.push_back({"90001", circular_orbit(start, 7000e3, 51.6, 30.0, 0.0), burn_enabled});
+  const int burning = std::max(o.burning_objects, 0);
+  const bool burn_enabled = burning > 0 && burn_direction_rtn.norm() > 0.0;
+  for (int k = 0; k < burning; ++k) {
+    SimObject object{fmt::format("{}", 90001 + k),
+                     orbit(k, true),
+                     std::nullopt,
+                     Eigen::Vector3d::Zero(),
+                     std::nullopt,
+                     std::nullopt,
+                     0.0};
+    if (burn_enabled) {
+      if (burning == 1) {
+        object.burn_epoch = start.plus_seconds(burn_s);
+        object.burn_dv_rtn = burn_direction_rtn;
+      } else {
+        // Log-spaced magnitudes; the epoch anywhere between the second OD and two ODs before
+        // the end, so that an OD follows to confirm.
+        const double fraction = static_cast<double>(k) / static_cast<double>(burning - 1);
+        const double dv = o.burn_min_mps * std::pow(o.burn_max_mps / o.burn_min_mps, fraction);
+        object.burn_dv_rtn = burn_direction_rtn.normalized() * dv;
+        const double latest_s = std::max(interval_s, duration_s - 2.0 * interval_s);
+        object.burn_epoch = start.plus_seconds(interval_s + uniform(rng) * (latest_s - interval_s));
+      }
+    }
+    objects.push_back(std::move(object));
+  }
   for (int k = 0; k < o.quiet_objects; ++k) {
-    objects.push_back({fmt::format("{}", 90002 + k),
-                       circular_orbit(start, 7200e3 + 50e3 * k, 98.0, 120.0 + 17.0 * k, 45.0),
-                       false});
+    objects.push_back({fmt::format("{}", 90001 + burning + k), orbit(burning + k, false),
+                       std::nullopt, Eigen::Vector3d::Zero(), std::nullopt, std::nullopt, 0.0});
+  }
+  // Outliers on distinct quiet objects, never on the first two ODs (a track must exist) nor the
+  // last (an OD must follow to refute them).
+  if (o.outliers > o.quiet_objects || (o.outliers > 0 && od_count < 4)) {
+    spdlog::error("--outliers needs as many quiet objects and at least 4 ODs per object");
+    return kExitBadInput;
+  }
+  for (int k = 0; k < o.outliers; ++k) {
+    auto& object = objects[static_cast<std::size_t>(burning + k)];
+    object.outlier_index = 2 + static_cast<long>(uniform(rng) * static_cast<double>(od_count - 3));
   }
 
   std::size_t lines = 0;
   std::uint64_t sequence = 0;
-  const auto od_count = static_cast<long>(std::floor(duration_s / interval_s + 1e-9)) + 1;
+  std::vector<nlohmann::json> truth_lines;
   for (long k = 0; k < od_count; ++k) {
     const astro::Epoch epoch = start.plus_seconds(static_cast<double>(k) * interval_s);
     for (auto& object : objects) {
-      if (object.burns && object.state.epoch < burn_epoch && burn_epoch <= epoch) {
+      bool burned_now = false;
+      astro::CartesianState unburned;
+      if (object.burn_epoch && object.state.epoch < *object.burn_epoch &&
+          *object.burn_epoch <= epoch) {
         // Impulse in the RTN frame of the state at the burn epoch.
-        auto at_burn = propagator.propagate_to(object.state, burn_epoch);
+        unburned = propagator.propagate_to(object.state, epoch);
+        auto at_burn = propagator.propagate_to(object.state, *object.burn_epoch);
         const Eigen::Matrix3d to_rtn = astro::rtn_frame(at_burn.position_m, at_burn.velocity_mps);
-        at_burn.velocity_mps += to_rtn.transpose() * burn_dv_rtn;
+        at_burn.velocity_mps += to_rtn.transpose() * object.burn_dv_rtn;
         object.state = at_burn;
+        burned_now = true;
       }
       object.state = propagator.propagate_to(object.state, epoch);
       io::StateRecord record;
       record.object_id = object.id;
       record.frame = astro::Frame::GCRF;
       record.state = object.state;
-      for (int i = 0; i < 3; ++i) {
-        record.state.position_m(i) += o.noise_m * unit_normal(rng);
-        record.state.velocity_mps(i) += o.noise_mps * unit_normal(rng);
-      }
-      if (o.noise_m > 0.0 && o.noise_mps > 0.0) {
+      if (noisy) {
+        // z drawn position and velocity axis by axis, as earlier releases did, so that a
+        // seed keeps its scenario.
+        astro::Vector6d z;
+        for (int i = 0; i < 3; ++i) {
+          z(i) = unit_normal(rng);
+          z(3 + i) = unit_normal(rng);
+        }
+        const astro::Vector6d noise = noise_factor * z;
+        record.state.position_m += noise.head<3>();
+        record.state.velocity_mps += noise.tail<3>();
         record.covariance = covariance;
+      }
+      if (burned_now && object.last_od_state) {
+        // The burn's effect at this OD: the burned truth against the unburned one, in the
+        // detector's covariance of the pair (previous OD through the STM + process noise + this
+        // OD's covariance).
+        const maneuver::OdSample previous{*object.last_od_state, record.covariance, {}, {}};
+        const auto prediction = detector.predict(previous, epoch);
+        const maneuver::OdSample burned{object.state, record.covariance, {}, {}};
+        const auto effect = maneuver::test_jump_mahalanobis(
+            unburned, object.state, prediction.covariance + detector.od_covariance(burned), 0.0);
+        object.effect_sigma = effect.distance;
+        truth_lines.push_back(
+            {{"kind", "burn"},
+             {"object_id", object.id},
+             {"epoch", object.burn_epoch->to_utc_iso()},
+             {"dv_rtn_mps",
+              {object.burn_dv_rtn.x(), object.burn_dv_rtn.y(), object.burn_dv_rtn.z()}},
+             {"dv_mps", object.burn_dv_rtn.norm()},
+             {"effect_sigma", object.effect_sigma}});
+      }
+      object.last_od_state = record.state;
+      if (object.outlier_index && *object.outlier_index == k) {
+        Eigen::Vector3d direction(unit_normal(rng), unit_normal(rng), unit_normal(rng));
+        record.state.position_m += o.outlier_offset_m * direction.normalized();
+        object.last_od_state = object.state;  // the next OD is judged against the truth
+        truth_lines.push_back(
+            {{"kind", "outlier"}, {"object_id", object.id}, {"epoch", epoch.to_utc_iso()}});
       }
       record.source = "argus simulate";
       record.od_sequence = ++sequence;
@@ -135,19 +262,16 @@ int run_simulate(const SimulateOptions& o) {
       spdlog::error("cannot write '{}'", o.truth_path);
       return kExitRuntimeFailure;
     }
-    if (burn_enabled) {
-      const nlohmann::json burn = {
-          {"object_id", "90001"},
-          {"epoch", burn_epoch.to_utc_iso()},
-          {"dv_rtn_mps", {burn_dv_rtn.x(), burn_dv_rtn.y(), burn_dv_rtn.z()}},
-          {"dv_mps", burn_dv_rtn.norm()}};
-      truth << burn.dump() << '\n';
+    for (const auto& line : truth_lines) {
+      truth << line.dump() << '\n';
     }
   }
-  spdlog::info("wrote {} ODs of {} objects to {}{}", lines, objects.size(), o.out_path,
-               burn_enabled ? fmt::format("; object 90001 burns {:.3f} m/s at {}",
-                                          burn_dv_rtn.norm(), burn_epoch.to_utc_iso())
-                            : "");
+  spdlog::info("wrote {} ODs of {} objects to {} ({} burns, {} outliers){}", lines, objects.size(),
+               o.out_path, burn_enabled ? burning : 0, o.outliers,
+               burn_enabled && burning == 1
+                   ? fmt::format("; object 90001 burns {:.3f} m/s at {}", burn_direction_rtn.norm(),
+                                 start.plus_seconds(burn_s).to_utc_iso())
+                   : "");
   return kExitOk;
 }
 
@@ -157,8 +281,8 @@ void add_simulate_command(CLI::App& root, int& exit_code) {
   auto o = std::make_shared<SimulateOptions>();
   auto* cmd = root.add_subcommand(
       "simulate",
-      "Write a state JSON Lines scenario with one known impulsive burn (object 90001) and quiet "
-      "objects (90002, ...), for demos and tests");
+      "Write a state JSON Lines scenario with known impulsive burns (objects 90001...), quiet "
+      "objects after them and optional outlier ODs, for demos, tests and benchmarks");
   cmd->add_option("--out", o->out_path, "State JSON Lines file to write")->required();
   cmd->add_option("--truth", o->truth_path, "Also write the injected burn(s) as JSON Lines");
   cmd->add_option("--start", o->start_utc, "UTC epoch of the first OD")->capture_default_str();
@@ -182,7 +306,26 @@ void add_simulate_command(CLI::App& root, int& exit_code) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "Random seed of the noise")->capture_default_str();
-  cmd->add_option("--force-model", o->force_model, "Truth dynamics: twobody, j2, leo, geo")
+  cmd->add_option("--force-model", o->force_model,
+                  "Truth dynamics: auto (the regime's, as argus detect predicts with), twobody, "
+                  "j2, leo, geo")
+      ->capture_default_str();
+  cmd->add_option("--regime", o->regime, "Orbits of the objects: leo or geo")
+      ->capture_default_str();
+  cmd->add_option("--burning-objects", o->burning_objects,
+                  "Objects that burn once (90001...); with more than one, the burn magnitudes "
+                  "are log-spaced over --burn-min-mps..--burn-max-mps at random epochs")
+      ->check(CLI::Range(0, 10000))
+      ->capture_default_str();
+  cmd->add_option("--burn-min-mps", o->burn_min_mps, "Smallest burn [m/s]")->capture_default_str();
+  cmd->add_option("--burn-max-mps", o->burn_max_mps, "Largest burn [m/s]")->capture_default_str();
+  cmd->add_option("--outliers", o->outliers,
+                  "Quiet objects that get one bad OD each (listed in --truth)")
+      ->check(CLI::Range(0, 10000))
+      ->capture_default_str();
+  cmd->add_option("--outlier-offset-m", o->outlier_offset_m,
+                  "Position error of an outlier OD [m], in a random direction")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->callback([o, &exit_code] { exit_code = run_simulate(*o); });
 }

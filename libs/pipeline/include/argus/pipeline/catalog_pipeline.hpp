@@ -1,27 +1,57 @@
 #pragma once
-// The catalog pipeline: validate -> track -> predict -> test -> estimate -> report.
+// The catalog pipeline: validate -> track -> predict -> test -> confirm -> estimate -> report.
 //
 // It is synchronous and knows nothing of DDS or storage: argusd feeds it samples and persists
 // what each step returns before acknowledging; `argus detect` feeds it file lines. One instance
 // keeps the tracks of many objects; a caller that runs several threads gives each object to one
 // instance only (per-object order matters).
+//
+// Confirmation (PipelineConfig::confirm, the default): a jump is held as *pending* until the
+// object's next OD. If that OD continues the post-jump orbit, the jump was a maneuver (reported,
+// confirmed); if it continues the old track, the jump OD was an outlier (TrackEvent "outlier",
+// the track goes on from the old orbit); if neither, the pair is a cross-tag or the track is lost
+// (TrackEvent "cross-tag", the track restarts at the new OD). A pending jump whose object sends
+// no OD within pending_timeout_s (flush_expired), or that is still pending when an offline input
+// ends (finish), is reported as an unconfirmed maneuver (confirmed = false): never dropped.
+#include <deque>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "argus/astro/propagator.hpp"
 #include "argus/io/records.hpp"
+#include "argus/io/tle.hpp"
 #include "argus/maneuver/jump_test.hpp"
+#include "argus/maneuver/tle_jump.hpp"
 #include "argus/pipeline/config.hpp"
 
 namespace argus::pipeline {
 
+// One OD of a track as the pipeline keeps it.
+struct TrackOd {
+  io::StateRecord od;          // in GCRF, covariance (if any) in GCRF
+  std::optional<io::Tle> tle;  // the element set, when the OD came from a TLE
+  std::string origin;          // where it came from ("file.jsonl:12", "dds")
+};
+
+// A jump waiting for the next OD to tell a maneuver from an outlier.
+struct PendingJump {
+  TrackOd jump;               // the OD that did not fit the track
+  io::ManeuverReport report;  // estimated when the jump was seen; confirmed = false
+};
+
 // What the pipeline remembers of one object.
 struct Track {
   std::string object_id;
-  io::StateRecord last_od;  // in GCRF, covariance (if any) in GCRF
+  io::StateRecord last_od;  // the head: in GCRF, covariance (if any) in GCRF
   std::uint64_t accepted_count = 0;
+  std::optional<io::Tle> last_tle;  // the head's element set, for TLE tracks
+  std::string last_origin;
+  std::deque<TrackOd>
+      history;  // earlier accepted ODs, oldest first (PipelineConfig::history_length)
+  std::optional<PendingJump> pending;
+  std::uint64_t duplicate_count = 0;
+  std::uint64_t outlier_count = 0;
 };
 
 // One decision about one OD pair, for `argus detect --explain` and the daemon's debug log.
@@ -29,19 +59,24 @@ struct Decision {
   std::string object_id;
   astro::Epoch previous_epoch;
   astro::Epoch epoch;
-  maneuver::JumpTestResult test;
-  maneuver::FixedThresholds thresholds;
-  std::string verdict;  // "consistent" | "jump"
+  // Which pair: "track" (head -> new OD), "post-jump" (pending jump OD -> new OD), "old-track"
+  // (head before the pending jump -> new OD), "history" (an out-of-order OD against the history).
+  std::string comparison = "track";
+  maneuver::JumpTestResult test;               // both paths fill it (TLE: distance^2 as chi2)
+  std::optional<maneuver::TleJumpResult> tle;  // the TLE path's details
+  // "consistent" | "jump-pending" | "jump" (no-confirm) | "maneuver-confirmed" | "outlier" |
+  // "cross-tag" | "not-continued" | "out-of-order-consistent" | "out-of-order-inconsistent"
+  std::string verdict;
 };
 
 // Everything one ingest produced. The caller stores reports, events and the updated track in
 // one transaction, then publishes.
 struct StepResult {
-  bool accepted = false;  // the OD now heads its track
+  bool accepted = false;  // the OD was taken into its track (as its head or as a pending jump)
   std::vector<io::ManeuverReport> reports;
   std::vector<io::TrackEvent> events;
   std::optional<Track> updated_track;
-  std::optional<Decision> decision;
+  std::vector<Decision> decisions;  // in the order they were made
 };
 
 class CatalogPipeline {
@@ -52,19 +87,44 @@ class CatalogPipeline {
   void restore_track(Track track);
   // Process one OD. `origin` says where it came from ("file.jsonl:12", "dds") for events.
   StepResult ingest(const io::StateRecord& od, const std::string& origin);
+  // Process one TLE (object id: the catalog number in decimal): tested TLE-to-TLE in SGP4 space
+  // against the track's previous element set.
+  StepResult ingest_tle(const io::Tle& tle, const std::string& origin);
+
+  // Reports as unconfirmed every pending jump whose OD is older than `now` minus the timeout
+  // (OD time: argusd passes latest_epoch()). One result per track it changed.
+  std::vector<StepResult> flush_expired(astro::Epoch now);
+  // End of an offline input: every pending jump is reported as unconfirmed.
+  std::vector<StepResult> finish();
 
   const Track* track(const std::string& object_id) const;
   std::size_t track_count() const { return tracks_.size(); }
+  std::size_t pending_count() const;
+  // The newest OD epoch ingested or restored (the catalog's clock); nullopt before any.
+  std::optional<astro::Epoch> latest_epoch() const { return latest_epoch_; }
   const PipelineConfig& config() const { return config_; }
 
  private:
-  StepResult start_track(io::StateRecord od);
-  StepResult compare_with_track(Track& track, io::StateRecord od, const std::string& origin);
-  astro::Matrix6d covariance_or_default(const io::StateRecord& od) const;
+  StepResult ingest_od(TrackOd od);
+  StepResult start_track(TrackOd od);
+  StepResult compare_with_track(Track& track, TrackOd od);
+  StepResult check_against_history(Track& track, const TrackOd& od);
+  StepResult resolve_pending(Track& track, TrackOd od);
+  // The pending jump of `track` becomes an unconfirmed maneuver report; the track goes on from
+  // the jump OD. `why`: "timeout" | "end-of-input".
+  void report_unconfirmed(Track& track, const std::string& why, StepResult& result);
+  void advance_head(Track& track, TrackOd od) const;
+  Decision test_pair(const TrackOd& from, const TrackOd& to, std::string comparison) const;
+  // The maneuver estimate behind a jump: the one place the estimator is called, so that a
+  // better one (Ceres refinement, issue 5) replaces it here alone.
+  io::ManeuverReport estimate_maneuver(const TrackOd& before, const TrackOd& after,
+                                       const Decision& decision) const;
 
   PipelineConfig config_;
-  astro::Propagator propagator_;
+  maneuver::JumpDetector detector_;
+  maneuver::TleJumpDetector tle_detector_;
   std::map<std::string, Track, std::less<>> tracks_;
+  std::optional<astro::Epoch> latest_epoch_;
 };
 
 // A TrackEvent for an input that failed before it became a record (a bad JSON line, a DDS sample
@@ -75,5 +135,14 @@ io::TrackEvent make_rejection_event(std::string object_id, std::string reason, s
 // Deterministic report id: the same object and OD pair always give the same id, so a replayed
 // input upserts instead of duplicating.
 std::string make_report_id(const std::string& object_id, astro::Epoch before, astro::Epoch after);
+
+// The pipeline-private part of a track (history, pending jump, TLE, counters) as JSON, for the
+// store's pipeline_state column, and back. kTrackStateVersion names the layout; restoring a
+// state of version 0 (written before issue 4: an empty object) gives a track without history.
+inline constexpr int kTrackStateVersion = 1;
+nlohmann::json track_state_to_json(const Track& track);
+// Fills the pipeline-private members of `track` (whose object_id, last_od and accepted_count
+// the caller set) from `state`. Throws std::invalid_argument when it cannot be read.
+void restore_track_state(Track& track, const nlohmann::json& state, int version);
 
 }  // namespace argus::pipeline

@@ -1,5 +1,5 @@
 #pragma once
-// The report and track store. SQLite is the embedded default; PostgreSQL (issue 6) implements
+// The report and track store. SQLite is the embedded default; PostgreSQL (scale-out) implements
 // the same interface for scale-out. A store is opened from a URL:
 //   sqlite:///abs/path/argus.db, sqlite://relative/path.db, or a bare path  -> SQLite (WAL)
 //   postgresql://...                                                        -> PostgreSQL
@@ -24,8 +24,12 @@ struct TrackRecord {
   std::string object_id;
   io::StateRecord last_od;           // the last accepted OD
   std::uint64_t accepted_count = 0;  // ODs accepted on this track so far
-  // Pipeline-private state (pending jumps, history...), opaque to the store.
+  // Pipeline-private state (pending jumps, history...), opaque to the store, and the version of
+  // its layout (0: none, as every track stored before schema version 2).
   nlohmann::json pipeline_state = nlohmann::json::object();
+  int pipeline_state_version = 0;
+  // Epoch of the OD of a jump waiting for confirmation (schema version 2); nullopt: none.
+  std::optional<astro::Epoch> pending_epoch;
 };
 
 struct ReportQuery {
@@ -78,7 +82,8 @@ class Store {
 //   sqlite://rel/path.db    the file rel/path.db, relative to the working directory
 //   path/to/file.db         a bare path is a SQLite file; "" means ./argus.db
 //   :memory:                a private in-memory SQLite database (tests), also sqlite://:memory:
-//   postgresql://...        (or postgres://) the PostgreSQL store: not built yet (issue 6)
+//   postgresql://...        (or postgres://) the PostgreSQL store: a libpq connection URI;
+//                           reconnects by itself when the server restarts (60 s budget)
 std::unique_ptr<Store> open_store(const std::string& url);
 
 // How open_store reads a URL, without opening anything (for diagnostics: argusd logs where its

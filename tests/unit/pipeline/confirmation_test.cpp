@@ -1,0 +1,299 @@
+// Pending jumps and their confirmation by the next OD: maneuver, outlier, cross-tag, timeout,
+// end of input; duplicates and out-of-order ODs; the track's stored state across a restart.
+#include <gtest/gtest.h>
+
+#include "argus/astro/frames.hpp"
+#include "argus/io/tle.hpp"
+#include "argus/pipeline/catalog_pipeline.hpp"
+
+namespace argus::pipeline {
+namespace {
+
+constexpr double kHour = 3600.0;
+
+io::StateRecord od(const std::string& id, const astro::CartesianState& state) {
+  io::StateRecord r;
+  r.object_id = id;
+  r.state = state;
+  astro::Matrix6d c = astro::Matrix6d::Zero();
+  c.diagonal() << 100.0, 100.0, 100.0, 1e-6, 1e-6, 1e-6;  // 10 m, 1 mm/s
+  r.covariance = c;
+  return r;
+}
+
+astro::CartesianState leo_start() {
+  const double v = std::sqrt(3.986004418e14 / 7000e3);
+  const double i = 51.6 * 3.14159265358979323846 / 180.0;
+  return {astro::Epoch::from_utc_iso("2026-03-01T00:00:00Z"),
+          {7000e3, 0.0, 0.0},
+          {0.0, v * std::cos(i), v * std::sin(i)}};
+}
+
+class Confirmation : public ::testing::Test {
+ protected:
+  Confirmation() { config.test.force_model = astro::ForceModelPreset::J2; }
+  astro::CartesianState at(double t_s) const {
+    return truth.propagate_to(start, start.epoch.plus_seconds(t_s));
+  }
+  // The orbit after a 0.5 m/s along-track burn at 8 h.
+  astro::CartesianState burned_at(double t_s) const {
+    auto at_burn = at(8 * kHour);
+    const Eigen::Matrix3d to_rtn = astro::rtn_frame(at_burn.position_m, at_burn.velocity_mps);
+    at_burn.velocity_mps += to_rtn.transpose() * Eigen::Vector3d(0.0, 0.5, 0.0);
+    return truth.propagate_to(at_burn, start.epoch.plus_seconds(t_s));
+  }
+  PipelineConfig config;
+  astro::Propagator truth{astro::make_force_model(astro::ForceModelPreset::J2)};
+  astro::CartesianState start = leo_start();
+};
+
+TEST_F(Confirmation, NextOdOnThePostJumpOrbitConfirmsTheManeuver) {
+  CatalogPipeline pipeline(config);
+  pipeline.ingest(od("1", at(0)), "f:1");
+  pipeline.ingest(od("1", at(6 * kHour)), "f:2");
+  const auto jump = pipeline.ingest(od("1", burned_at(12 * kHour)), "f:3");
+  EXPECT_TRUE(jump.reports.empty());  // held
+  ASSERT_EQ(jump.decisions.size(), 1u);
+  EXPECT_EQ(jump.decisions[0].verdict, "jump-pending");
+  ASSERT_TRUE(jump.updated_track && jump.updated_track->pending);
+  EXPECT_EQ(pipeline.pending_count(), 1u);
+  // The head is still the pre-jump OD.
+  EXPECT_EQ(pipeline.track("1")->last_od.state.epoch, at(6 * kHour).epoch);
+
+  const auto confirm = pipeline.ingest(od("1", burned_at(18 * kHour)), "f:4");
+  ASSERT_EQ(confirm.reports.size(), 1u);
+  const auto& report = confirm.reports[0];
+  EXPECT_TRUE(report.confirmed);
+  EXPECT_EQ(report.detected_before, at(6 * kHour).epoch);
+  EXPECT_EQ(report.detected_after, at(12 * kHour).epoch);
+  EXPECT_EQ(report.report_id, make_report_id("1", at(6 * kHour).epoch, at(12 * kHour).epoch));
+  EXPECT_NEAR(report.dv_total_mps, 0.5, 5e-3);
+  EXPECT_NEAR(report.burns[0].start.seconds_since(start.epoch), 8 * kHour, 30.0);
+  const auto& detection = report.extensions["detection"];
+  EXPECT_EQ(detection["confirmation"]["status"], "confirmed");
+  EXPECT_GT(detection["distance"].get<double>(), 5.0);
+  ASSERT_EQ(confirm.decisions.size(), 2u);
+  EXPECT_EQ(confirm.decisions[0].comparison, "old-track");
+  EXPECT_EQ(confirm.decisions[1].comparison, "post-jump");
+  EXPECT_EQ(confirm.decisions[1].verdict, "maneuver-confirmed");
+  EXPECT_EQ(pipeline.pending_count(), 0u);
+  EXPECT_EQ(pipeline.track("1")->last_od.state.epoch, at(18 * kHour).epoch);
+  EXPECT_EQ(pipeline.track("1")->accepted_count, 4u);
+}
+
+TEST_F(Confirmation, NextOdOnTheOldTrackMakesTheJumpAnOutlier) {
+  CatalogPipeline pipeline(config);
+  pipeline.ingest(od("2", at(0)), "f:1");
+  auto bad = at(6 * kHour);
+  bad.position_m.x() += 3000.0;  // a bad OD: 3 km off
+  EXPECT_TRUE(pipeline.ingest(od("2", bad), "f:2").reports.empty());
+  const auto next = pipeline.ingest(od("2", at(12 * kHour)), "f:3");
+  EXPECT_TRUE(next.reports.empty());
+  ASSERT_EQ(next.events.size(), 1u);
+  EXPECT_EQ(next.events[0].kind, "outlier");
+  EXPECT_EQ(next.events[0].epoch, bad.epoch);
+  EXPECT_EQ(next.events[0].source, "f:2");
+  const Track* track = pipeline.track("2");
+  EXPECT_EQ(track->outlier_count, 1u);
+  EXPECT_EQ(track->last_od.state.epoch, at(12 * kHour).epoch);
+  // The outlier never entered the track.
+  for (const auto& h : track->history) {
+    EXPECT_NE(h.od.state.epoch, bad.epoch);
+  }
+  // And the track goes on quietly.
+  const auto after = pipeline.ingest(od("2", at(18 * kHour)), "f:4");
+  ASSERT_EQ(after.decisions.size(), 1u);
+  EXPECT_EQ(after.decisions[0].verdict, "consistent");
+}
+
+TEST_F(Confirmation, NextOdOnNeitherOrbitIsACrossTag) {
+  CatalogPipeline pipeline(config);
+  pipeline.ingest(od("3", at(0)), "f:1");
+  auto other = at(6 * kHour);
+  other.position_m.y() += 20e3;
+  pipeline.ingest(od("3", other), "f:2");
+  auto third = at(12 * kHour);
+  third.position_m.z() -= 40e3;
+  const auto step = pipeline.ingest(od("3", third), "f:3");
+  EXPECT_TRUE(step.reports.empty());
+  ASSERT_EQ(step.events.size(), 1u);
+  EXPECT_EQ(step.events[0].kind, "cross-tag");
+  EXPECT_EQ(pipeline.track("3")->last_od.state.epoch, third.epoch);
+  EXPECT_FALSE(pipeline.track("3")->pending);
+}
+
+TEST_F(Confirmation, PendingJumpsAreReportedUnconfirmedAtTimeoutAndAtEndOfInput) {
+  config.pending_timeout_s = 24 * kHour;
+  CatalogPipeline pipeline(config);
+  for (const char* id : {"4", "5"}) {
+    pipeline.ingest(od(id, at(0)), "f");
+    pipeline.ingest(od(id, burned_at(12 * kHour)), "f");
+  }
+  EXPECT_EQ(pipeline.pending_count(), 2u);
+  EXPECT_TRUE(pipeline.flush_expired(burned_at(30 * kHour).epoch).empty());  // 18 h: not yet
+  // Object 5 moves on; 4 stays silent past the timeout (catalog time from 5's ODs).
+  pipeline.ingest(od("5", burned_at(40 * kHour)), "f");  // > 24 h after its jump: timed out
+  EXPECT_EQ(pipeline.pending_count(), 1u);
+  const auto expired = pipeline.flush_expired(*pipeline.latest_epoch());
+  ASSERT_EQ(expired.size(), 1u);
+  ASSERT_EQ(expired[0].reports.size(), 1u);
+  EXPECT_FALSE(expired[0].reports[0].confirmed);
+  EXPECT_EQ(expired[0].reports[0].object_id, "4");
+  EXPECT_EQ(expired[0].reports[0].extensions["detection"]["confirmation"]["status"],
+            "unconfirmed-timeout");
+  ASSERT_TRUE(expired[0].updated_track);
+  EXPECT_FALSE(expired[0].updated_track->pending);
+
+  pipeline.ingest(od("4", burned_at(44 * kHour)), "f");
+  pipeline.ingest(od("4", at(50 * kHour)), "f");  // back on the pre-burn orbit: a jump again
+  const auto finished = pipeline.finish();
+  ASSERT_EQ(finished.size(), 1u);
+  ASSERT_EQ(finished[0].reports.size(), 1u);
+  EXPECT_FALSE(finished[0].reports[0].confirmed);
+  EXPECT_EQ(finished[0].reports[0].extensions["detection"]["confirmation"]["status"],
+            "unconfirmed-end-of-input");
+  EXPECT_EQ(pipeline.pending_count(), 0u);
+}
+
+TEST_F(Confirmation, DuplicatesAreCountedAndOlderOdsCheckedAgainstTheHistory) {
+  CatalogPipeline pipeline(config);
+  for (int k = 0; k <= 4; ++k) {
+    pipeline.ingest(od("6", at(6 * kHour * k)), "f");
+  }
+  const auto dup = pipeline.ingest(od("6", at(12 * kHour)), "f:dup");  // a history OD again
+  ASSERT_EQ(dup.events.size(), 1u);
+  EXPECT_EQ(dup.events[0].kind, "duplicate");
+  EXPECT_EQ(pipeline.track("6")->duplicate_count, 1u);
+
+  const auto late = pipeline.ingest(od("6", at(15 * kHour)), "f:late");
+  ASSERT_EQ(late.events.size(), 1u);
+  EXPECT_EQ(late.events[0].kind, "out-of-order");
+  EXPECT_EQ(late.events[0].reason, "consistent-with-history");
+  ASSERT_EQ(late.decisions.size(), 1u);
+  EXPECT_EQ(late.decisions[0].comparison, "history");
+  EXPECT_EQ(late.decisions[0].previous_epoch, at(12 * kHour).epoch);
+
+  auto wrong = at(9 * kHour);
+  wrong.position_m.x() += 5000.0;
+  const auto bad_late = pipeline.ingest(od("6", wrong), "f:bad");
+  ASSERT_EQ(bad_late.events.size(), 1u);
+  EXPECT_EQ(bad_late.events[0].reason, "inconsistent-with-history");
+  EXPECT_TRUE(bad_late.reports.empty());
+  // The head never moves back.
+  EXPECT_EQ(pipeline.track("6")->last_od.state.epoch, at(24 * kHour).epoch);
+  EXPECT_EQ(pipeline.track("6")->accepted_count, 5u);
+}
+
+TEST_F(Confirmation, PendingJumpSurvivesARestartThroughTheStoredState) {
+  CatalogPipeline first(config);
+  first.ingest(od("7", at(0)), "f:1");
+  first.ingest(od("7", at(6 * kHour)), "f:2");
+  first.ingest(od("7", burned_at(12 * kHour)), "f:3");
+  const Track& stored = *first.track("7");
+  ASSERT_TRUE(stored.pending);
+  const nlohmann::json state = track_state_to_json(stored);
+  // What the store keeps: the head, the count, and the JSON (written and read as text).
+  Track restored;
+  restored.object_id = stored.object_id;
+  restored.last_od = stored.last_od;
+  restored.accepted_count = stored.accepted_count;
+  restore_track_state(restored, nlohmann::json::parse(state.dump()), kTrackStateVersion);
+  ASSERT_TRUE(restored.pending);
+  EXPECT_EQ(restored.pending->jump.od.state.position_m, stored.pending->jump.od.state.position_m);
+  EXPECT_EQ(restored.pending->report.report_id, stored.pending->report.report_id);
+  EXPECT_EQ(restored.history.size(), stored.history.size());
+
+  CatalogPipeline second(config);
+  second.restore_track(restored);
+  EXPECT_EQ(second.pending_count(), 1u);
+  const auto confirm = second.ingest(od("7", burned_at(18 * kHour)), "f:4");
+  ASSERT_EQ(confirm.reports.size(), 1u);
+  EXPECT_TRUE(confirm.reports[0].confirmed);
+  EXPECT_EQ(confirm.reports[0].report_id,
+            make_report_id("7", at(6 * kHour).epoch, at(12 * kHour).epoch));
+
+  // A track stored before issue 4 (version 0, empty state) restores to its head alone.
+  Track old;
+  old.object_id = "7";
+  old.last_od = stored.last_od;
+  restore_track_state(old, nlohmann::json::object(), 0);
+  EXPECT_FALSE(old.pending);
+  EXPECT_TRUE(old.history.empty());
+  EXPECT_THROW(restore_track_state(old, {{"version", 99}}, 99), std::invalid_argument);
+}
+
+TEST(TleTracks, ConsecutiveElementSetsAreComparedInSgp4Space) {
+  // ISS (ZARYA), two sets a day apart as published (checksums not needed for the test).
+  const io::TleParseOptions no_checksum{false};
+  const auto first = io::parse_tle(
+      "1 25544U 98067A   24001.50000000  .00016717  00000-0  30000-3 0  9990",
+      "2 25544  51.6416 200.0000 0005000  90.0000 270.0000 15.50000000 10000", no_checksum);
+  // The same mean elements 0.864 s later, the mean anomaly advanced by n dt: SGP4 puts both at
+  // the same place to within metres (the J2 rates of node and perigee move it by < 10 m).
+  constexpr double kDtDays = 1e-5;
+  auto second = first;
+  second.epoch_day_of_year += kDtDays;
+  second.mean_anomaly_deg += first.mean_motion_revpd * kDtDays * 360.0;
+  PipelineConfig config;
+  CatalogPipeline pipeline(config);
+  ASSERT_TRUE(pipeline.ingest_tle(first, "iss.tle:1").accepted);
+  const auto step = pipeline.ingest_tle(second, "iss.tle:4");
+  ASSERT_EQ(step.decisions.size(), 1u);
+  const auto& decision = step.decisions[0];
+  EXPECT_EQ(decision.object_id, "25544");
+  EXPECT_EQ(decision.test.test, "tle-sgp4");
+  EXPECT_EQ(decision.verdict, "consistent");
+  ASSERT_TRUE(decision.tle);
+  EXPECT_NEAR(decision.tle->gap_days, kDtDays, 1e-9);
+  EXPECT_LT(decision.tle->position_residual_rtn_m.norm(), 30.0);
+  EXPECT_LT(std::abs(decision.tle->semi_major_axis_jump_m), 0.1);
+  ASSERT_TRUE(pipeline.track("25544")->last_tle);
+  EXPECT_EQ(pipeline.track("25544")->last_tle->epoch_day_of_year, second.epoch_day_of_year);
+  // A 0.1 deg plane change is a jump, driven by the inclination.
+  auto plane_change = second;
+  plane_change.epoch_day_of_year += kDtDays;
+  plane_change.mean_anomaly_deg += first.mean_motion_revpd * kDtDays * 360.0;
+  plane_change.inclination_deg += 0.1;
+  const auto jump = pipeline.ingest_tle(plane_change, "iss.tle:7");
+  ASSERT_EQ(jump.decisions.size(), 1u);
+  EXPECT_EQ(jump.decisions[0].verdict, "jump-pending");
+  EXPECT_NE(jump.decisions[0].test.driver.find("inclination"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace argus::pipeline
+
+namespace argus::pipeline {
+namespace {
+
+TEST(PipelineConfigYaml, TheExampleConfigParsesToTheDefaults) {
+  // deploy/argusd.example.yaml lists every key with its default: reading it must change nothing.
+  const auto config =
+      load_pipeline_config_file(std::string(ARGUS_SOURCE_DIR) + "/deploy/argusd.example.yaml");
+  const PipelineConfig defaults;
+  EXPECT_EQ(config.test.force_model, defaults.test.force_model);
+  EXPECT_EQ(config.test.false_alarm_probability, defaults.test.false_alarm_probability);
+  EXPECT_EQ(config.confirm, defaults.confirm);
+  EXPECT_EQ(config.pending_timeout_s, defaults.pending_timeout_s);
+  EXPECT_EQ(config.history_length, defaults.history_length);
+  for (const auto regime : {maneuver::OrbitRegime::Leo, maneuver::OrbitRegime::Meo,
+                            maneuver::OrbitRegime::Geo, maneuver::OrbitRegime::Heo}) {
+    const auto& a = config.test.noise(regime);
+    const auto& b = defaults.test.noise(regime);
+    EXPECT_EQ(a.od_position_sigma_rtn_m, b.od_position_sigma_rtn_m);
+    EXPECT_EQ(a.od_velocity_sigma_rtn_mps, b.od_velocity_sigma_rtn_mps);
+    EXPECT_EQ(a.unmodelled_accel_sigma_rtn_mps2, b.unmodelled_accel_sigma_rtn_mps2);
+  }
+  for (const auto* sigmas : {&config.tle.near_earth, &config.tle.deep_space}) {
+    const auto& d =
+        sigmas == &config.tle.near_earth ? defaults.tle.near_earth : defaults.tle.deep_space;
+    EXPECT_EQ(sigmas->position_rtn_m, d.position_rtn_m);
+    EXPECT_EQ(sigmas->position_growth_rtn_m_per_day, d.position_growth_rtn_m_per_day);
+    EXPECT_EQ(sigmas->semi_major_axis_m, d.semi_major_axis_m);
+    EXPECT_EQ(sigmas->inclination_deg, d.inclination_deg);
+  }
+  EXPECT_EQ(config.tle.false_alarm_probability, defaults.tle.false_alarm_probability);
+}
+
+}  // namespace
+}  // namespace argus::pipeline
