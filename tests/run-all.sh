@@ -8,8 +8,9 @@
 #      tests' own domain ids; no DDS daemon is needed, Cyclone is brokerless)
 #   4. ASan+UBSan build (preset dev), unit tests
 #   5. libFuzzer build (preset fuzz), every fuzz target for ARGUS_FUZZ_SECONDS (default 20)
-# Servers: the integration tests start argusd themselves; no test needs PostgreSQL yet (issue 6
-# adds one, started here).
+# Servers: a throw-away PostgreSQL 15 on 127.0.0.1 (tests/support/postgres-test-server.sh; its
+# URL in ARGUS_TEST_POSTGRES_URL, and ARGUS_REQUIRE_POSTGRES=1 so that no PostgreSQL test is
+# skipped), stopped on exit; the integration tests start argusd themselves.
 # Environment: ARGUS_JOBS (default: nproc), ARGUS_SKIP_SANITIZE=1, ARGUS_SKIP_FUZZ=1 to skip
 # steps 4 and 5 locally.
 set -euo pipefail
@@ -32,6 +33,14 @@ if [ "${#unformatted[@]}" -gt 0 ]; then
   exit 1
 fi
 echo "${#sources[@]} files clean"
+
+step "PostgreSQL test server on loopback"
+pg_dir=$(mktemp -d /tmp/argus-ci-postgres-XXXXXX)
+chmod 755 "$pg_dir"
+trap 'bash tests/support/postgres-test-server.sh stop "$pg_dir/server" >/dev/null 2>&1; rm -rf "$pg_dir"' EXIT
+ARGUS_TEST_POSTGRES_URL=$(bash tests/support/postgres-test-server.sh start "$pg_dir/server" "${ARGUS_TEST_POSTGRES_PORT:-55432}")
+export ARGUS_TEST_POSTGRES_URL ARGUS_REQUIRE_POSTGRES=1
+echo "$ARGUS_TEST_POSTGRES_URL"
 
 step "3/5 release build and all tests"
 cmake --preset release >/dev/null

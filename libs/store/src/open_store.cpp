@@ -3,25 +3,14 @@
 #include <cctype>
 
 #include "argus/store/store.hpp"
+#include "postgres_store.hpp"
 #include "sqlite_store.hpp"
 
 namespace argus::store {
 
-namespace {
+namespace detail {
 
-constexpr std::string_view kDefaultSqlitePath = "./argus.db";
-constexpr std::string_view kMemory = ":memory:";
-
-std::string lowercase(std::string_view text) {
-  std::string out(text);
-  std::transform(out.begin(), out.end(), out.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return out;
-}
-
-// The URL with any password replaced, so that an error message can be logged as it is:
-// postgresql://user:secret@host/db -> postgresql://user:***@host/db.
-std::string redacted(const std::string& url) {
+std::string redact_store_url(const std::string& url) {
   const auto scheme_end = url.find("://");
   if (scheme_end == std::string::npos) {
     return url;
@@ -39,8 +28,22 @@ std::string redacted(const std::string& url) {
   return url.substr(0, colon + 1) + "***" + url.substr(at);
 }
 
+}  // namespace detail
+
+namespace {
+
+constexpr std::string_view kDefaultSqlitePath = "./argus.db";
+constexpr std::string_view kMemory = ":memory:";
+
+std::string lowercase(std::string_view text) {
+  std::string out(text);
+  std::transform(out.begin(), out.end(), out.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return out;
+}
+
 [[noreturn]] void refuse(const std::string& url, const std::string& reason) {
-  throw StoreError("store URL '" + redacted(url) + "': " + reason);
+  throw StoreError("store URL '" + detail::redact_store_url(url) + "': " + reason);
 }
 
 }  // namespace
@@ -91,9 +94,7 @@ std::unique_ptr<Store> open_store(const std::string& url) {
     case StoreLocation::Backend::SQLite:
       return detail::open_sqlite_store(location.target);
     case StoreLocation::Backend::PostgreSQL:
-      refuse(url,
-             "the PostgreSQL store is not built yet (issue 6 adds it behind this same Store "
-             "interface); use a sqlite:// URL");
+      return detail::open_postgres_store(location.target, detail::PostgresOptions{});
   }
   refuse(url, "unknown store backend");
 }

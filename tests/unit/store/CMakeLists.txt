@@ -1,1 +1,1 @@
-argus_add_test_suite(store LIBS argus::store LABELS unit)
+argus_add_test_suite(store LIBS argus::store PkgConfig::PQXX LABELS unit)

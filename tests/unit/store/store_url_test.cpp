@@ -74,11 +74,11 @@ TEST(StoreUrl, AbsoluteRelativeAndBarePathsOpenThoseFiles) {
   EXPECT_TRUE(fs::exists(dir.path() / "argus.db"));
 }
 
-TEST(StoreUrl, PostgreSqlIsNotBuiltYetAndThePasswordStaysSecret) {
-  const std::string message = error_of("postgresql://argus:s3cret@db.example:5432/argus");
-  EXPECT_NE(message.find("PostgreSQL store is not built yet"), std::string::npos) << message;
-  EXPECT_NE(message.find("postgresql://argus:***@db.example:5432/argus"), std::string::npos)
-      << message;
+TEST(StoreUrl, UnreachablePostgreSqlFailsAtOnceAndThePasswordStaysSecret) {
+  // Port 1 on loopback refuses the connection: opening fails at once (no reconnection wait at
+  // open), names the URL, and never prints the password.
+  const std::string message = error_of("postgresql://argus:s3cret@127.0.0.1:1/argus");
+  EXPECT_NE(message.find("postgresql://argus:***@127.0.0.1:1/argus"), std::string::npos) << message;
   EXPECT_EQ(message.find("s3cret"), std::string::npos) << message;
 }
 
