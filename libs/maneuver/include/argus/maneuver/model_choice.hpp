@@ -1,0 +1,63 @@
+#pragma once
+// Model choice: refine a hypothesis under every candidate model and keep the one the data prefer,
+// with a complexity penalty, reporting the alternatives and saying when the data cannot tell the
+// models apart. Also the conversion of a refined hypothesis to the report's burns.
+//
+// Criterion: the Bayesian information criterion of the whitened fit,
+//   BIC = chi2 + k ln(n),
+// with n = 6 (1 + post ODs) whitened residuals and k = 6 + the burn parameters the data determine
+// (Schwarz 1978; for Gaussian errors with known covariance -2 ln L = chi2 + const). Post ODs that
+// all follow the burns fix only the post-burn orbit, so a two-burn model has at most 6
+// determined parameters (RefinementResult::underdetermined); it wins only when one burn cannot
+// explain the jump, and its burns are then reported as one member of a family (ambiguous). Two
+// models whose BIC differ by less than ModelChoiceOptions::bic_ambiguity are reported as not
+// distinguishable (Kass & Raftery 1995: a difference below 2 is "not worth more than a bare
+// mention").
+#include <vector>
+
+#include "argus/io/records.hpp"
+#include "argus/maneuver/refine.hpp"
+
+namespace argus::maneuver {
+
+struct ModelChoiceOptions {
+  RefineOptions refine{};
+  double bic_ambiguity = 2.0;
+};
+
+struct ModelFit {
+  ManeuverModel model = ManeuverModel::Impulsive1;
+  RefinementResult refinement;
+  double bic = 0.0;
+};
+
+struct ModelChoice {
+  // Every model that was fitted, best (least BIC) first; the chosen one is fits.front().
+  std::vector<ModelFit> fits;
+  // True when the runner-up is within bic_ambiguity of the chosen model, or the chosen fit itself
+  // is ambiguous (a poorly observable epoch, a rank-deficient fit).
+  bool ambiguous = false;
+  // Why: models that failed, indistinguishable pairs.
+  std::vector<std::string> notes;
+
+  const ModelFit& chosen() const { return fits.front(); }
+  // The report's alternatives: every fitted model but the chosen one, best first.
+  std::vector<io::ModelAlternative> alternatives() const;
+};
+
+// Refine each initial hypothesis (any number per model; the best fit of a model is kept) and
+// choose. Hypotheses whose refinement throws are skipped with a note. Throws
+// std::invalid_argument when no hypothesis could be fitted.
+ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>& base_model,
+                                  const OrbitDetermination& before,
+                                  const std::vector<OrbitDetermination>& after,
+                                  const std::vector<ManeuverHypothesis>& initial_hypotheses,
+                                  const ModelChoiceOptions& options = {});
+
+// The report's burns (DESIGN.md): start, duration_s, dv_rtn_mps (a finite burn's whole delta-v
+// along its RTN thrust direction), accel_mps2 and the 1-sigma block. `sigmas` may be empty (no
+// sigmas) or have one entry per burn.
+std::vector<io::Burn> to_report_burns(const ManeuverHypothesis& hypothesis,
+                                      const std::vector<BurnSigmas>& sigmas);
+
+}  // namespace argus::maneuver

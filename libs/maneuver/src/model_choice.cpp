@@ -1,0 +1,108 @@
+// Model choice by BIC over refined fits, and the conversion to the report's burns
+// (model_choice.hpp).
+#include "argus/maneuver/model_choice.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace argus::maneuver {
+
+std::vector<io::ModelAlternative> ModelChoice::alternatives() const {
+  std::vector<io::ModelAlternative> out;
+  for (std::size_t i = 1; i < fits.size(); ++i) {
+    out.push_back({std::string(to_string(fits[i].model)),
+                   fits[i].refinement.hypothesis.dv_total_mps(), fits[i].refinement.chi2});
+  }
+  return out;
+}
+
+ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>& base_model,
+                                  const OrbitDetermination& before,
+                                  const std::vector<OrbitDetermination>& after,
+                                  const std::vector<ManeuverHypothesis>& initial_hypotheses,
+                                  const ModelChoiceOptions& options) {
+  ModelChoice choice;
+  const double n_residuals = 6.0 * (1.0 + static_cast<double>(after.size()));
+  for (const ManeuverHypothesis& initial : initial_hypotheses) {
+    ModelFit fit;
+    fit.model = initial.model;
+    try {
+      fit.refinement = refine_maneuver(base_model, before, after, initial, options.refine);
+    } catch (const std::exception& error) {
+      choice.notes.push_back(fmt::format("{} from {} failed: {}", to_string(initial.model),
+                                         initial.method, error.what()));
+      continue;
+    }
+    if (fit.refinement.status == RefineStatus::Failed) {
+      choice.notes.push_back(fmt::format("{} from {} failed to converge: {}",
+                                         to_string(initial.model), initial.method,
+                                         fit.refinement.termination));
+      continue;
+    }
+    // The penalty counts the parameters the data determine (the rank of the fit): a two-burn
+    // model whose extra parameters are a flat family of exact fits is not charged for them.
+    const int k_burn = fit.refinement.residual_count - 6 - fit.refinement.degrees_of_freedom;
+    fit.bic = fit.refinement.chi2 + (6.0 + k_burn) * std::log(n_residuals);
+    // One fit per model: the best of its starting points.
+    const auto same = std::find_if(choice.fits.begin(), choice.fits.end(),
+                                   [&](const ModelFit& f) { return f.model == fit.model; });
+    if (same == choice.fits.end()) {
+      choice.fits.push_back(std::move(fit));
+    } else if (fit.bic < same->bic) {
+      *same = std::move(fit);
+    }
+  }
+  if (choice.fits.empty()) {
+    throw std::invalid_argument(
+        "choose_maneuver_model: no hypothesis could be fitted" +
+        (choice.notes.empty() ? std::string() : ": " + choice.notes.back()));
+  }
+  std::stable_sort(choice.fits.begin(), choice.fits.end(),
+                   [](const ModelFit& a, const ModelFit& b) { return a.bic < b.bic; });
+  const ModelFit& best = choice.fits.front();
+  choice.ambiguous = best.refinement.ambiguous;
+  for (std::size_t i = 1; i < choice.fits.size(); ++i) {
+    const double delta = choice.fits[i].bic - best.bic;
+    if (delta < options.bic_ambiguity) {
+      choice.ambiguous = true;
+      choice.notes.push_back(fmt::format(
+          "{} and {} fit the ODs equally well (BIC difference {:.2f} < {:.1f}): the data cannot "
+          "tell them apart",
+          to_string(best.model), to_string(choice.fits[i].model), delta, options.bic_ambiguity));
+    }
+  }
+  return choice;
+}
+
+std::vector<io::Burn> to_report_burns(const ManeuverHypothesis& hypothesis,
+                                      const std::vector<BurnSigmas>& sigmas) {
+  if (!sigmas.empty() && sigmas.size() != hypothesis.burns.size()) {
+    throw std::invalid_argument(fmt::format("to_report_burns: {} burns but {} sigma entries",
+                                            hypothesis.burns.size(), sigmas.size()));
+  }
+  std::vector<io::Burn> burns;
+  for (std::size_t i = 0; i < hypothesis.burns.size(); ++i) {
+    const BurnHypothesis& burn = hypothesis.burns[i];
+    io::Burn out;
+    out.start = burn.start;
+    out.duration_s = burn.duration_s;
+    out.dv_rtn_mps = burn.dv_rtn_mps;
+    out.accel_mps2 = burn.accel_mps2();
+    if (!sigmas.empty()) {
+      const BurnSigmas& s = sigmas[i];
+      out.sigma.start_s = s.start_s;
+      out.sigma.dv_rtn_mps = s.dv_rtn_mps;
+      if (!burn.is_impulsive()) {
+        out.sigma.duration_s = s.duration_s;
+        out.sigma.accel_mps2 = s.accel_mps2;
+      }
+    }
+    burns.push_back(out);
+  }
+  return burns;
+}
+
+}  // namespace argus::maneuver

@@ -1,0 +1,513 @@
+// Ceres refinement of a maneuver hypothesis against the prior and post-maneuver ODs (refine.hpp).
+#include "argus/maneuver/refine.hpp"
+
+#include <ceres/ceres.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <numeric>
+#include <stdexcept>
+
+namespace argus::maneuver {
+
+namespace {
+
+// Ceres works on the finite-burn acceleration in mm/s^2, so that its Jacobian columns are of the
+// same order as those of the epochs (s) and delta-v (m/s): the dense SVD of the covariance
+// judges rank by the ratio of singular values, which units alone must not spoil.
+constexpr double kAccelUnitMps2 = 1e-3;
+// Weight [1/s] of the hinge residual that keeps a finite burn's cut-off before the first post
+// OD; it is zero wherever that holds.
+constexpr double kCutoffHingeWeight = 10.0;
+
+astro::Matrix6d cholesky_lower(const astro::Matrix6d& covariance, std::string_view what) {
+  const Eigen::LLT<astro::Matrix6d> llt(0.5 * (covariance + covariance.transpose()));
+  if (llt.info() != Eigen::Success || !covariance.allFinite()) {
+    throw std::invalid_argument(
+        fmt::format("refine_maneuver: the {} covariance is not positive definite", what));
+  }
+  return llt.matrixL();
+}
+
+// Where each burn parameter (burn_parameters order) lives among the Ceres blocks.
+struct ParameterSlot {
+  int block = 0;
+  int component = 0;
+  double unit = 1.0;  // physical = unit * ceres value
+};
+
+struct Layout {
+  std::vector<int> block_sizes;  // block 0 is the whitened prior state z
+  std::vector<ParameterSlot> slots;
+};
+
+Layout make_layout(ManeuverModel model) {
+  Layout layout;
+  layout.block_sizes.push_back(6);
+  for (int i = 0; i < burn_count(model); ++i) {
+    const int time_block = static_cast<int>(layout.block_sizes.size());
+    layout.block_sizes.push_back(1);
+    layout.slots.push_back({time_block, 0, 1.0});
+    if (is_impulsive(model)) {
+      const int dv_block = static_cast<int>(layout.block_sizes.size());
+      layout.block_sizes.push_back(3);
+      for (int c = 0; c < 3; ++c) layout.slots.push_back({dv_block, c, 1.0});
+    } else {
+      const int duration_block = static_cast<int>(layout.block_sizes.size());
+      layout.block_sizes.push_back(1);
+      layout.slots.push_back({duration_block, 0, 1.0});
+      const int accel_block = static_cast<int>(layout.block_sizes.size());
+      layout.block_sizes.push_back(3);
+      for (int c = 0; c < 3; ++c) layout.slots.push_back({accel_block, c, kAccelUnitMps2});
+    }
+  }
+  return layout;
+}
+
+// Everything the residuals need, shared by the cost function and the final evaluation.
+struct FitContext {
+  std::shared_ptr<const astro::ForceModel> base_model;
+  astro::IntegratorSettings settings;
+  QuadratureSettings quadrature;
+  ManeuverModel model = ManeuverModel::Impulsive1;
+  astro::CartesianState prior;
+  astro::Matrix6d prior_sqrt;  // L0, prior covariance = L0 L0^T
+  std::vector<astro::Epoch> epochs;
+  std::vector<astro::Vector6d> observed;
+  std::vector<astro::Matrix6d> whitening;  // W_k = L_k^-1
+  Layout layout;
+
+  astro::CartesianState prior_from(const double* z) const {
+    const Eigen::Map<const astro::Vector6d> z_vec(z);
+    return astro::CartesianState::from_vector(prior.epoch, prior.as_vector() + prior_sqrt * z_vec);
+  }
+  Eigen::VectorXd burns_from(double const* const* blocks) const {
+    Eigen::VectorXd p(static_cast<Eigen::Index>(layout.slots.size()));
+    for (std::size_t i = 0; i < layout.slots.size(); ++i) {
+      const ParameterSlot& slot = layout.slots[i];
+      p[static_cast<Eigen::Index>(i)] = slot.unit * blocks[slot.block][slot.component];
+    }
+    return p;
+  }
+};
+
+// The post-OD residuals W_k (x_k - y_k) over every block, with analytic Jacobians.
+class PostOdResiduals final : public ceres::CostFunction {
+ public:
+  explicit PostOdResiduals(const FitContext& context) : context_(context) {
+    set_num_residuals(6 * static_cast<int>(context.epochs.size()));
+    for (const int size : context.layout.block_sizes)
+      mutable_parameter_block_sizes()->push_back(size);
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const bool with_partials = jacobians != nullptr;
+    PredictionWithPartials prediction;
+    try {
+      prediction =
+          predict_with_partials(context_.base_model, context_.settings, context_.quadrature,
+                                context_.prior_from(parameters[0]), context_.model,
+                                context_.burns_from(parameters), context_.epochs, with_partials);
+    } catch (const std::exception&) {
+      return false;  // a failed propagation: Ceres rejects the step
+    }
+    const auto& blocks = context_.layout.block_sizes;
+    for (std::size_t k = 0; k < context_.epochs.size(); ++k) {
+      const astro::Matrix6d& w = context_.whitening[k];
+      const astro::Vector6d r = w * (prediction.states[k].as_vector() - context_.observed[k]);
+      const auto row0 = static_cast<int>(6 * k);
+      for (int i = 0; i < 6; ++i) residuals[row0 + i] = r[i];
+      if (!with_partials) continue;
+      if (jacobians[0] != nullptr) {
+        const astro::Matrix6d j = w * prediction.d_state_d_prior[k] * context_.prior_sqrt;
+        for (int i = 0; i < 6; ++i) {
+          for (int c = 0; c < 6; ++c) jacobians[0][(row0 + i) * 6 + c] = j(i, c);
+        }
+      }
+      const Eigen::Matrix<double, 6, Eigen::Dynamic> j_burns = w * prediction.d_state_d_burns[k];
+      for (std::size_t q = 0; q < context_.layout.slots.size(); ++q) {
+        const ParameterSlot& slot = context_.layout.slots[q];
+        double* jac = jacobians[slot.block];
+        if (jac == nullptr) continue;
+        const int size = blocks[static_cast<std::size_t>(slot.block)];
+        for (int i = 0; i < 6; ++i) {
+          jac[(row0 + i) * size + slot.component] =
+              j_burns(i, static_cast<Eigen::Index>(q)) * slot.unit;
+        }
+      }
+    }
+    return true;
+  }
+
+ private:
+  const FitContext& context_;
+};
+
+// The prior OD: z itself (z = L0^-1 (x0 - x0_OD)).
+class PriorResidual final : public ceres::SizedCostFunction<6, 6> {
+ public:
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    for (int i = 0; i < 6; ++i) residuals[i] = parameters[0][i];
+    if (jacobians != nullptr && jacobians[0] != nullptr) {
+      for (int i = 0; i < 36; ++i) jacobians[0][i] = (i % 7 == 0) ? 1.0 : 0.0;
+    }
+    return true;
+  }
+};
+
+// max(0, start + duration - window) * weight: a finite burn ends before the first post OD.
+class CutoffHinge final : public ceres::SizedCostFunction<1, 1, 1> {
+ public:
+  explicit CutoffHinge(double window_s) : window_s_(window_s) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const double excess_s = parameters[0][0] + parameters[1][0] - window_s_;
+    const bool violated = excess_s > 0.0;
+    residuals[0] = violated ? kCutoffHingeWeight * excess_s : 0.0;
+    if (jacobians != nullptr) {
+      for (int b = 0; b < 2; ++b) {
+        if (jacobians[b] != nullptr) jacobians[b][0] = violated ? kCutoffHingeWeight : 0.0;
+      }
+    }
+    return true;
+  }
+
+ private:
+  double window_s_;
+};
+
+std::vector<std::string> parameter_names(ManeuverModel model) {
+  std::vector<std::string> names{"x0.x_m",    "x0.y_m",    "x0.z_m",
+                                 "x0.vx_mps", "x0.vy_mps", "x0.vz_mps"};
+  for (int i = 1; i <= burn_count(model); ++i) {
+    names.push_back(fmt::format("burn{}.epoch_s", i));
+    if (is_impulsive(model)) {
+      for (const char* c : {"r", "t", "n"}) names.push_back(fmt::format("burn{}.dv_{}_mps", i, c));
+    } else {
+      names.push_back(fmt::format("burn{}.duration_s", i));
+      for (const char* c : {"r", "t", "n"}) {
+        names.push_back(fmt::format("burn{}.accel_{}_mps2", i, c));
+      }
+    }
+  }
+  return names;
+}
+
+double sigma_of(const Eigen::RowVectorXd& gradient, const Eigen::MatrixXd& covariance) {
+  return std::sqrt(std::max((gradient * covariance * gradient.transpose())(0, 0), 0.0));
+}
+
+// 1-sigma of the report's quantities of one burn from the covariance `c` of its own parameters
+// (burn_parameters order), by first-order propagation through their definitions.
+BurnSigmas burn_sigmas(bool impulsive, const Eigen::VectorXd& p, const Eigen::MatrixXd& c) {
+  BurnSigmas sigmas;
+  sigmas.start_s = std::sqrt(std::max(c(0, 0), 0.0));
+  const Eigen::Index n = p.size();
+  Eigen::MatrixXd dv_jacobian = Eigen::MatrixXd::Zero(3, n);  // d dv_rtn / d p
+  Eigen::Vector3d dv;
+  if (impulsive) {
+    dv = p.segment<3>(1);
+    dv_jacobian.block<3, 3>(0, 1).setIdentity();
+  } else {
+    const double duration_s = p[1];
+    const Eigen::Vector3d a = p.segment<3>(2);
+    dv = a * duration_s;
+    sigmas.duration_s = std::sqrt(std::max(c(1, 1), 0.0));
+    dv_jacobian.col(1) = a;
+    dv_jacobian.block<3, 3>(0, 2) = duration_s * Eigen::Matrix3d::Identity();
+    const double a_norm = a.norm();
+    if (a_norm > 0.0) {
+      Eigen::RowVectorXd g = Eigen::RowVectorXd::Zero(n);
+      g.segment<3>(2) = a.transpose() / a_norm;
+      sigmas.accel_mps2 = sigma_of(g, c);
+      // In-plane angle atan2(a_r, a_t) and out-of-plane angle asin(a_n / |a|).
+      constexpr double kDeg = 180.0 / std::numbers::pi;
+      const double rt2 = a.x() * a.x() + a.y() * a.y();
+      if (rt2 > 0.0) {
+        Eigen::RowVectorXd g_alpha = Eigen::RowVectorXd::Zero(n);
+        g_alpha[2] = a.y() / rt2;
+        g_alpha[3] = -a.x() / rt2;
+        sigmas.in_plane_angle_deg = sigma_of(g_alpha, c) * kDeg;
+        const double rt = std::sqrt(rt2);
+        Eigen::RowVectorXd g_beta = Eigen::RowVectorXd::Zero(n);
+        const Eigen::Vector3d d_beta =
+            (Eigen::Vector3d::UnitZ() * a_norm * a_norm - a.z() * a) / (a_norm * a_norm * rt);
+        g_beta.segment<3>(2) = d_beta.transpose();
+        sigmas.out_of_plane_angle_deg = sigma_of(g_beta, c) * kDeg;
+      }
+    }
+  }
+  const Eigen::Matrix3d dv_covariance = dv_jacobian * c * dv_jacobian.transpose();
+  sigmas.dv_rtn_mps = dv_covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
+  if (dv.norm() > 0.0) {
+    const Eigen::Vector3d u = dv.normalized();
+    sigmas.dv_mps = std::sqrt(std::max(u.dot(dv_covariance * u), 0.0));
+  }
+  return sigmas;
+}
+
+}  // namespace
+
+std::string_view to_string(RefineStatus status) {
+  switch (status) {
+    case RefineStatus::Converged:
+      return "converged";
+    case RefineStatus::NoConvergence:
+      return "no-convergence";
+    case RefineStatus::Failed:
+      return "failed";
+  }
+  return "failed";
+}
+
+RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>& base_model,
+                                 const OrbitDetermination& before,
+                                 const std::vector<OrbitDetermination>& after,
+                                 const ManeuverHypothesis& initial, const RefineOptions& options) {
+  if (!base_model) throw std::invalid_argument("refine_maneuver: no force model");
+  if (after.empty()) throw std::invalid_argument("refine_maneuver: no post-maneuver OD");
+  const ManeuverModel model = initial.model;
+  const int burns = burn_count(model);
+  const int per_burn = is_impulsive(model) ? 4 : 5;
+
+  FitContext context;
+  context.base_model = base_model;
+  context.settings = options.integrator;
+  context.quadrature = options.quadrature;
+  context.model = model;
+  context.prior = before.state;
+  context.prior_sqrt = cholesky_lower(before.covariance, "prior OD");
+  context.layout = make_layout(model);
+  astro::Epoch first_post = after.front().state.epoch;
+  astro::Epoch last_post = after.front().state.epoch;
+  for (std::size_t k = 0; k < after.size(); ++k) {
+    const OrbitDetermination& od = after[k];
+    if (!(od.state.epoch > before.state.epoch)) {
+      throw std::invalid_argument(
+          fmt::format("refine_maneuver: post OD {} at {} is not after the prior OD at {}", k,
+                      od.state.epoch.to_utc_iso(), before.state.epoch.to_utc_iso()));
+    }
+    first_post = std::min(first_post, od.state.epoch);
+    last_post = std::max(last_post, od.state.epoch);
+    context.epochs.push_back(od.state.epoch);
+    context.observed.push_back(od.state.as_vector());
+    const astro::Matrix6d l = cholesky_lower(od.covariance, fmt::format("post OD {}", k));
+    context.whitening.push_back(
+        l.triangularView<Eigen::Lower>().solve(astro::Matrix6d::Identity()));
+  }
+  const double window_s = (options.burns_before_first_post_od ? first_post : last_post)
+                              .seconds_since(before.state.epoch);
+
+  // Starting point, clamped into the feasible set: epochs in [0, window], durations in
+  // (0, window - start].
+  Eigen::VectorXd p0 = burn_parameters(initial, before.state.epoch);
+  for (int i = 0; i < burns; ++i) {
+    const int o = i * per_burn;
+    if (is_impulsive(model)) {
+      p0[o] = std::clamp(p0[o], 0.0, window_s);
+      continue;
+    }
+    const double min_duration_s = 1e-3 * window_s;
+    const Eigen::Vector3d dv = p0.segment<3>(o + 2) * p0[o + 1];
+    p0[o + 1] = std::clamp(p0[o + 1], min_duration_s, window_s);
+    p0[o] = std::clamp(p0[o], 0.0, window_s - p0[o + 1]);
+    p0.segment<3>(o + 2) = dv / p0[o + 1];
+  }
+
+  // Ceres blocks: z, then each burn's blocks (Layout).
+  std::vector<std::vector<double>> storage;
+  for (const int size : context.layout.block_sizes) {
+    storage.emplace_back(static_cast<std::size_t>(size), 0.0);
+  }
+  for (std::size_t q = 0; q < context.layout.slots.size(); ++q) {
+    const ParameterSlot& slot = context.layout.slots[q];
+    storage[static_cast<std::size_t>(slot.block)][static_cast<std::size_t>(slot.component)] =
+        p0[static_cast<Eigen::Index>(q)] / slot.unit;
+  }
+  std::vector<double*> blocks;
+  for (auto& block : storage) blocks.push_back(block.data());
+
+  ceres::Problem::Options problem_options;
+  ceres::Problem problem(problem_options);
+  problem.AddResidualBlock(new PriorResidual, nullptr, blocks[0]);
+  problem.AddResidualBlock(new PostOdResiduals(context), nullptr, blocks);
+  for (int i = 0; i < burns; ++i) {
+    const auto time_block = static_cast<std::size_t>(
+        context.layout.slots[static_cast<std::size_t>(i * per_burn)].block);
+    problem.SetParameterLowerBound(blocks[time_block], 0, 0.0);
+    problem.SetParameterUpperBound(blocks[time_block], 0, window_s);
+    if (!is_impulsive(model)) {
+      double* duration = blocks[time_block + 1];
+      problem.SetParameterLowerBound(duration, 0, 0.0);
+      problem.SetParameterUpperBound(duration, 0, window_s);
+      problem.AddResidualBlock(new CutoffHinge(window_s), nullptr, blocks[time_block], duration);
+    }
+  }
+
+  ceres::Solver::Options solver_options;
+  solver_options.linear_solver_type = ceres::DENSE_QR;
+  solver_options.max_num_iterations = options.max_iterations;
+  solver_options.function_tolerance = options.function_tolerance;
+  solver_options.parameter_tolerance = options.parameter_tolerance;
+  solver_options.gradient_tolerance = options.gradient_tolerance;
+  solver_options.num_threads = 1;
+  solver_options.logging_type = ceres::SILENT;
+  solver_options.minimizer_progress_to_stdout = false;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver_options, &problem, &summary);
+
+  RefinementResult result;
+  result.chi2_initial = 2.0 * summary.initial_cost;
+  result.iterations = summary.num_successful_steps + summary.num_unsuccessful_steps;
+  result.termination = summary.message;
+  result.status = summary.termination_type == ceres::CONVERGENCE      ? RefineStatus::Converged
+                  : summary.termination_type == ceres::NO_CONVERGENCE ? RefineStatus::NoConvergence
+                                                                      : RefineStatus::Failed;
+  const int k_posts = static_cast<int>(after.size());
+  result.residual_count = 6 * (1 + k_posts);
+  // Post ODs that follow every burn see only the post-burn orbit: at most six burn parameters
+  // are determined unless some post OD lies inside the burn window.
+  int interleaved_posts = 0;
+  for (const astro::Epoch& e : context.epochs) {
+    if (e.seconds_since(before.state.epoch) < window_s) ++interleaved_posts;
+  }
+  const int determinable = std::min(parameter_count(model), 6 * (1 + interleaved_posts));
+  result.degrees_of_freedom = 6 * k_posts - determinable;
+  result.underdetermined = parameter_count(model) > determinable;
+
+  // The solution in physical units, with the two burns in time order (the model is symmetric
+  // under exchanging them).
+  Eigen::VectorXd p = context.burns_from(blocks.data());
+  std::vector<int> order(static_cast<std::size_t>(burns));
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return p[a * per_burn] < p[b * per_burn]; });
+  const int n_burn_params = parameter_count(model);
+  const int n_params = 6 + n_burn_params;
+  // permutation[new index] = old index, over the physical parameter vector [x0, burns].
+  std::vector<int> permutation(static_cast<std::size_t>(n_params));
+  std::iota(permutation.begin(), permutation.begin() + 6, 0);
+  for (int i = 0; i < burns; ++i) {
+    for (int j = 0; j < per_burn; ++j) {
+      permutation[static_cast<std::size_t>(6 + i * per_burn + j)] =
+          6 + order[static_cast<std::size_t>(i)] * per_burn + j;
+    }
+  }
+  const astro::CartesianState x0 = context.prior_from(blocks[0]);
+  Eigen::VectorXd unsorted(n_params);
+  unsorted << x0.as_vector(), p;
+  result.parameters.resize(n_params);
+  for (int i = 0; i < n_params; ++i) {
+    result.parameters[i] = unsorted[permutation[static_cast<std::size_t>(i)]];
+  }
+  const Eigen::VectorXd p_sorted = result.parameters.tail(n_burn_params);
+  result.parameter_names = parameter_names(model);
+  result.hypothesis = hypothesis_from_parameters(model, p_sorted, before.state.epoch);
+  result.hypothesis.method = "ceres";
+  result.hypothesis.notes = initial.notes;
+
+  // Final evaluation: chi-square of the data blocks, the post state and its sensitivities.
+  const PredictionWithPartials final_prediction =
+      predict_with_partials(base_model, options.integrator, options.quadrature, x0, model, p_sorted,
+                            context.epochs, true);
+  const Eigen::Map<const astro::Vector6d> z(blocks[0]);
+  result.chi2 = z.squaredNorm();
+  std::size_t last_index = 0;
+  for (std::size_t k = 0; k < context.epochs.size(); ++k) {
+    result.chi2 +=
+        (context.whitening[k] * (final_prediction.states[k].as_vector() - context.observed[k]))
+            .squaredNorm();
+    if (context.epochs[k] == last_post) last_index = k;
+  }
+  result.post_state = final_prediction.states[last_index];
+
+  // Covariance of every parameter (ceres::Covariance, dense SVD: it detects rank deficiency
+  // instead of returning a meaningless inverse).
+  ceres::Covariance::Options covariance_options;
+  covariance_options.algorithm_type = ceres::DENSE_SVD;
+  covariance_options.null_space_rank = 0;
+  covariance_options.num_threads = 1;
+  ceres::Covariance covariance(covariance_options);
+  std::vector<std::pair<const double*, const double*>> pairs;
+  for (std::size_t a = 0; a < blocks.size(); ++a) {
+    for (std::size_t b = a; b < blocks.size(); ++b) pairs.emplace_back(blocks[a], blocks[b]);
+  }
+  const std::vector<const double*> const_blocks(blocks.begin(), blocks.end());
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> ceres_cov(n_params,
+                                                                                   n_params);
+  // An underdetermined fit has a flat family of solutions: skip the SVD that would only report
+  // (and log) the rank deficiency.
+  if (!result.underdetermined && covariance.Compute(pairs, &problem) &&
+      covariance.GetCovarianceMatrix(const_blocks, ceres_cov.data())) {
+    // Ceres units -> physical: x0 = x0_OD + L0 z, burn parameter = unit * ceres value.
+    Eigen::MatrixXd to_physical = Eigen::MatrixXd::Zero(n_params, n_params);
+    to_physical.topLeftCorner<6, 6>() = context.prior_sqrt;
+    for (std::size_t q = 0; q < context.layout.slots.size(); ++q) {
+      const auto i = static_cast<Eigen::Index>(6 + q);
+      to_physical(i, i) = context.layout.slots[q].unit;
+    }
+    const Eigen::MatrixXd physical = to_physical * ceres_cov * to_physical.transpose();
+    Eigen::MatrixXd sorted(n_params, n_params);
+    for (int i = 0; i < n_params; ++i) {
+      for (int j = 0; j < n_params; ++j) {
+        sorted(i, j) = physical(permutation[static_cast<std::size_t>(i)],
+                                permutation[static_cast<std::size_t>(j)]);
+      }
+    }
+    result.covariance = sorted;
+    Eigen::Matrix<double, 6, Eigen::Dynamic> post_jacobian(6, n_params);
+    post_jacobian << final_prediction.d_state_d_prior[last_index],
+        final_prediction.d_state_d_burns[last_index];
+    result.post_covariance = post_jacobian * sorted * post_jacobian.transpose();
+  } else if (!result.underdetermined) {
+    result.ambiguous = true;
+    result.hypothesis.notes.push_back(fmt::format(
+        "{}: the ODs cannot separate the {} burn parameters (rank-deficient Jacobian from {} "
+        "post OD(s)); no covariance",
+        to_string(model), n_burn_params, k_posts));
+  }
+  if (result.underdetermined) {
+    result.ambiguous = true;
+    result.hypothesis.notes.push_back(fmt::format(
+        "{}: {} burn parameters but the post ODs fix only the post-burn orbit (6): a "
+        "{}-parameter family of burns fits equally well; these are the refinement of the initial "
+        "guess ({})",
+        to_string(model), n_burn_params, n_burn_params - determinable, initial.method));
+  }
+
+  for (int i = 0; i < burns; ++i) {
+    const Eigen::Index o = 6 + i * per_burn;
+    const Eigen::VectorXd burn_p = result.parameters.segment(o, per_burn);
+    if (result.covariance) {
+      result.sigmas.push_back(burn_sigmas(is_impulsive(model), burn_p,
+                                          result.covariance->block(o, o, per_burn, per_burn)));
+      const double sigma_epoch_s = *result.sigmas.back().start_s;
+      if (sigma_epoch_s > options.ambiguous_epoch_sigma_s) {
+        result.ambiguous = true;
+        result.hypothesis.notes.push_back(fmt::format(
+            "burn {} epoch poorly observable: 1-sigma {:.0f} s (the ODs fix the burn's effect, not "
+            "when it happened)",
+            i + 1, sigma_epoch_s));
+      }
+    } else {
+      result.sigmas.emplace_back();
+    }
+    const double epoch_s = burn_p[0];
+    const double end_s = epoch_s + (is_impulsive(model) ? 0.0 : burn_p[1]);
+    if (epoch_s <= 1e-6 || end_s >= window_s - 1e-6) {
+      result.hypothesis.notes.push_back(fmt::format(
+          "burn {} at the edge of the window between the ODs: the bound is active", i + 1));
+    }
+  }
+  if (result.status != RefineStatus::Converged) {
+    result.hypothesis.notes.push_back(
+        fmt::format("refinement {}: {}", to_string(result.status), summary.message));
+  }
+  return result;
+}
+
+}  // namespace argus::maneuver

@@ -1,0 +1,316 @@
+// Seed 001's first guesses: each relation inverted against its own forward form, the linear
+// system (1) against two-body propagation in the linear limit, and the entry point on burns
+// propagated numerically (impulses added to the velocity, finite burns with make_thrust).
+#include "argus/maneuver/first_guess.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "argus/astro/elements.hpp"
+#include "argus/astro/forces/thrust.hpp"
+#include "argus/astro/frames.hpp"
+
+namespace argus::maneuver {
+namespace {
+
+constexpr double kPi = astro::constants::kPi;
+constexpr double kDeg = kPi / 180.0;
+constexpr double kMu = astro::constants::kEarthMu_m3s2;
+constexpr double kRadius_m = 6911e3;  // ~533 km, seed 001's orbit
+
+astro::CartesianState circular_orbit(double inclination_rad = 51.6 * kDeg) {
+  astro::KeplerianElements k;
+  k.semi_major_axis_m = kRadius_m;
+  k.inclination_rad = inclination_rad;
+  k.raan_rad = 0.5;
+  return astro::CartesianState::from_vector(astro::Epoch::from_utc_iso("2026-03-01T00:00:00Z"),
+                                            astro::cartesian_from_keplerian(k));
+}
+
+astro::Propagator two_body() {
+  return astro::Propagator(astro::make_force_model(astro::ForceModelPreset::TwoBody));
+}
+
+astro::CartesianState with_impulse(const astro::Propagator& p, const astro::CartesianState& s,
+                                   double after_s, const Eigen::Vector3d& dv_rtn) {
+  auto at = p.propagate_to(s, s.epoch.plus_seconds(after_s));
+  at.velocity_mps += astro::rtn_frame(at.position_m, at.velocity_mps).transpose() * dv_rtn;
+  return at;
+}
+
+// --- (1) --------------------------------------------------------------------------------------
+
+TEST(LinearSystem, InvertedReproducesTheImpulses) {
+  const Eigen::Vector3d dv1(1.3e-4, -2.1e-4, 0.7e-4);
+  const Eigen::Vector3d dv2(-0.4e-4, 3.2e-4, -1.1e-4);
+  for (const auto& [d1, d2] : {std::pair{5.0, 1.2}, std::pair{9.7, 0.3}, std::pair{2.0, 0.4}}) {
+    const auto lhs = linear_deviations_from_impulses(d1, dv1, d2, dv2);
+    OrbitDeviations d;
+    d.dr = lhs(0);
+    d.dvr = lhs(1);
+    d.dvt = lhs(2);
+    d.du = lhs(3);
+    d.z = lhs(4);
+    d.vz = lhs(5);
+    const auto pair = solve_two_impulses(d, d1, d2);
+    ASSERT_TRUE(pair.has_value());
+    EXPECT_LT((pair->dv1 - dv1).norm(), 1e-14);
+    EXPECT_LT((pair->dv2 - dv2).norm(), 1e-14);
+  }
+  OrbitDeviations any;
+  any.z = 1e-5;
+  EXPECT_FALSE(solve_two_impulses(any, 1.0 + kPi, 1.0).has_value());  // 2x2 block singular
+}
+
+// The deviations of two-body states, as ReferenceArc and orbit_deviations define them, match
+// (1) in the linear limit: (1) is the Clohessy-Wiltshire solution with dVt transversal.
+TEST(LinearSystem, MatchesTwoBodyPropagationInTheLinearLimit) {
+  const auto p = two_body();
+  const auto before = circular_orbit();
+  const double span_s = 3.0 * 3600.0;
+  const Eigen::Vector3d dv1_mps(0.004, 0.007, -0.005);
+  const Eigen::Vector3d dv2_mps(-0.003, -0.002, 0.006);
+  const double t1_s = 2000.0;
+  const double t2_s = 7300.0;
+  auto s = with_impulse(p, before, t1_s, dv1_mps);
+  s = with_impulse(p, s, t2_s - t1_s, dv2_mps);
+  const auto after = p.propagate_to(s, before.epoch.plus_seconds(span_s));
+
+  const ReferenceArc arc(p, before, after.epoch);
+  const double n = arc.orbit().mean_motion_radps;
+  EXPECT_NEAR(arc.span_rad(), n * span_s, 1e-9);
+  EXPECT_NEAR(arc.travel_angle_at(before.epoch.plus_seconds(t1_s)), n * (span_s - t1_s), 1e-9);
+  EXPECT_NEAR(arc.epoch_at_travel_angle(1.234).seconds_since(after.epoch), -1.234 / n, 1e-3);
+
+  const auto d = orbit_deviations(arc.at_t1(), after, arc.orbit());
+  const double v0 = arc.orbit().speed_mps;
+  const auto predicted = linear_deviations_from_impulses(n * (span_s - t1_s), dv1_mps / v0,
+                                                         n * (span_s - t2_s), dv2_mps / v0);
+  const Eigen::Matrix<double, 6, 1> measured =
+      (Eigen::Matrix<double, 6, 1>() << d.dr, d.dvr, d.dvt, d.du, d.z, d.vz).finished();
+  // dv/V0 ~ 1e-6: second-order terms ~1e-12 against first-order ones ~1e-6.
+  EXPECT_LT((measured - predicted).norm(), 1e-5 * predicted.norm());
+  // ... and the system inverted at the true points gives the impulses back.
+  const auto pair = solve_two_impulses(d, n * (span_s - t1_s), n * (span_s - t2_s));
+  ASSERT_TRUE(pair.has_value());
+  EXPECT_LT((v0 * pair->dv1 - dv1_mps).norm(), 1e-4 * dv1_mps.norm());
+  EXPECT_LT((v0 * pair->dv2 - dv2_mps).norm(), 1e-4 * dv2_mps.norm());
+}
+
+TEST(LinearSystem, SweepFindsNoMoreThanTheTrueDeltaV) {
+  const Eigen::Vector3d dv1(0.0, 2e-4, 0.0);
+  const Eigen::Vector3d dv2(1e-4, -1e-4, 3e-5);
+  const double span = 3.0 * 2.0 * kPi;
+  const auto lhs = linear_deviations_from_impulses(14.0, dv1, 5.0, dv2);
+  OrbitDeviations d;
+  d.dr = lhs(0);
+  d.dvr = lhs(1);
+  d.dvt = lhs(2);
+  d.du = lhs(3);
+  d.z = lhs(4);
+  d.vz = lhs(5);
+  const auto sweep = sweep_two_impulses(d, span, 6.0 * kDeg);
+  ASSERT_TRUE(sweep.has_value());
+  EXPECT_LE(sweep->impulses.dv_total(), (dv1.norm() + dv2.norm()) * (1.0 + 1e-9));
+  EXPECT_GT(sweep->dphi1_rad, sweep->dphi2_rad);
+  // The minimum is a solution of (1).
+  const auto back = linear_deviations_from_impulses(sweep->dphi1_rad, sweep->impulses.dv1,
+                                                    sweep->dphi2_rad, sweep->impulses.dv2);
+  EXPECT_LT((back - lhs).norm(), 1e-10 * lhs.norm());
+}
+
+// --- (2)-(13) ---------------------------------------------------------------------------------
+
+TEST(LongBurn, EccentricityRatioInvertsEquation4) {
+  for (const double arc : {1e-3, 0.3, 1.5707963, 3.0, 5.5, 6.2}) {
+    EXPECT_NEAR(arc_from_eccentricity_ratio(2.0 * std::sin(arc / 2.0) / arc), arc, 1e-7 * arc);
+  }
+  EXPECT_NEAR(arc_from_eccentricity_ratio(1.5), 1e-6, 1e-12);  // impulsive limit
+}
+
+TEST(LongBurn, InPlaneArcInvertsEquations2To5) {
+  for (const double w : {4.19e-3, -2.0e-3}) {
+    const double arc = 1.2;
+    const double centre = 2.4;
+    const double da = 2.0 * w * arc;                            // (3)
+    const double de = 4.0 * std::abs(w) * std::sin(arc / 2.0);  // (2)
+    const double de_direction = centre + (w < 0.0 ? kPi : 0.0);
+    const auto got =
+        in_plane_arc(da, de * Eigen::Vector2d(std::cos(de_direction), std::sin(de_direction)));
+    EXPECT_NEAR(got.arc_rad, arc, 1e-9);
+    EXPECT_NEAR(got.accel_over_wc, w, 1e-12);
+    EXPECT_NEAR(got.dv_over_v0, w * arc, 1e-12);
+    EXPECT_NEAR(std::remainder(got.centre_alpha_rad - centre, 2.0 * kPi), 0.0, 1e-12);
+  }
+}
+
+TEST(LongBurn, OutOfPlaneArcInvertsEquation6) {
+  const double w = 3e-3;
+  const double arc = 0.9;
+  const double di = 2.0 * w * std::sin(arc / 2.0);  // (6)
+  ASSERT_TRUE(out_of_plane_arc(di, w).has_value());
+  EXPECT_NEAR(*out_of_plane_arc(di, w), arc, 1e-12);
+  EXPECT_FALSE(out_of_plane_arc(3.0 * w, w).has_value());
+}
+
+TEST(LongBurn, YawedArcInvertsEquations8To12) {
+  for (const double yaw : {45.0 * kDeg, -15.0 * kDeg, 3.0 * kDeg}) {
+    const double w = 4.19e-3;
+    const double wt = w * std::cos(yaw);
+    const double wz = w * std::sin(yaw);
+    const double arc = kPi / 2.0;
+    const double centre = -2.0;
+    OrbitDeviations d;
+    d.da = 2.0 * wt * arc;
+    d.de = 4.0 * wt * std::sin(arc / 2.0) * Eigen::Vector2d(std::cos(centre), std::sin(centre));
+    d.dh = -2.0 * wz * std::sin(arc / 2.0) * Eigen::Vector2d(-std::sin(centre), std::cos(centre));
+    d.di = d.dh.norm();
+    const auto got = yawed_arc(d);
+    EXPECT_NEAR(got.arc_rad, arc, 1e-9);
+    EXPECT_NEAR(got.tangential_over_wc, wt, 1e-12);
+    EXPECT_NEAR(got.normal_over_wc, wz, 1e-12);
+    EXPECT_NEAR(got.yaw_rad, yaw, 1e-9);
+    EXPECT_NEAR(got.dv_over_v0(), w * arc, 1e-12);
+    EXPECT_NEAR(std::remainder(got.centre_alpha_rad - centre, 2.0 * kPi), 0.0, 1e-9);
+    EXPECT_EQ(got.centre_on_plane_line, std::abs(yaw) > 10.0 * kDeg);
+  }
+}
+
+TEST(LongBurn, AlongTrackLeadIsTheIntegratedDuRow) {
+  const double w = 2e-3;
+  const double centre = 7.0;
+  const double arc = 1.1;
+  // Sum of many small impulses through (1).
+  const int pieces = 2000;
+  double du = 0.0;
+  for (int k = 0; k < pieces; ++k) {
+    const double phi = centre - arc / 2.0 + arc * (k + 0.5) / pieces;
+    du += linear_deviations_from_impulses(phi, {0.0, w * arc / pieces, 0.0}, 0.0,
+                                          Eigen::Vector3d::Zero())(3);
+  }
+  EXPECT_NEAR(along_track_lead_of_arc(w, centre, arc), du, 1e-7 * std::abs(du));
+}
+
+TEST(LongBurn, TwoArcsInvertEquation13) {
+  const double w = 3e-3;
+  for (const auto& [a1, a2] : {std::pair{1.2, 0.4}, std::pair{0.5, -0.9}}) {
+    const double da = 2.0 * w * (a1 + a2);
+    const double de = 4.0 * w * (std::sin(a1 / 2.0) - std::sin(a2 / 2.0));
+    ASSERT_GT(de, 0.0);
+    const auto got = two_in_plane_arcs(da, de, w);
+    ASSERT_TRUE(got.has_value());
+    EXPECT_NEAR(got->arc1_rad, a1, 1e-12);
+    EXPECT_NEAR(got->arc2_rad, a2, 1e-12);
+  }
+  EXPECT_FALSE(two_in_plane_arcs(0.0, 1.0, 1e-3).has_value());
+}
+
+// --- the entry point on numerically propagated burns -------------------------------------------
+
+double total_dv(const ManeuverHypothesis& h) {
+  double sum = 0.0;
+  for (const auto& b : h.burns) {
+    sum += b.dv_rtn_mps.norm();
+  }
+  return sum;
+}
+
+TEST(FirstGuesses, OneLongYawedBurn) {
+  const auto p = two_body();
+  const auto before = circular_orbit();
+  astro::ConstantThrust thrust;
+  thrust.start = before.epoch.plus_seconds(3000.0);
+  thrust.duration_s = 900.0;
+  const double w = 2e-3;
+  thrust.acceleration_mps2 = {0.0, w * std::cos(30 * kDeg), w * std::sin(30 * kDeg)};
+  const astro::Propagator with_thrust(std::make_shared<astro::CompositeForceModel>(std::vector{
+      astro::make_force_model(astro::ForceModelPreset::TwoBody), astro::make_thrust(thrust)}));
+  const auto after = with_thrust.propagate_to(before, before.epoch.plus_seconds(3.0 * 3600.0));
+
+  const auto guesses = first_guesses(p, before, after);
+  ASSERT_EQ(guesses.size(), 4U);
+  EXPECT_EQ(guesses[0].model, ManeuverModel::Impulsive1);
+  EXPECT_EQ(guesses[1].model, ManeuverModel::Impulsive2);
+  EXPECT_EQ(guesses[2].model, ManeuverModel::LowThrust1);
+  EXPECT_EQ(guesses[3].model, ManeuverModel::LowThrust2);
+  const auto& low = guesses[2];
+  ASSERT_EQ(low.burns.size(), 1U);
+  const auto& b = low.burns.front();
+  // 1.8 m/s over 59 deg of arc: the linearisation is good to ~1e-3.
+  EXPECT_LT((b.dv_rtn_mps - thrust.delta_v_mps()).norm(), 0.01 * thrust.delta_v_mps().norm());
+  EXPECT_NEAR(b.duration_s, thrust.duration_s, 0.01 * thrust.duration_s);
+  EXPECT_NEAR(b.start.seconds_since(thrust.start), 0.0, 10.0);
+  EXPECT_NE(low.method.find("(8)-(12)"), std::string::npos);
+}
+
+TEST(FirstGuesses, TwoImpulses) {
+  const auto p = two_body();
+  const auto before = circular_orbit();
+  auto s = with_impulse(p, before, 1500.0, {0.0, 0.5, 0.0});
+  s = with_impulse(p, s, 4200.0, {0.0, 0.3, 0.0});  // a Hohmann-like raise, half a rev apart
+  const auto after = p.propagate_to(s, before.epoch.plus_seconds(3.0 * 3600.0));
+  const ReferenceArc arc(p, before, after.epoch);
+  const auto two = first_guess_impulsive2(arc, after);
+  ASSERT_EQ(two.burns.size(), 2U);
+  // Least total dV is at most the true one, within the linearisation.
+  EXPECT_LT(total_dv(two), 0.8 * 1.001);
+  EXPECT_GT(total_dv(two), 0.8 * 0.99);
+}
+
+TEST(FirstGuesses, TwoLongBurnsWithKnownAcceleration) {
+  const auto p = two_body();
+  const auto before = circular_orbit();
+  const double w = 1e-3;
+  astro::ConstantThrust first;
+  first.start = before.epoch.plus_seconds(2000.0);
+  first.duration_s = 600.0;
+  first.acceleration_mps2 = {0.0, w, 0.0};
+  astro::ConstantThrust second = first;
+  // Half a revolution later, centre to centre.
+  second.duration_s = 300.0;
+  second.start = first.start.plus_seconds(0.5 * astro::period_s(kRadius_m) + 150.0);
+  const astro::Propagator with_thrust(std::make_shared<astro::CompositeForceModel>(
+      std::vector{astro::make_force_model(astro::ForceModelPreset::TwoBody),
+                  astro::make_thrust(first), astro::make_thrust(second)}));
+  const auto after = with_thrust.propagate_to(before, before.epoch.plus_seconds(3.0 * 3600.0));
+  const ReferenceArc arc(p, before, after.epoch);
+  FirstGuessOptions options;
+  options.known_accel_mps2 = w;
+  const auto h = first_guess_lowthrust2(arc, after, options);
+  ASSERT_EQ(h.burns.size(), 2U);
+  EXPECT_NEAR(h.burns[0].duration_s, first.duration_s, 10.0);
+  EXPECT_NEAR(h.burns[1].duration_s, second.duration_s, 10.0);
+  EXPECT_NEAR(h.burns[0].start.seconds_since(first.start), 0.0, 30.0);
+  EXPECT_NEAR(h.burns[1].start.seconds_since(second.start), 0.0, 30.0);
+  EXPECT_NEAR(total_dv(h), 0.9, 0.01);
+}
+
+TEST(FirstGuesses, OutsideTheNearCircularDomainFallsBack) {
+  const auto p = two_body();
+  astro::KeplerianElements k;
+  k.semi_major_axis_m = 7800e3;
+  k.eccentricity = 0.1;
+  k.inclination_rad = 1.0;
+  const auto before = astro::CartesianState::from_vector(astro::Epoch::from_tai_ns(0),
+                                                         astro::cartesian_from_keplerian(k));
+  const Eigen::Vector3d dv(0.1, 1.0, -0.5);
+  const auto after =
+      p.propagate_to(with_impulse(p, before, 2500.0, dv), before.epoch.plus_seconds(9000.0));
+  const auto guesses = first_guesses(p, before, after);
+  ASSERT_EQ(guesses.size(), 4U);
+  for (const auto& g : guesses) {
+    ASSERT_FALSE(g.notes.empty());
+    bool flagged = false;
+    for (const auto& note : g.notes) {
+      flagged |= note.find("outside the near-circular domain") != std::string::npos;
+    }
+    EXPECT_TRUE(flagged) << g.method;
+  }
+  EXPECT_LT((guesses[0].burns[0].dv_rtn_mps - dv).norm(), 2e-3 * dv.norm());
+  EXPECT_NEAR(guesses[0].burns[0].start.seconds_since(before.epoch), 2500.0, 2.0);
+  EXPECT_THROW(first_guesses(p, after, before), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace argus::maneuver

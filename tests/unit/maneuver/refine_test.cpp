@@ -1,0 +1,445 @@
+// Ceres refinement of maneuver hypotheses: the analytic Jacobians against central differences,
+// recovery of injected burns (LEO and GEO, noise-free), sigma calibration in a small Monte Carlo,
+// the ambiguity of an along-track impulse's epoch, model choice, and the report conversion.
+#include "argus/maneuver/refine.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "argus/astro/constants.hpp"
+#include "argus/maneuver/model_choice.hpp"
+
+namespace argus::maneuver {
+namespace {
+
+const astro::Epoch kT0 = astro::Epoch::from_utc_iso("2026-03-01T00:00:00Z");
+
+// Near-circular orbit at `radius_m`, inclined, slightly eccentric (so that no element is
+// degenerate).
+astro::CartesianState orbit_state(double radius_m, double inclination_rad) {
+  const double v = std::sqrt(astro::constants::kEarthMu_m3s2 / radius_m) * 1.0005;
+  return {kT0,
+          {radius_m, 0.0, 0.0},
+          {0.0, v * std::cos(inclination_rad), v * std::sin(inclination_rad)}};
+}
+
+astro::Matrix6d od_covariance(double sigma_position_m, double sigma_velocity_mps) {
+  astro::Vector6d d;
+  d << Eigen::Vector3d::Constant(sigma_position_m * sigma_position_m),
+      Eigen::Vector3d::Constant(sigma_velocity_mps * sigma_velocity_mps);
+  astro::Matrix6d c = d.asDiagonal();
+  // Some position-velocity correlation, as a real OD has.
+  for (int i = 0; i < 3; ++i) {
+    c(i, i + 3) = c(i + 3, i) = 0.3 * sigma_position_m * sigma_velocity_mps;
+  }
+  return c;
+}
+
+astro::Vector6d draw(const astro::Matrix6d& covariance, std::mt19937_64& rng) {
+  std::normal_distribution<double> normal(0.0, 1.0);
+  astro::Vector6d u;
+  for (int i = 0; i < 6; ++i) u[i] = normal(rng);
+  return Eigen::LLT<astro::Matrix6d>(covariance).matrixL() * u;
+}
+
+struct Scenario {
+  std::shared_ptr<const astro::ForceModel> force_model;
+  astro::IntegratorSettings settings;
+  OrbitDetermination before;
+  std::vector<OrbitDetermination> after;
+  ManeuverHypothesis truth;
+};
+
+// The truth propagated through `truth` to each post epoch; ODs perturbed by their covariance
+// when `rng` is given.
+Scenario make_scenario(const astro::CartesianState& prior, const ManeuverHypothesis& truth,
+                       const std::vector<double>& post_offsets_s, const astro::Matrix6d& covariance,
+                       std::mt19937_64* rng,
+                       astro::ForceModelPreset preset = astro::ForceModelPreset::J2) {
+  Scenario s;
+  s.force_model = astro::make_force_model(preset);
+  s.settings.relative_tolerance = 1e-11;
+  s.truth = truth;
+  s.before = {prior, covariance};
+  for (const double offset_s : post_offsets_s) {
+    // Only the burns before this OD act on it.
+    ManeuverHypothesis so_far = truth;
+    std::erase_if(so_far.burns,
+                  [&](const BurnHypothesis& b) { return b.end() > kT0.plus_seconds(offset_s); });
+    const astro::CartesianState x = propagate_through_maneuver(s.force_model, s.settings, prior,
+                                                               so_far, kT0.plus_seconds(offset_s));
+    s.after.push_back({x, covariance});
+  }
+  if (rng != nullptr) {
+    s.before.state =
+        astro::CartesianState::from_vector(prior.epoch, prior.as_vector() + draw(covariance, *rng));
+    for (auto& od : s.after) {
+      od.state = astro::CartesianState::from_vector(od.state.epoch,
+                                                    od.state.as_vector() + draw(covariance, *rng));
+    }
+  }
+  return s;
+}
+
+RefineOptions options_for(const Scenario& s) {
+  RefineOptions options;
+  options.integrator = s.settings;
+  return options;
+}
+
+ManeuverHypothesis impulses(std::vector<std::pair<double, Eigen::Vector3d>> burns) {
+  ManeuverHypothesis h;
+  h.model = burns.size() == 1 ? ManeuverModel::Impulsive1 : ManeuverModel::Impulsive2;
+  for (const auto& [offset_s, dv] : burns) h.burns.push_back({kT0.plus_seconds(offset_s), 0.0, dv});
+  h.method = "truth";
+  return h;
+}
+
+ManeuverHypothesis finite_burns(std::vector<std::tuple<double, double, Eigen::Vector3d>> burns) {
+  ManeuverHypothesis h;
+  h.model = burns.size() == 1 ? ManeuverModel::LowThrust1 : ManeuverModel::LowThrust2;
+  for (const auto& [start_s, duration_s, accel] : burns) {
+    h.burns.push_back({kT0.plus_seconds(start_s), duration_s, accel * duration_s});
+  }
+  h.method = "truth";
+  return h;
+}
+
+// --- Jacobians ------------------------------------------------------------------------------
+
+void expect_partials_match_differences(const Scenario& s, const std::vector<double>& steps) {
+  const QuadratureSettings quadrature;
+  const Eigen::VectorXd p = burn_parameters(s.truth, kT0);
+  std::vector<astro::Epoch> epochs;
+  for (const auto& od : s.after) epochs.push_back(od.state.epoch);
+  const PredictionWithPartials analytic = predict_with_partials(
+      s.force_model, s.settings, quadrature, s.before.state, s.truth.model, p, epochs, true);
+  // The states without partials are the same trajectory.
+  const PredictionWithPartials plain = predict_with_partials(
+      s.force_model, s.settings, quadrature, s.before.state, s.truth.model, p, epochs, false);
+  for (std::size_t k = 0; k < epochs.size(); ++k) {
+    EXPECT_LT((analytic.states[k].position_m - plain.states[k].position_m).norm(), 1e-3);
+  }
+  auto predict = [&](const astro::CartesianState& x0, const Eigen::VectorXd& q) {
+    return predict_with_partials(s.force_model, s.settings, quadrature, x0, s.truth.model, q,
+                                 epochs, false)
+        .states;
+  };
+  auto check_column = [&](const std::vector<astro::CartesianState>& plus,
+                          const std::vector<astro::CartesianState>& minus, double h,
+                          auto analytic_column, const std::string& what) {
+    for (std::size_t k = 0; k < epochs.size(); ++k) {
+      const astro::Vector6d fd = (plus[k].as_vector() - minus[k].as_vector()) / (2.0 * h);
+      const astro::Vector6d an = analytic_column(k);
+      // Positions and velocities compared on the scale of the orbit (|v| ~ n |r|).
+      Eigen::Matrix<double, 6, 1> scale;
+      scale << Eigen::Vector3d::Constant(1.0), Eigen::Vector3d::Constant(1e3);
+      const double error = (scale.asDiagonal() * (an - fd)).norm();
+      const double size = (scale.asDiagonal() * fd).norm();
+      EXPECT_LT(error, 2e-5 * size + 1e-7) << what << " at post OD " << k << "\nanalytic "
+                                           << an.transpose() << "\ndifference " << fd.transpose();
+    }
+  };
+  for (int j = 0; j < p.size(); ++j) {
+    const double h = steps[static_cast<std::size_t>(j)];
+    Eigen::VectorXd up = p;
+    Eigen::VectorXd down = p;
+    up[j] += h;
+    down[j] -= h;
+    check_column(
+        predict(s.before.state, up), predict(s.before.state, down), h,
+        [&](std::size_t k) -> astro::Vector6d { return analytic.d_state_d_burns[k].col(j); },
+        "burn parameter " + std::to_string(j));
+  }
+  for (int j = 0; j < 6; ++j) {
+    const double h = j < 3 ? 1.0 : 1e-3;
+    astro::Vector6d up = s.before.state.as_vector();
+    astro::Vector6d down = up;
+    up[j] += h;
+    down[j] -= h;
+    check_column(
+        predict(astro::CartesianState::from_vector(kT0, up), p),
+        predict(astro::CartesianState::from_vector(kT0, down), p), h,
+        [&](std::size_t k) -> astro::Vector6d { return analytic.d_state_d_prior[k].col(j); },
+        "prior component " + std::to_string(j));
+  }
+}
+
+TEST(RefineJacobian, TwoImpulsesMatchCentralDifferences) {
+  const Scenario s = make_scenario(
+      orbit_state(6878e3, 0.9), impulses({{1500.0, {0.4, 2.0, -0.7}}, {3900.0, {-0.3, -1.1, 0.5}}}),
+      {5000.0, 8000.0}, od_covariance(10.0, 0.01), nullptr);
+  expect_partials_match_differences(s, {0.5, 1e-3, 1e-3, 1e-3, 0.5, 1e-3, 1e-3, 1e-3});
+}
+
+TEST(RefineJacobian, FiniteBurnsMatchCentralDifferences) {
+  // Two burns, one post epoch inside the second burn's arc and two after it; the first arc is
+  // longer than one quadrature sub-arc.
+  Scenario s =
+      make_scenario(orbit_state(6878e3, 0.9), finite_burns({{600.0, 1500.0, {2e-4, 8e-4, 3e-4}}}),
+                    {5200.0, 7000.0}, od_covariance(10.0, 0.01), nullptr);
+  s.truth =
+      finite_burns({{600.0, 1500.0, {2e-4, 8e-4, 3e-4}}, {3000.0, 700.0, {-1e-4, -6e-4, 2e-4}}});
+  OrbitDetermination inside_second_arc = s.after.front();
+  inside_second_arc.state.epoch = kT0.plus_seconds(3300.0);
+  s.after.insert(s.after.begin(), inside_second_arc);
+  expect_partials_match_differences(s, {0.5, 0.5, 1e-7, 1e-7, 1e-7, 0.5, 0.5, 1e-7, 1e-7, 1e-7});
+}
+
+// --- recovery of injected burns ---------------------------------------------------------------
+
+TEST(Refine, ImpulsiveLeoRecoversTheBurnFromSeveralPostOds) {
+  const ManeuverHypothesis truth = impulses({{2100.0, {0.3, 1.2, -0.4}}});
+  const Scenario s = make_scenario(orbit_state(6878e3, 0.9), truth, {6000.0, 9000.0, 12000.0},
+                                   od_covariance(10.0, 0.01), nullptr);
+  // Start 200 s late with a 10 % wrong delta-v.
+  ManeuverHypothesis start = impulses({{2300.0, {0.25, 1.32, -0.36}}});
+  const RefinementResult r =
+      refine_maneuver(s.force_model, s.before, s.after, start, options_for(s));
+  ASSERT_EQ(r.status, RefineStatus::Converged) << r.termination;
+  ASSERT_EQ(r.hypothesis.burns.size(), 1U);
+  const BurnHypothesis& burn = r.hypothesis.burns[0];
+  EXPECT_LT((burn.dv_rtn_mps - truth.burns[0].dv_rtn_mps).norm(),
+            5e-4 * truth.burns[0].dv_rtn_mps.norm());
+  EXPECT_LT(std::abs(burn.start.seconds_since(truth.burns[0].start)), 1.0);
+  EXPECT_GT(r.chi2_initial, 1e3);
+  EXPECT_LT(r.chi2, 1e-2);  // noise-free ODs: the fit is exact up to integration error
+  EXPECT_EQ(r.degrees_of_freedom, 18 - 4);
+  EXPECT_EQ(r.residual_count, 24);
+  ASSERT_TRUE(r.covariance.has_value());
+  ASSERT_EQ(r.sigmas.size(), 1U);
+  EXPECT_TRUE(r.sigmas[0].start_s.has_value());
+  EXPECT_FALSE(r.ambiguous);
+  EXPECT_EQ(r.hypothesis.method, "ceres");
+  // The post state is the last post OD (noise-free) and carries a covariance.
+  EXPECT_LT((r.post_state.position_m - s.after.back().state.position_m).norm(), 1.0);
+  ASSERT_TRUE(r.post_covariance.has_value());
+  EXPECT_GT(r.post_covariance->trace(), 0.0);
+}
+
+TEST(Refine, ImpulsiveGeoRecoversANorthSouthBurn) {
+  const ManeuverHypothesis truth = impulses({{20000.0, {0.0, 0.05, 2.5}}});
+  const Scenario s = make_scenario(orbit_state(42164e3, 0.001), truth, {60000.0, 90000.0},
+                                   od_covariance(50.0, 0.005), nullptr);
+  const ManeuverHypothesis start = impulses({{21500.0, {0.02, 0.0, 2.3}}});
+  const RefinementResult r =
+      refine_maneuver(s.force_model, s.before, s.after, start, options_for(s));
+  ASSERT_EQ(r.status, RefineStatus::Converged) << r.termination;
+  const BurnHypothesis& burn = r.hypothesis.burns[0];
+  EXPECT_LT((burn.dv_rtn_mps - truth.burns[0].dv_rtn_mps).norm(),
+            5e-4 * truth.burns[0].dv_rtn_mps.norm());
+  EXPECT_LT(std::abs(burn.start.seconds_since(truth.burns[0].start)), 1.0);
+}
+
+TEST(Refine, LowThrustLeoRecoversAccelerationAndArc) {
+  // 0.5 mm/s^2 for 1800 s (about a third of an orbit), mostly along-track, yawed out of plane.
+  const Eigen::Vector3d accel{0.5e-4, 4.6e-4, 1.8e-4};
+  const ManeuverHypothesis truth = finite_burns({{1200.0, 1800.0, accel}});
+  const Scenario s = make_scenario(orbit_state(6878e3, 0.9), truth, {5000.0, 8000.0, 11000.0},
+                                   od_covariance(10.0, 0.01), nullptr);
+  // Start from the equivalent impulse's neighbourhood: a short burn 600 s off, 15 % weak.
+  const ManeuverHypothesis start = finite_burns({{1700.0, 1000.0, accel * 1.8 * 0.85}});
+  const RefinementResult r =
+      refine_maneuver(s.force_model, s.before, s.after, start, options_for(s));
+  ASSERT_EQ(r.status, RefineStatus::Converged) << r.termination;
+  const BurnHypothesis& burn = r.hypothesis.burns[0];
+  EXPECT_NEAR(*burn.accel_mps2(), accel.norm(), 5e-3 * accel.norm());
+  EXPECT_NEAR(burn.duration_s, 1800.0, 0.005 * 1800.0);
+  EXPECT_NEAR(burn.start.seconds_since(kT0), 1200.0, 5.0);
+  const Eigen::Vector2d angles = thrust_angles_deg(burn.dv_rtn_mps);
+  const Eigen::Vector2d true_angles = thrust_angles_deg(accel);
+  EXPECT_NEAR(angles[0], true_angles[0], 0.1);
+  EXPECT_NEAR(angles[1], true_angles[1], 0.1);
+  ASSERT_TRUE(r.sigmas[0].accel_mps2.has_value());
+  ASSERT_TRUE(r.sigmas[0].duration_s.has_value());
+  ASSERT_TRUE(r.sigmas[0].in_plane_angle_deg.has_value());
+}
+
+// --- honest uncertainty ------------------------------------------------------------------------
+
+TEST(Refine, SigmasAreCalibratedInASmallMonteCarlo) {
+  // Noisy ODs drawn from their covariance (fixed seed); the normalised errors
+  // (estimate - truth) / sigma of the epoch and the three dv components must have a spread near 1.
+  const ManeuverHypothesis truth = impulses({{2100.0, {0.3, 1.2, -0.4}}});
+  const astro::Matrix6d covariance = od_covariance(30.0, 0.03);
+  std::mt19937_64 rng(20260301);
+  std::vector<double> normalised;
+  constexpr int kTrials = 12;
+  for (int trial = 0; trial < kTrials; ++trial) {
+    const Scenario s =
+        make_scenario(orbit_state(6878e3, 0.9), truth, {6000.0, 9000.0}, covariance, &rng);
+    const RefinementResult r =
+        refine_maneuver(s.force_model, s.before, s.after, truth, options_for(s));
+    ASSERT_NE(r.status, RefineStatus::Failed) << r.termination;
+    ASSERT_TRUE(r.sigmas[0].dv_rtn_mps.has_value());
+    const BurnHypothesis& burn = r.hypothesis.burns[0];
+    normalised.push_back(burn.start.seconds_since(truth.burns[0].start) / *r.sigmas[0].start_s);
+    for (int c = 0; c < 3; ++c) {
+      normalised.push_back((burn.dv_rtn_mps[c] - truth.burns[0].dv_rtn_mps[c]) /
+                           (*r.sigmas[0].dv_rtn_mps)[c]);
+    }
+  }
+  double sum2 = 0.0;
+  for (const double e : normalised) sum2 += e * e;
+  const double spread = std::sqrt(sum2 / static_cast<double>(normalised.size()));
+  EXPECT_GT(spread, 0.7);
+  EXPECT_LT(spread, 1.5);
+}
+
+TEST(Refine, FlagsThePoorlyObservableEpochOfAnAlongTrackImpulse) {
+  // A pure along-track impulse seen by one post OD with km-level errors: the fit fixes dv (the
+  // semi-major axis change) but hardly when the burn happened.
+  const ManeuverHypothesis truth = impulses({{2500.0, {0.0, 0.5, 0.0}}});
+  const Scenario s =
+      make_scenario(orbit_state(6878e3, 0.9), truth, {5400.0}, od_covariance(1000.0, 1.0), nullptr);
+  const RefinementResult r =
+      refine_maneuver(s.force_model, s.before, s.after, truth, options_for(s));
+  EXPECT_TRUE(r.ambiguous);
+  bool noted = false;
+  for (const auto& note : r.hypothesis.notes)
+    noted = noted || note.find("epoch") != std::string::npos;
+  EXPECT_TRUE(noted);
+  if (r.sigmas[0].start_s) {
+    EXPECT_GT(*r.sigmas[0].start_s, 60.0);
+  }
+}
+
+TEST(Refine, RejectsBadInput) {
+  const Scenario s = make_scenario(orbit_state(6878e3, 0.9), impulses({{100.0, {0, 1, 0}}}),
+                                   {3000.0}, od_covariance(10.0, 0.01), nullptr);
+  EXPECT_THROW(refine_maneuver(s.force_model, s.before, {}, s.truth), std::invalid_argument);
+  OrbitDetermination bad = s.after.front();
+  bad.covariance(0, 0) = -1.0;
+  EXPECT_THROW(refine_maneuver(s.force_model, s.before, {bad}, s.truth), std::invalid_argument);
+  ManeuverHypothesis wrong = s.truth;
+  wrong.model = ManeuverModel::Impulsive2;
+  EXPECT_THROW(refine_maneuver(s.force_model, s.before, s.after, wrong), std::invalid_argument);
+}
+
+// --- model choice -----------------------------------------------------------------------------
+
+// Starting points as a first-guess stage would give them: one impulse near the middle of the
+// maneuver with its total dv; two impulses; one or two finite burns around them.
+std::vector<ManeuverHypothesis> candidate_hypotheses(double centre_s, const Eigen::Vector3d& dv,
+                                                     double spread_s) {
+  std::vector<ManeuverHypothesis> out;
+  out.push_back(impulses({{centre_s, dv}}));
+  out.push_back(impulses({{centre_s - spread_s, 0.5 * dv}, {centre_s + spread_s, 0.5 * dv}}));
+  out.push_back(finite_burns({{centre_s - spread_s, 2.0 * spread_s, dv / (2.0 * spread_s)}}));
+  out.push_back(finite_burns({{centre_s - spread_s, spread_s, 0.5 * dv / spread_s},
+                              {centre_s + 0.5 * spread_s, spread_s, 0.5 * dv / spread_s}}));
+  return out;
+}
+
+TEST(ModelChoice, PicksTwoImpulsesForATwoBurnTruth) {
+  // Post ODs after both burns fix only the post-burn orbit: impulsive-2 is then a family of exact
+  // fits, chosen because one impulse cannot explain the jump, and flagged as ambiguous.
+  const ManeuverHypothesis truth =
+      impulses({{1500.0, {0.0, 1.5, 0.2}}, {4300.0, {0.1, -0.8, 0.6}}});
+  const Scenario s = make_scenario(orbit_state(6878e3, 0.9), truth, {6500.0, 9000.0, 12000.0},
+                                   od_covariance(10.0, 0.01), nullptr);
+  std::vector<ManeuverHypothesis> candidates;
+  candidates.push_back(impulses({{2900.0, {0.1, 0.7, 0.8}}}));
+  candidates.push_back(impulses({{1650.0, {0.0, 1.3, 0.3}}, {4100.0, {0.0, -0.6, 0.5}}}));
+  candidates.push_back(finite_burns({{2000.0, 1500.0, Eigen::Vector3d{1e-4, 4e-4, 5e-4}}}));
+  ModelChoiceOptions options;
+  options.refine = options_for(s);
+  const ModelChoice choice =
+      choose_maneuver_model(s.force_model, s.before, s.after, candidates, options);
+  ASSERT_EQ(choice.chosen().model, ManeuverModel::Impulsive2);
+  EXPECT_EQ(choice.fits.size(), 3U);
+  const RefinementResult& best = choice.chosen().refinement;
+  EXPECT_LT(best.chi2, 1e-2);
+  EXPECT_TRUE(best.underdetermined);
+  EXPECT_TRUE(choice.ambiguous);
+  const auto alternatives = choice.alternatives();
+  ASSERT_EQ(alternatives.size(), 2U);
+  for (const auto& alternative : alternatives) EXPECT_GT(alternative.chi2, 100.0);
+}
+
+TEST(ModelChoice, AnOdBetweenTheBurnsMakesTheirSplitObservable) {
+  const ManeuverHypothesis truth =
+      impulses({{1500.0, {0.0, 1.5, 0.2}}, {4300.0, {0.1, -0.8, 0.6}}});
+  const Scenario s = make_scenario(orbit_state(6878e3, 0.9), truth, {3000.0, 6500.0, 9000.0},
+                                   od_covariance(10.0, 0.01), nullptr);
+  std::vector<ManeuverHypothesis> candidates;
+  candidates.push_back(impulses({{2900.0, {0.1, 0.7, 0.8}}}));
+  candidates.push_back(impulses({{1650.0, {0.0, 1.3, 0.3}}, {4100.0, {0.0, -0.6, 0.5}}}));
+  ModelChoiceOptions options;
+  options.refine = options_for(s);
+  options.refine.burns_before_first_post_od = false;
+  const ModelChoice choice =
+      choose_maneuver_model(s.force_model, s.before, s.after, candidates, options);
+  ASSERT_EQ(choice.chosen().model, ManeuverModel::Impulsive2);
+  const RefinementResult& best = choice.chosen().refinement;
+  EXPECT_FALSE(best.underdetermined);
+  ASSERT_TRUE(best.covariance.has_value());
+  const auto& burns = best.hypothesis.burns;
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_NEAR(burns[i].start.seconds_since(truth.burns[i].start), 0.0, 1.0);
+    EXPECT_LT((burns[i].dv_rtn_mps - truth.burns[i].dv_rtn_mps).norm(),
+              5e-4 * truth.burns[i].dv_rtn_mps.norm());
+  }
+}
+
+TEST(ModelChoice, PicksOneLowThrustBurnForALongBurn) {
+  const Eigen::Vector3d accel{0.0, 8e-4, 2e-4};
+  const ManeuverHypothesis truth = finite_burns({{1000.0, 2400.0, accel}});
+  const Scenario s = make_scenario(orbit_state(6878e3, 0.9), truth, {5500.0, 8000.0},
+                                   od_covariance(10.0, 0.01), nullptr);
+  ModelChoiceOptions options;
+  options.refine = options_for(s);
+  const ModelChoice choice =
+      choose_maneuver_model(s.force_model, s.before, s.after,
+                            candidate_hypotheses(2200.0, accel * 2400.0, 600.0), options);
+  EXPECT_EQ(choice.chosen().model, ManeuverModel::LowThrust1);
+  EXPECT_NEAR(choice.chosen().refinement.hypothesis.burns[0].duration_s, 2400.0, 12.0);
+  EXPECT_FALSE(choice.alternatives().empty());
+}
+
+TEST(ModelChoice, PrefersOneImpulseWhenItExplainsTheJump) {
+  const ManeuverHypothesis truth = impulses({{1500.0, {0.0, 1.0, 0.3}}});
+  std::mt19937_64 rng(7);
+  const Scenario s =
+      make_scenario(orbit_state(6878e3, 0.9), truth, {4000.0}, od_covariance(10.0, 0.01), &rng);
+  ModelChoiceOptions options;
+  options.refine = options_for(s);
+  const ModelChoice choice = choose_maneuver_model(
+      s.force_model, s.before, s.after,
+      {truth, impulses({{1000.0, {0, 0.5, 0}}, {2000.0, {0, 0.5, 0.3}}})}, options);
+  ASSERT_EQ(choice.fits.size(), 2U);
+  EXPECT_EQ(choice.chosen().model, ManeuverModel::Impulsive1);
+  EXPECT_TRUE(choice.fits[1].refinement.underdetermined);
+  EXPECT_EQ(choice.alternatives().front().model, "impulsive-2");
+}
+
+// --- report conversion ----------------------------------------------------------------------
+
+TEST(ReportBurns, CarriesBurnsAndSigmas) {
+  ManeuverHypothesis h = finite_burns({{100.0, 50.0, Eigen::Vector3d{0.0, 2e-3, 0.0}}});
+  BurnSigmas sigma;
+  sigma.start_s = 3.0;
+  sigma.duration_s = 4.0;
+  sigma.dv_rtn_mps = Eigen::Vector3d{0.01, 0.02, 0.03};
+  sigma.accel_mps2 = 1e-5;
+  const std::vector<io::Burn> burns = to_report_burns(h, {sigma});
+  ASSERT_EQ(burns.size(), 1U);
+  EXPECT_EQ(burns[0].start, kT0.plus_seconds(100.0));
+  EXPECT_DOUBLE_EQ(burns[0].duration_s, 50.0);
+  EXPECT_NEAR(burns[0].dv_rtn_mps.y(), 0.1, 1e-15);
+  ASSERT_TRUE(burns[0].accel_mps2.has_value());
+  EXPECT_NEAR(*burns[0].accel_mps2, 2e-3, 1e-15);
+  EXPECT_EQ(burns[0].sigma.start_s, 3.0);
+  EXPECT_EQ(burns[0].sigma.duration_s, 4.0);
+  EXPECT_EQ(burns[0].sigma.accel_mps2, 1e-5);
+  const std::vector<io::Burn> impulse = to_report_burns(impulses({{5.0, {1, 2, 3}}}), {});
+  EXPECT_FALSE(impulse[0].accel_mps2.has_value());
+  EXPECT_FALSE(impulse[0].sigma.start_s.has_value());
+  EXPECT_THROW(to_report_burns(h, {sigma, sigma}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace argus::maneuver
