@@ -15,5 +15,6 @@ void add_detect_command(CLI::App& root, int& exit_code);
 void add_replay_command(CLI::App& root, int& exit_code);
 void add_query_command(CLI::App& root, int& exit_code);
 void add_simulate_command(CLI::App& root, int& exit_code);
+void add_entry_command(CLI::App& root, int& exit_code);
 
 }  // namespace argus::cli

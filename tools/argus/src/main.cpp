@@ -23,6 +23,7 @@ int run_argus(int argc, char** argv) {
   argus::cli::add_replay_command(app, exit_code);
   argus::cli::add_query_command(app, exit_code);
   argus::cli::add_simulate_command(app, exit_code);
+  argus::cli::add_entry_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,1 @@
+argus_add_test_suite(entry LIBS argus::entry LABELS unit)
