@@ -5,7 +5,7 @@ set(argus_integration_definitions
   ARGUSD_BIN="$<TARGET_FILE:argusd>" ARGUS_BIN="$<TARGET_FILE:argus>")
 argus_add_test_suite(integration_daemon
   SOURCES daemon_dds_test.cpp
-  LIBS argus::bus argus::store argus::io
+  LIBS argus::bus argus::store argus::io PkgConfig::HTTPLIB
   LABELS integration
   TIMEOUT 240
   ENVIRONMENT "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml"

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <fstream>
 #include <limits>
+#include <regex>
 #include <thread>
 
 #include "argus/bus/endpoints.hpp"
@@ -13,6 +14,8 @@
 #include "argus/store/store.hpp"
 #include "child_process.hpp"
 #include "test_env.hpp"
+// Last: httplib.h pulls in <resolv.h>, whose `_res` macro breaks Eigen headers included after it.
+#include <httplib.h>
 
 namespace argus::testing {
 namespace {
@@ -41,13 +44,24 @@ class DaemonOverDds : public ::testing::Test {
     store_url = "sqlite://" + (dir.path() / "argus.db").string();
   }
 
-  std::unique_ptr<ChildProcess> start_daemon() {
+  // `http`: "off", or "127.0.0.1:0" for a free port (then http_port() says which).
+  std::unique_ptr<ChildProcess> start_daemon(const std::string& http = "off") {
     auto daemon = std::make_unique<ChildProcess>(
         std::vector<std::string>{argusd_bin, "--domain", std::to_string(test_domain()), "--store",
-                                 store_url, "--http", "off"},
+                                 store_url, "--http", http},
         dir.path() / "argusd.out", dir.path() / "argusd.err");
     EXPECT_TRUE(daemon->wait_for_log("argusd ready", 30s)) << daemon->stderr_text();
     return daemon;
+  }
+
+  // The port argusd logged ("http: serving on HOST:PORT"), or -1.
+  static int http_port(const ChildProcess& daemon) {
+    std::smatch match;
+    const std::string log = daemon.stderr_text();
+    if (std::regex_search(log, match, std::regex(R"(http: serving on [0-9.]+:([0-9]+))"))) {
+      return std::stoi(match[1]);
+    }
+    return -1;
   }
 
   void stop_daemon(ChildProcess& daemon) {
@@ -141,7 +155,9 @@ TEST_F(DaemonOverDds, BadInputIsRejectedWithAReasonAndTheDaemonKeepsGoing) {
   std::ofstream(second)
       << R"({"object_id":"95001","epoch":"2026-03-01T05:00:00Z","frame":"GCRF","position_km":[7000,0,0],"velocity_kms":[0,7.546,0]})"
       << "\n";
-  auto daemon = start_daemon();
+  auto daemon = start_daemon("127.0.0.1:0");
+  const int port = http_port(*daemon);
+  ASSERT_GT(port, 0) << daemon->stderr_text();
   const bus::Participant participant(test_domain());
   bus::TrackEventReader events(participant);
   const bus::OrbitStateWriter writer(participant);
@@ -191,6 +207,34 @@ TEST_F(DaemonOverDds, BadInputIsRejectedWithAReasonAndTheDaemonKeepsGoing) {
   EXPECT_EQ(reason_by_object["95001"], "older-than-track");
   EXPECT_EQ(reason_by_object["95002"], "non-finite");
   EXPECT_TRUE(daemon->running());
+
+  // What an operator's Prometheus and a tracking pipeline would read over HTTP.
+  httplib::Client http("127.0.0.1", port);
+  const auto metrics = http.Get("/metrics");
+  ASSERT_TRUE(metrics) << "GET /metrics failed";
+  EXPECT_EQ(metrics->status, 200);
+  EXPECT_NE(metrics->body.find(R"(argus_states_rejected_total{reason="non-finite"} 1)"),
+            std::string::npos)
+      << metrics->body;
+  EXPECT_NE(metrics->body.find(R"(argus_states_rejected_total{reason="older-than-track"} 1)"),
+            std::string::npos)
+      << metrics->body;
+  EXPECT_NE(metrics->body.find("argus_states_received_total 4"), std::string::npos)
+      << metrics->body;
+  EXPECT_NE(metrics->body.find(R"(argus_stage_seconds_count{stage="commit"})"), std::string::npos)
+      << metrics->body;
+  const auto track = http.Get("/v1/objects/95001/track");
+  ASSERT_TRUE(track) << "GET /v1/objects/95001/track failed";
+  EXPECT_EQ(track->status, 200) << track->body;
+  const auto track_json = nlohmann::json::parse(track->body);
+  EXPECT_EQ(track_json.at("object_id"), "95001");
+  EXPECT_EQ(track_json.at("accepted_count"), 1);
+  EXPECT_TRUE(
+      track_json.at("last_od").at("epoch").get<std::string>().starts_with("2026-03-01T06:00:00"))
+      << track->body;
+  const auto missing = http.Get("/v1/objects/99999/track");
+  ASSERT_TRUE(missing);
+  EXPECT_EQ(missing->status, 404);
   stop_daemon(*daemon);
 
   const auto log = daemon->stderr_text();

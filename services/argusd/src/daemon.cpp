@@ -45,6 +45,10 @@ store::TrackRecord to_track_record(const pipeline::Track& track) {
 
 namespace {
 
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 // Adds one pipeline step to a batch: one record per object per batch (the latest state of the
 // track wins), reports and events appended.
 void add_step(store::StoreBatch& batch, pipeline::StepResult& step) {
@@ -93,9 +97,12 @@ std::size_t Daemon::process_available() {
   if (samples.empty()) {
     return 0;
   }
+  const auto pipeline_start = std::chrono::steady_clock::now();
+  metrics_.set_queue_depth("dds_batch", static_cast<double>(samples.size()));
   store::StoreBatch batch;
   for (auto& sample : samples) {
     counters_.states_in++;
+    metrics_.state_received();
     if (const auto* error = std::get_if<bus::ConversionError>(&sample)) {
       batch.events.push_back(
           pipeline::make_rejection_event(error->object_id, error->reason, error->detail, "dds"));
@@ -105,8 +112,12 @@ std::size_t Daemon::process_available() {
     auto step = pipeline_.ingest(record, "dds");
     if (step.accepted) {
       counters_.states_accepted++;
+      metrics_.state_accepted();
     }
     for (const auto& d : step.decisions) {
+      if (d.verdict.starts_with("jump")) {
+        metrics_.jump_detected();
+      }
       spdlog::debug(
           "{} {} -> {} ({}): |dr| {:.3f} m |dv| {:.6f} m/s distance {:.3f} "
           "(threshold {:.3f}) driven by {}: {}",
@@ -122,17 +133,30 @@ std::size_t Daemon::process_available() {
       add_step(batch, step);
     }
   }
+  metrics_.observe_stage(Stage::Pipeline, seconds_since(pipeline_start));
+  metrics_.set_tracks(static_cast<double>(pipeline_.track_count()));
   commit_and_publish(batch);
+  metrics_.set_queue_depth("dds_batch", 0.0);
   return samples.size();
 }
 
 void Daemon::commit_and_publish(const store::StoreBatch& batch) {
   // Durable first, then visible: a report on DDS is always in the store.
-  store_->commit(batch);
+  const auto commit_start = std::chrono::steady_clock::now();
+  try {
+    store_->commit(batch);
+  } catch (const std::exception&) {
+    metrics_.commit_failed();
+    throw;
+  }
+  metrics_.observe_stage(Stage::Commit, seconds_since(commit_start));
+  const auto publish_start = std::chrono::steady_clock::now();
   for (const auto& event : batch.events) {
     counters_.events++;
+    metrics_.event_published(event.kind);
     if (event.kind == "rejected") {
       count_rejection(event.reason);
+      metrics_.state_rejected(event.reason);
     }
     spdlog::warn("{} {} ({}) from {}: {}", event.object_id.empty() ? "-" : event.object_id,
                  event.kind, event.reason, event.source, event.detail);
@@ -144,11 +168,13 @@ void Daemon::commit_and_publish(const store::StoreBatch& batch) {
   }
   for (const auto& report : batch.reports) {
     counters_.reports++;
+    metrics_.report_published(report.model);
     spdlog::info("maneuver report {}: object {} between {} and {}, {} dv {:.4f} m/s",
                  report.report_id, report.object_id, report.detected_before.to_utc_iso(),
                  report.detected_after.to_utc_iso(), report.model, report.dv_total_mps);
     reports_.write(report);
   }
+  metrics_.observe_stage(Stage::Publish, seconds_since(publish_start));
 }
 
 void Daemon::run() {

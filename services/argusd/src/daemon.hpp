@@ -14,10 +14,11 @@
 #include "argus/pipeline/catalog_pipeline.hpp"
 #include "argus/store/store.hpp"
 #include "daemon_config.hpp"
+#include "daemon_metrics.hpp"
 
 namespace argus::argusd {
 
-// Counters for logs (and, with issue 6, for /metrics).
+// Totals for the daemon's stop log line; /metrics has the same and more (DaemonMetrics).
 struct DaemonCounters {
   std::atomic<std::uint64_t> states_in{0};
   std::atomic<std::uint64_t> states_accepted{0};
@@ -36,6 +37,7 @@ class Daemon {
   void request_stop();
   bool ready() const { return ready_.load(); }
   const DaemonCounters& counters() const { return counters_; }
+  const DaemonMetrics& metrics() const { return metrics_; }
 
  private:
   std::size_t process_available();
@@ -54,6 +56,7 @@ class Daemon {
   std::atomic<bool> stop_requested_{false};
   std::atomic<bool> ready_{false};
   DaemonCounters counters_;
+  DaemonMetrics metrics_;
 };
 
 pipeline::Track to_pipeline_track(const store::TrackRecord& record);

@@ -4,6 +4,7 @@
 #include <httplib.h>
 
 #include "argus/io/report_jsonl.hpp"
+#include "argus/io/state_jsonl.hpp"
 
 namespace argus::argusd {
 namespace {
@@ -45,6 +46,13 @@ void reply_json(httplib::Response& response, int status, const nlohmann::json& b
   response.set_content(body.dump(), "application/json");
 }
 
+nlohmann::json track_to_json(const store::TrackRecord& track) {
+  return {{"object_id", track.object_id},
+          {"accepted_count", track.accepted_count},
+          {"last_od", io::state_to_json(track.last_od)},
+          {"pipeline_state", track.pipeline_state}};
+}
+
 }  // namespace
 
 HttpApi::HttpApi(store::Store& store, std::function<bool()> is_ready)
@@ -73,6 +81,29 @@ HttpApi::HttpApi(store::Store& store, std::function<bool()> is_ready)
     } catch (const std::exception& e) {
       reply_json(response, 500, {{"error", e.what()}});
     }
+  });
+  // The id is one path segment (no '/'); anything else falls through to 404.
+  server_->Get(R"(/v1/objects/([^/]+)/track)", [this](const httplib::Request& request,
+                                                      httplib::Response& response) {
+    const std::string object_id = request.matches[1];
+    try {
+      const auto track = store_.track(object_id);
+      if (!track) {
+        reply_json(response, 404, {{"error", "no track for object '" + object_id + "'"}});
+        return;
+      }
+      reply_json(response, 200, track_to_json(*track));
+    } catch (const std::exception& e) {
+      reply_json(response, 500, {{"error", e.what()}});
+    }
+  });
+}
+
+void HttpApi::serve_metrics(std::function<std::string()> prometheus_text) {
+  server_->Get("/metrics", [text = std::move(prometheus_text)](const httplib::Request&,
+                                                               httplib::Response& response) {
+    response.status = 200;
+    response.set_content(text(), "text/plain; version=0.0.4; charset=utf-8");
   });
 }
 

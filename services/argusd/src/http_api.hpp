@@ -4,7 +4,11 @@
 //   GET /readyz      200 once the DDS endpoints exist and tracks are resumed, 503 before
 //   GET /v1/reports  JSON array of reports; query parameters object, since, until (UTC ISO),
 //                    model, min_dv (m/s), limit
-// Issue 6 adds /metrics and /v1/objects/{id}/track.
+//   GET /v1/objects/{id}/track
+//                    the object's track as the store holds it: last accepted OD (the state
+//                    JSON of DESIGN.md), accepted count, pipeline state (pending jump, history);
+//                    404 for an object without a track
+//   GET /metrics     Prometheus text (once serve_metrics() was called; 404 before)
 #include <functional>
 #include <memory>
 #include <string>
@@ -22,6 +26,9 @@ namespace argus::argusd {
 class HttpApi {
  public:
   HttpApi(store::Store& store, std::function<bool()> is_ready);
+  // Serves /metrics with what `prometheus_text` returns (DaemonMetrics::prometheus_text).
+  // Call before start().
+  void serve_metrics(std::function<std::string()> prometheus_text);
   ~HttpApi();
   HttpApi(const HttpApi&) = delete;
   HttpApi& operator=(const HttpApi&) = delete;

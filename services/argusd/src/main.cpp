@@ -107,6 +107,7 @@ int run_argusd(int argc, char** argv) {
     std::optional<argus::argusd::HttpApi> http_api;
     if (config.http.enabled) {
       http_api.emplace(store_ref, [&daemon] { return daemon.ready(); });
+      http_api->serve_metrics([&daemon] { return daemon.metrics().prometheus_text(); });
       const int port = http_api->start(config.http);
       spdlog::info("http: serving on {}:{}", config.http.host, port);
     }
