@@ -69,6 +69,33 @@ TEST_F(ArgusCli, DetectFindsTheSimulatedBurnAndNothingElse) {
   EXPECT_NE(explain.find("threshold"), std::string::npos) << explain;
 }
 
+// The README demo's bundled sample through the offline pipeline: the one injected burn, confirmed,
+// refined by Ceres from seed 001's first guesses to within 2 % of its dv and 3 sigma (at most 2
+// minutes) of its epoch, and nothing on the quiet objects.
+TEST_F(ArgusCli, BundledDemoSampleGivesTheInjectedBurnRefined) {
+  const std::filesystem::path demo = std::filesystem::path(ARGUS_TEST_DATA_DIR) / "demo";
+  const auto reports = dir.path() / "demo-reports.jsonl";
+  const auto events = dir.path() / "demo-events.jsonl";
+  ASSERT_EQ(argus({"detect", (demo / "sample-states.jsonl").string(), "--out", reports.string(),
+                   "--events", events.string()}),
+            0);
+  const auto lines = read_jsonl(reports);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_TRUE(read_jsonl(events).empty());
+  const auto report = io::report_from_json(lines.front());
+  const auto injected = read_jsonl(demo / "sample-truth.jsonl").front();
+  EXPECT_EQ(report.object_id, injected["object_id"]);
+  EXPECT_TRUE(report.confirmed);
+  EXPECT_EQ(report.model, "impulsive-1");
+  ASSERT_EQ(report.burns.size(), 1u);
+  EXPECT_NEAR(report.dv_total_mps, injected["dv_mps"].get<double>(), 0.02);
+  ASSERT_TRUE(report.burns[0].sigma.start_s.has_value());
+  const double epoch_error_s = std::abs(report.burns[0].start.seconds_since(
+      astro::Epoch::from_utc_iso(injected["epoch"].get<std::string>())));
+  EXPECT_LT(epoch_error_s, std::min(3.0 * *report.burns[0].sigma.start_s, 120.0));
+  EXPECT_EQ(lines.front()["estimation"]["post_ods"], 2);
+}
+
 // The acceptance scenario on a fixed seed: burns of 0.05..5 m/s, quiet objects, injected
 // outliers; detection rate >= 0.95 for burns whose effect after one OD gap exceeds 5 sigma, <= 1
 // false alarm per 1000 quiet OD pairs, every outlier classified as an outlier. LEO (EGM96, drag,

@@ -7,6 +7,8 @@
 
 #include "argus/io/report_jsonl.hpp"
 #include "argus/io/state_jsonl.hpp"
+#include "argus/maneuver/first_guess.hpp"
+#include "argus/maneuver/model_choice.hpp"
 #include "argus/maneuver/single_impulse.hpp"
 #include "argus/pipeline/validate.hpp"
 #include "frame_conversion.hpp"
@@ -407,6 +409,71 @@ io::ManeuverReport CatalogPipeline::estimate_maneuver(const TrackOd& before, con
   return report;
 }
 
+void CatalogPipeline::refine_estimate(io::ManeuverReport& report, const TrackOd& before,
+                                      const std::vector<const TrackOd*>& after) const {
+  if (!config_.refine_estimates || after.empty()) {
+    return;
+  }
+  nlohmann::json estimation = nlohmann::json::object();
+  if (before.tle || after.front()->tle) {
+    estimation["refined"] = false;
+    estimation["why"] = "TLE pair: no OD covariance to weigh a fit with; orbit-intersection kept";
+    report.extensions["estimation"] = std::move(estimation);
+    return;
+  }
+  try {
+    const astro::Propagator& propagator = detector_.propagator_for(sample_of(before.od));
+    const maneuver::OrbitDetermination prior{before.od.state,
+                                             detector_.od_covariance(sample_of(before.od))};
+    std::vector<maneuver::OrbitDetermination> posterior;
+    posterior.reserve(after.size());
+    for (const TrackOd* od : after) {
+      posterior.push_back({od->od.state, detector_.od_covariance(sample_of(od->od))});
+    }
+    // First guesses from the pair the detector saw (seed 001 works on two states); the
+    // refinement then uses every post-maneuver OD.
+    const auto guesses =
+        maneuver::first_guesses(propagator, before.od.state, after.front()->od.state);
+    maneuver::ModelChoiceOptions options;
+    options.refine.integrator = propagator.settings();
+    const maneuver::ModelChoice choice = maneuver::choose_maneuver_model(
+        propagator.shared_force_model(), prior, posterior, guesses, options);
+    const maneuver::ModelFit& fit = choice.chosen();
+    const maneuver::RefinementResult& refined = fit.refinement;
+
+    std::string first_guess_method;
+    for (const auto& guess : guesses) {
+      if (guess.model == fit.model) {
+        first_guess_method = guess.method;
+      }
+    }
+    report.model = std::string(maneuver::to_string(fit.model));
+    report.burns = maneuver::to_report_burns(refined.hypothesis, refined.sigmas);
+    report.dv_total_mps = refined.hypothesis.dv_total_mps();
+    report.fit.chi2_after = refined.chi2;
+    report.fit.iterations = refined.iterations;
+    report.fit.method = "ceres refinement from " + first_guess_method;
+    report.alternatives = choice.alternatives();
+    report.post_state =
+        io::PostState{astro::Frame::GCRF, refined.post_state, refined.post_covariance};
+    std::vector<std::string> notes = choice.notes;
+    notes.insert(notes.end(), refined.hypothesis.notes.begin(), refined.hypothesis.notes.end());
+    estimation["refined"] = true;
+    estimation["post_ods"] = after.size();
+    estimation["status"] = std::string(maneuver::to_string(refined.status));
+    estimation["bic"] = fit.bic;
+    estimation["degrees_of_freedom"] = refined.degrees_of_freedom;
+    estimation["ambiguous"] = choice.ambiguous;
+    estimation["underdetermined"] = refined.underdetermined;
+    estimation["notes"] = notes;
+  } catch (const std::exception& e) {
+    // The provisional estimate stands; the report says the refinement failed and why.
+    estimation["refined"] = false;
+    estimation["why"] = std::string("refinement failed: ") + e.what();
+  }
+  report.extensions["estimation"] = std::move(estimation);
+}
+
 StepResult CatalogPipeline::compare_with_track(Track& track, TrackOd od) {
   StepResult result;
   const astro::Epoch epoch = od.od.state.epoch;
@@ -493,7 +560,9 @@ StepResult CatalogPipeline::compare_with_track(Track& track, TrackOd od) {
     track.pending = PendingJump{od, estimate_maneuver(head, od, decision)};
   } else {
     decision.verdict = "jump";
-    result.reports.push_back(estimate_maneuver(head, od, decision));
+    io::ManeuverReport report = estimate_maneuver(head, od, decision);
+    refine_estimate(report, head, {&od});
+    result.reports.push_back(std::move(report));
     // The new OD heads the track: after a jump it is the post-maneuver orbit.
     advance_head(track, std::move(od));
   }
@@ -555,6 +624,7 @@ StepResult CatalogPipeline::resolve_pending(Track& track, TrackOd od) {
     post_jump.verdict = "maneuver-confirmed";
     old_track.verdict = "not-continued";
     io::ManeuverReport report = std::move(pending.report);
+    refine_estimate(report, old_head, {&pending.jump, &od});
     report.confirmed = true;
     report.extensions["detection"]["confirmation"] = {
         {"status", "confirmed"},
@@ -604,6 +674,8 @@ void CatalogPipeline::report_unconfirmed(Track& track, const std::string& why, S
   PendingJump pending = std::move(*track.pending);
   track.pending.reset();
   io::ManeuverReport report = std::move(pending.report);
+  const TrackOd head{track.last_od, track.last_tle, track.last_origin};
+  refine_estimate(report, head, {&pending.jump});
   report.confirmed = false;
   report.extensions["detection"]["confirmation"] = {{"status", "unconfirmed-" + why}};
   result.reports.push_back(std::move(report));

@@ -154,7 +154,7 @@ PipelineConfig parse_pipeline_config(const YAML::Node& node) {
   check_keys(node,
              {"force_model", "false_alarm_probability", "confirm", "pending_timeout_days",
               "history_length", "max_prediction_gap_days", "relative_tolerance",
-              "absolute_tolerance", "regimes", "tle"},
+              "absolute_tolerance", "regimes", "tle", "refine_estimates"},
              "");
   if (node["force_model"]) {
     const auto text = node["force_model"].as<std::string>();
@@ -178,6 +178,13 @@ PipelineConfig parse_pipeline_config(const YAML::Node& node) {
       config.confirm = node["confirm"].as<bool>();
     } catch (const YAML::Exception&) {
       throw std::invalid_argument("pipeline.confirm: must be true or false");
+    }
+  }
+  if (node["refine_estimates"]) {
+    try {
+      config.refine_estimates = node["refine_estimates"].as<bool>();
+    } catch (const YAML::Exception&) {
+      throw std::invalid_argument("pipeline.refine_estimates: must be true or false");
     }
   }
   if (node["pending_timeout_days"]) {

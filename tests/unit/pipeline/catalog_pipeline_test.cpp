@@ -89,7 +89,15 @@ TEST_F(CatalogPipelineTest, NoConfirmReportsABurnAtOnceUnconfirmed) {
   EXPECT_EQ(report.detected_before, start.epoch);
   EXPECT_EQ(report.detected_after, after.epoch);
   EXPECT_EQ(report.report_id, make_report_id("7", start.epoch, after.epoch));
-  EXPECT_EQ(report.fit.method, "orbit-intersection (seed 001)");
+  // Seed 001's first guesses, refined by Ceres (config.refine_estimates is on by default).
+  EXPECT_TRUE(report.fit.method.starts_with("ceres refinement from orbit-intersection"))
+      << report.fit.method;
+  ASSERT_TRUE(report.extensions.contains("estimation"));
+  EXPECT_EQ(report.extensions["estimation"]["refined"], true) << report.extensions.dump();
+  EXPECT_EQ(report.extensions["estimation"]["post_ods"], 1);
+  EXPECT_FALSE(report.alternatives.empty());
+  ASSERT_EQ(report.burns.size(), 1u);
+  EXPECT_TRUE(report.burns[0].sigma.dv_rtn_mps.has_value());
   EXPECT_FALSE(report.confirmed);
   ASSERT_EQ(report.burns.size(), 1u);
   // Noise-free ODs on the pipeline's own dynamics: the orbit intersection recovers the burn.

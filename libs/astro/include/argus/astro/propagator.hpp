@@ -106,6 +106,8 @@ class Propagator {
   }
 
   const ForceModel& force_model() const { return *force_model_; }
+  // The same model, shared: for estimators that build their own propagations on it.
+  const std::shared_ptr<const ForceModel>& shared_force_model() const { return force_model_; }
   const IntegratorSettings& settings() const { return settings_; }
 
  private:

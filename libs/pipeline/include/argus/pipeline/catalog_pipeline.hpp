@@ -115,10 +115,18 @@ class CatalogPipeline {
   void report_unconfirmed(Track& track, const std::string& why, StepResult& result);
   void advance_head(Track& track, TrackOd od) const;
   Decision test_pair(const TrackOd& from, const TrackOd& to, std::string comparison) const;
-  // The maneuver estimate behind a jump: the one place the estimator is called, so that a
-  // better one (Ceres refinement, issue 5) replaces it here alone.
+  // The provisional estimate made when a jump is seen: the orbit-intersection impulse (cheap,
+  // held with the pending jump), and the report's detection block.
   io::ManeuverReport estimate_maneuver(const TrackOd& before, const TrackOd& after,
                                        const Decision& decision) const;
+  // The estimate a report goes out with (config.refine_estimates): seed 001's first guesses for
+  // every model, refined by Ceres against `before` and every post-maneuver OD in `after` (the
+  // jump OD, and the confirming OD when there is one), the model chosen by BIC. Replaces the
+  // report's model, burns, fit, alternatives and post state, and records how in its
+  // "estimation" block; a failed refinement keeps the provisional estimate and says why. TLE
+  // pairs keep the provisional estimate (TLEs carry no covariance to weigh a fit with).
+  void refine_estimate(io::ManeuverReport& report, const TrackOd& before,
+                       const std::vector<const TrackOd*>& after) const;
 
   PipelineConfig config_;
   maneuver::JumpDetector detector_;

@@ -38,6 +38,11 @@ struct PipelineConfig {
   // Two ODs farther apart than this are not compared: the prediction would be dominated by
   // unmodelled forces. The track restarts at the new OD with a "lost" event.
   double max_prediction_gap_s = 10.0 * 86400.0;
+  // Maneuver estimation. true: every report's burns come from seed 001's first guesses for
+  // every model, refined by Ceres against the prior OD and every post-maneuver OD, the model
+  // chosen by BIC (libs/maneuver model_choice.hpp), with sigmas and alternatives. false: the
+  // orbit-intersection impulse alone (fast, no sigmas; noise-sensitive, see single_impulse.hpp).
+  bool refine_estimates = true;
   // Two ODs of one object at one epoch whose states agree within this are duplicates.
   double duplicate_position_tolerance_m = 1e-3;
   double duplicate_velocity_tolerance_mps = 1e-6;
