@@ -39,6 +39,11 @@ pipeline:
   pending_timeout_days: 3
   # ODs kept per track to check ODs that arrive out of order.
   history_length: 8
+  # true: a report's burns are seed 001's first guesses for every model (impulsive-1/2,
+  # lowthrust-1/2), refined by Ceres against the prior OD and every post-maneuver OD, the model
+  # chosen by BIC, with 1-sigma values. false: the orbit-intersection impulse alone (about 100x
+  # cheaper, no sigmas, noise-sensitive).
+  refine_estimates: true
   # Per-regime uncertainties (defaults shown; the reasons are in libs/maneuver jump_test.hpp).
   # od_*: 1-sigma OD errors in RTN for ODs without covariance; unmodelled_accel: 1-sigma of an
   # unmodelled acceleration (drag, SRP) in RTN, the process noise of the prediction.

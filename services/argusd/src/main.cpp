@@ -32,6 +32,8 @@ constexpr const char* kSettingsHelp = R"(Settings (YAML file given by --config; 
                                   refutes it (outlier); false reports at once, unconfirmed
     pending_timeout_days: 3       a jump pending this long (OD time) is reported unconfirmed
     history_length: 8             ODs kept per track to check out-of-order ODs
+    refine_estimates: true        seed 001 first guesses refined by Ceres, model by BIC;
+                                  false: the orbit-intersection impulse alone
     regimes: {leo|meo|geo|heo: {od_position_sigma_rtn_m: [R,T,N], od_velocity_sigma_rtn_mps:
               [R,T,N], unmodelled_accel_sigma_rtn_mps2: [R,T,N]}}  OD sigmas for ODs
                                   without covariance; process noise of the prediction
