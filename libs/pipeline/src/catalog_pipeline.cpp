@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "argus/entry/reentry_prediction.hpp"
 #include "argus/io/report_jsonl.hpp"
 #include "argus/io/state_jsonl.hpp"
 #include "argus/maneuver/first_guess.hpp"
@@ -474,6 +475,27 @@ void CatalogPipeline::refine_estimate(io::ManeuverReport& report, const TrackOd&
   report.extensions["estimation"] = std::move(estimation);
 }
 
+void CatalogPipeline::finish_estimate(io::ManeuverReport& report, const TrackOd& before,
+                                      const std::vector<const TrackOd*>& after) const {
+  refine_estimate(report, before, after);
+  if (report.post_state.frame != astro::Frame::GCRF || after.empty()) {
+    return;
+  }
+  // Px = m / (Cd A), the inverse of the OD's drag coefficient (astro's default when absent).
+  const double drag_m2kg = after.back()->od.drag_m2kg.value_or(astro::ObjectParameters{}.drag_m2kg);
+  if (!(drag_m2kg > 0.0)) {
+    return;
+  }
+  try {
+    if (const auto prediction = entry::predict_reentry(report.post_state.state, 1.0 / drag_m2kg)) {
+      report.extensions["reentry"] = entry::to_json(*prediction);
+    }
+  } catch (const std::exception& e) {
+    report.extensions["reentry"] = {
+        {"error", std::string("reentry prediction failed: ") + e.what()}};
+  }
+}
+
 StepResult CatalogPipeline::compare_with_track(Track& track, TrackOd od) {
   StepResult result;
   const astro::Epoch epoch = od.od.state.epoch;
@@ -561,7 +583,7 @@ StepResult CatalogPipeline::compare_with_track(Track& track, TrackOd od) {
   } else {
     decision.verdict = "jump";
     io::ManeuverReport report = estimate_maneuver(head, od, decision);
-    refine_estimate(report, head, {&od});
+    finish_estimate(report, head, {&od});
     result.reports.push_back(std::move(report));
     // The new OD heads the track: after a jump it is the post-maneuver orbit.
     advance_head(track, std::move(od));
@@ -624,7 +646,7 @@ StepResult CatalogPipeline::resolve_pending(Track& track, TrackOd od) {
     post_jump.verdict = "maneuver-confirmed";
     old_track.verdict = "not-continued";
     io::ManeuverReport report = std::move(pending.report);
-    refine_estimate(report, old_head, {&pending.jump, &od});
+    finish_estimate(report, old_head, {&pending.jump, &od});
     report.confirmed = true;
     report.extensions["detection"]["confirmation"] = {
         {"status", "confirmed"},
@@ -675,7 +697,7 @@ void CatalogPipeline::report_unconfirmed(Track& track, const std::string& why, S
   track.pending.reset();
   io::ManeuverReport report = std::move(pending.report);
   const TrackOd head{track.last_od, track.last_tle, track.last_origin};
-  refine_estimate(report, head, {&pending.jump});
+  finish_estimate(report, head, {&pending.jump});
   report.confirmed = false;
   report.extensions["detection"]["confirmation"] = {{"status", "unconfirmed-" + why}};
   result.reports.push_back(std::move(report));

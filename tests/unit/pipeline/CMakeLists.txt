@@ -1,1 +1,1 @@
-argus_add_test_suite(pipeline LIBS argus::pipeline yaml-cpp LABELS unit)
+argus_add_test_suite(pipeline LIBS argus::pipeline argus::entry yaml-cpp LABELS unit)

@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "argus/astro/frames.hpp"
+#include "argus/entry/reentry_prediction.hpp"
 
 namespace argus::pipeline {
 namespace {
@@ -113,6 +114,31 @@ TEST_F(CatalogPipelineTest, NoConfirmReportsABurnAtOnceUnconfirmed) {
   // The track continues from the post-maneuver OD: the next OD on that orbit is consistent.
   const auto later = truth.propagate_to(after, after.epoch.plus_seconds(6 * 3600.0));
   EXPECT_TRUE(pipeline.ingest(od("7", later), "test").reports.empty());
+}
+
+TEST_F(CatalogPipelineTest, DeorbitBurnReportCarriesTheReentryPrediction) {
+  // 170 m/s retrograde from the 622 km circular orbit: perigee near 50 km, below the 120 km
+  // interface. The post OD comes 20 minutes after the burn, still high on the way down.
+  config.confirm = false;
+  CatalogPipeline pipeline(config);
+  const auto start = leo_start();
+  ASSERT_TRUE(pipeline.ingest(od("9", start), "test").accepted);
+  const auto after = burned(start, 600.0, Eigen::Vector3d(0.0, -170.0, 0.0), 1800.0);
+  const auto step = pipeline.ingest(od("9", after), "test");
+  ASSERT_EQ(step.reports.size(), 1u);
+  const auto& report = step.reports.front();
+  EXPECT_NEAR(report.dv_total_mps, 170.0, 0.5);
+  ASSERT_TRUE(report.extensions.contains("reentry")) << report.extensions.dump();
+  // The block is seed 000's prediction on the report's own post state, so that `argus entry`
+  // and the report agree; and it is about the near future of that state.
+  const auto expected =
+      entry::predict_reentry(report.post_state.state, 1.0 / astro::ObjectParameters{}.drag_m2kg);
+  ASSERT_TRUE(expected.has_value());
+  EXPECT_EQ(report.extensions["reentry"], entry::to_json(*expected));
+  EXPECT_GT(expected->entry_interface_epoch, report.detected_after);
+  EXPECT_LT(expected->entry_interface_epoch.seconds_since(report.detected_after), 3600.0);
+  EXPECT_LT(expected->perigee_altitude_m, 120e3);
+  EXPECT_GT(expected->analytic.end_epoch, expected->entry_interface_epoch);
 }
 
 TEST_F(CatalogPipelineTest, OlderEpochIsRejectedAndTrackKept) {

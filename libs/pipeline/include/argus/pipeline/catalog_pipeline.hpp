@@ -127,6 +127,11 @@ class CatalogPipeline {
   // pairs keep the provisional estimate (TLEs carry no covariance to weigh a fit with).
   void refine_estimate(io::ManeuverReport& report, const TrackOd& before,
                        const std::vector<const TrackOd*>& after) const;
+  // refine_estimate, then, when the post-maneuver orbit's perigee is below the entry interface
+  // (a de-orbit, a failed raise), the report's "reentry" block: seed 000's prediction of where
+  // and when the object comes down (libs/entry reentry_prediction.hpp).
+  void finish_estimate(io::ManeuverReport& report, const TrackOd& before,
+                       const std::vector<const TrackOd*>& after) const;
 
   PipelineConfig config_;
   maneuver::JumpDetector detector_;
