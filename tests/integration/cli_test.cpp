@@ -96,6 +96,29 @@ TEST_F(ArgusCli, BundledDemoSampleGivesTheInjectedBurnRefined) {
   EXPECT_EQ(lines.front()["estimation"]["post_ods"], 2);
 }
 
+// argus detect takes CCSDS archives as they come (format from the content): the ISS OEM slice
+// (XML, EME2000, 300 states over 20 h without a burn) feeds the pipeline quietly, and a file of no
+// known format is rejected by name with its reason, without stopping the others.
+TEST_F(ArgusCli, DetectReadsCcsdsArchivesAndRejectsUnknownFormats) {
+  const auto garbage = dir.path() / "garbage.txt";
+  std::ofstream(garbage) << "this is not an orbit\n";
+  const auto reports = dir.path() / "iss-reports.jsonl";
+  std::string err;
+  ASSERT_EQ(argus({"detect",
+                   (std::filesystem::path(ARGUS_TEST_DATA_DIR) / "iss-oem" /
+                    "ISS.OEM_J2K_EPH-12-17-21.first300.xml")
+                       .string(),
+                   garbage.string(), "--out", reports.string()},
+                  nullptr, &err),
+            0)
+      << err;
+  EXPECT_NE(err.find("300 states read, 300 accepted, 1 objects, 0 maneuver reports"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("unknown-format"), std::string::npos) << err;
+  EXPECT_TRUE(read_jsonl(reports).empty());
+}
+
 // The acceptance scenario on a fixed seed: burns of 0.05..5 m/s, quiet objects, injected
 // outliers; detection rate >= 0.95 for burns whose effect after one OD gap exceeds 5 sigma, <= 1
 // false alarm per 1000 quiet OD pairs, every outlier classified as an outlier. LEO (EGM96, drag,

@@ -3,11 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <fstream>
-#include <iterator>
 #include <stdexcept>
 
-#include "argus/io/state_jsonl.hpp"
+#include "argus/io/archive.hpp"
 
 namespace argus::cli {
 namespace {
@@ -19,25 +17,39 @@ void sort_by_epoch(std::vector<InputState>& states) {
   });
 }
 
-}  // namespace
-
-std::vector<InputState> read_state_files(
-    const std::vector<std::string>& paths,
-    const std::function<void(const InputRejection&)>& on_rejected) {
+// Every item of every file through libs/io's format-detecting archive reader (state JSON Lines,
+// TLE, CCSDS OPM/OMM/OEM in KVN or XML). `accept_tle`: false for inputs that must be states
+// (argus replay publishes OrbitState samples; a TLE is rejected with its origin).
+std::vector<InputState> read_inputs(const std::vector<std::string>& paths, bool accept_tle,
+                                    const std::function<void(const InputRejection&)>& on_rejected) {
   std::vector<InputState> states;
   for (const auto& path : paths) {
-    std::ifstream in(path);
-    if (!in) {
-      throw std::runtime_error(fmt::format("cannot open input '{}'", path));
+    std::unique_ptr<io::ArchiveReader> reader;
+    try {
+      reader = io::open_archive(path);
+    } catch (const io::ParseError& e) {
+      on_rejected({path, e.reason(), e.what()});
+      continue;
     }
-    io::StateJsonlReader reader(in);
-    while (auto item = reader.next()) {
-      const std::string origin = fmt::format("{}:{}", path, item->line_number);
-      if (auto* record = std::get_if<io::StateRecord>(&item->value)) {
-        states.push_back({std::move(*record), origin, std::nullopt});
-      } else {
-        const auto& rejected = std::get<io::StateJsonlReader::Rejected>(item->value);
-        on_rejected({origin, rejected.error.reason(), rejected.error.what()});
+    while (auto item = reader->next()) {
+      if (const auto* error = item->error()) {
+        on_rejected({item->origin, error->reason(), error->what()});
+      } else if (auto* record = std::get_if<io::StateRecord>(&item->value)) {
+        states.push_back({std::move(*record), item->origin, std::nullopt});
+      } else if (auto* tle = std::get_if<io::Tle>(&item->value)) {
+        if (!accept_tle) {
+          on_rejected({item->origin, "tle-not-a-state",
+                       "a TLE (or SGP4 OMM) is mean elements, not an OD state; this command "
+                       "takes states (JSON Lines, OPM, OEM)"});
+          continue;
+        }
+        InputState input;
+        input.origin = item->origin;
+        input.record.object_id = std::to_string(tle->catalog_number);
+        input.record.state.epoch = tle->epoch();
+        input.record.source = "tle";
+        input.tle = std::move(*tle);
+        states.push_back(std::move(input));
       }
     }
   }
@@ -45,60 +57,18 @@ std::vector<InputState> read_state_files(
   return states;
 }
 
-namespace {
-
-bool looks_like_json_lines(const std::string& path) {
-  std::ifstream in(path);
-  for (std::string line; std::getline(in, line);) {
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') {
-      continue;
-    }
-    return line[first] == '{';
-  }
-  return true;  // an empty file: nothing to read either way
-}
-
-void read_tle_input(const std::string& path, std::vector<InputState>& states,
-                    const std::function<void(const InputRejection&)>& on_rejected) {
-  std::ifstream in(path);
-  if (!in) {
-    throw std::runtime_error(fmt::format("cannot open input '{}'", path));
-  }
-  io::TleReader reader(in);
-  while (auto item = reader.next()) {
-    if (auto* tle = std::get_if<io::Tle>(&*item)) {
-      InputState input;
-      input.origin = fmt::format("{}:{}", path, tle->line_number);
-      input.record.object_id = std::to_string(tle->catalog_number);
-      input.record.state.epoch = tle->epoch();
-      input.record.source = "tle";
-      input.tle = std::move(*tle);
-      states.push_back(std::move(input));
-    } else {
-      const auto& rejected = std::get<io::TleReader::Rejected>(*item);
-      on_rejected({fmt::format("{}:{}", path, rejected.line_number), rejected.error.reason(),
-                   rejected.error.what()});
-    }
-  }
-}
-
 }  // namespace
+
+std::vector<InputState> read_state_files(
+    const std::vector<std::string>& paths,
+    const std::function<void(const InputRejection&)>& on_rejected) {
+  return read_inputs(paths, false, on_rejected);
+}
 
 std::vector<InputState> read_od_inputs(
     const std::vector<std::string>& paths,
     const std::function<void(const InputRejection&)>& on_rejected) {
-  std::vector<InputState> states;
-  for (const auto& path : paths) {
-    if (looks_like_json_lines(path)) {
-      auto from_file = read_state_files({path}, on_rejected);
-      std::move(from_file.begin(), from_file.end(), std::back_inserter(states));
-    } else {
-      read_tle_input(path, states, on_rejected);
-    }
-  }
-  sort_by_epoch(states);
-  return states;
+  return read_inputs(paths, true, on_rejected);
 }
 
 }  // namespace argus::cli

@@ -1,6 +1,8 @@
 #pragma once
-// Reading OD inputs for `argus detect` and `argus replay`: state JSON Lines files, merged in
-// epoch order; TLE files for `argus detect`. (Issue 7 widens this to CCSDS archives, streamed.)
+// Reading OD inputs for `argus detect` and `argus replay`: any archive libs/io recognises from
+// the content (state JSON Lines, TLE, CCSDS OPM/OMM/OEM in KVN or XML), merged in epoch order.
+// (The inputs are still gathered whole and sorted; streaming them through io::ArchiveMerger for
+// bounded memory on 1 GB histories is the next step of issue 7.)
 #include <functional>
 #include <string>
 #include <vector>
@@ -22,16 +24,15 @@ struct InputRejection {
   std::string message;
 };
 
-// Every state of every file, ordered by epoch (stable: equal epochs keep file order). Bad lines
-// are passed to `on_rejected` and skipped. Throws std::runtime_error when a file cannot be opened.
+// Every state of every file (JSON Lines, OPM, OEM), ordered by epoch (stable: equal epochs keep
+// file order). Bad records, TLEs and files of no known format are passed to `on_rejected` and
+// skipped. Throws std::runtime_error when a file cannot be opened.
 std::vector<InputState> read_state_files(
     const std::vector<std::string>& paths,
     const std::function<void(const InputRejection&)>& on_rejected);
 
-// What `argus detect` reads: state JSON Lines files and TLE files (two- or three-line sets,
-// history files), recognised from their content (the first line that is neither blank nor a
-// '#' comment: '{' starts JSON Lines, anything else is read as TLE), merged in epoch order.
-// Throws std::runtime_error when a file cannot be opened.
+// What `argus detect` reads: the states above and TLEs (two- or three-line sets, history files,
+// SGP4 OMMs), merged in epoch order. Throws std::runtime_error when a file cannot be opened.
 std::vector<InputState> read_od_inputs(
     const std::vector<std::string>& paths,
     const std::function<void(const InputRejection&)>& on_rejected);
