@@ -52,7 +52,9 @@ if [ "${ARGUS_SKIP_SANITIZE:-0}" != 1 ]; then
   cmake --preset dev >/dev/null
   mapfile -t unit_targets < <(cd tests/unit && for d in */; do d=${d%/}; ls "$d"/*_test.cpp >/dev/null 2>&1 && echo "test_$d"; done)
   cmake --build --preset dev -j "$jobs" --target "${unit_targets[@]}" bus_test_peer
+  # Leak suppressions are for third-party libraries only, each with its reason in the file.
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    LSAN_OPTIONS="suppressions=$PWD/tests/support/lsan-suppressions.txt" \
     ctest --preset dev -j "$jobs"
 fi
 
