@@ -36,6 +36,20 @@ namespace detail {
 // coefficients p[0] + p[1] theta + ..., in closed form: polynomial quotient, a log term and an
 // atan/atanh term (seed 000, the general form of J_n); exposed for tests.
 double rational_integral(const std::vector<double>& p, double a2, double theta0, double theta1);
+
+// One step's three integrals over [theta0, theta1], built and evaluated as analytic_entry
+// does: int C(eps)/(theta^2 + a2), int S(eps)/(theta^2 + a2) with eps = b1 theta + b2 and C, S
+// the Maclaurin series of cos and sin to range_terms terms (eqs. 8, 9), and int E/(theta^2 + a2)
+// with E = time_first * sum_{i < time_terms} (q (time_centre - theta))^i/i! (eq. 10); exposed
+// for tests.
+struct StepSeriesIntegrals {
+  double cos_eps = 0.0;
+  double sin_eps = 0.0;
+  double time = 0.0;
+};
+StepSeriesIntegrals step_series_integrals(int range_terms, int time_terms, double b1, double b2,
+                                          double q, double time_centre, double time_first,
+                                          double a2, double theta0, double theta1);
 }  // namespace detail
 
 }  // namespace argus::entry
