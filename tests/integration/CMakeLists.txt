@@ -15,5 +15,14 @@ argus_add_test_suite(integration_cli
   LIBS argus::io
   LABELS integration
   DEFINITIONS ${argus_integration_definitions})
+# Archives (TLE histories, OEMs) replayed over DDS against `argus detect` on the same files.
+argus_add_test_suite(integration_replay
+  SOURCES archive_replay_test.cpp
+  LIBS argus::store argus::io
+  LABELS integration
+  TIMEOUT 240
+  ENVIRONMENT "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml"
+  DEFINITIONS ${argus_integration_definitions} ARGUS_TEST_DOMAIN=76)
+add_dependencies(test_integration_replay argusd argus)
 add_dependencies(test_integration_daemon argusd argus)
 add_dependencies(test_integration_cli argusd argus)

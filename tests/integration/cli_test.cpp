@@ -112,7 +112,8 @@ TEST_F(ArgusCli, DetectReadsCcsdsArchivesAndRejectsUnknownFormats) {
                   nullptr, &err),
             0)
       << err;
-  EXPECT_NE(err.find("300 states read, 300 accepted, 1 objects, 0 maneuver reports"),
+  EXPECT_NE(err.find("300 records read, 300 used (0 before --from, 0 thinned by --sample-every), "
+                     "300 accepted, 1 objects, 0 maneuver reports"),
             std::string::npos)
       << err;
   EXPECT_NE(err.find("unknown-format"), std::string::npos) << err;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <optional>
 #include <string_view>
@@ -511,6 +512,110 @@ Converted<io::TrackEvent> to_record(const argus_TrackEvent& sample) {
     event.detail = get_unbounded(sample.detail);
     event.source = get_bounded(sample.source, "source");
     return event;
+  } catch (Rejection& rejection) {
+    return ConversionError{salvage_id(sample.object_id), std::move(rejection.reason),
+                           std::move(rejection.detail)};
+  }
+}
+
+// ---- ElementSet ------------------------------------------------------------------------------
+
+ElementSetSample::ElementSetSample(const ElementSetRecord& record) {
+  const io::Tle& tle = record.tle;
+  const std::string object_id = std::to_string(tle.catalog_number);
+  put_bounded(sample_.object_id, object_id, "object_id");
+  sample_.catalog_number = tle.catalog_number;
+  put_bounded(sample_.object_name, tle.name, "object_name");
+  put_bounded(sample_.international_designator, tle.international_designator,
+              "international_designator");
+  sample_.classification = tle.classification;
+  sample_.epoch_tai_ns = tle.epoch().tai_ns();
+  sample_.epoch_year = tle.epoch_year;
+  sample_.epoch_day_of_year = tle.epoch_day_of_year;
+  sample_.mean_motion_dot_revpd2 = tle.mean_motion_dot_revpd2;
+  sample_.mean_motion_ddot_revpd3 = tle.mean_motion_ddot_revpd3;
+  sample_.bstar_per_earth_radii = tle.bstar_per_earth_radii;
+  sample_.ephemeris_type = tle.ephemeris_type;
+  sample_.element_set_number = tle.element_set_number;
+  sample_.inclination_deg = tle.inclination_deg;
+  sample_.raan_deg = tle.raan_deg;
+  sample_.eccentricity = tle.eccentricity;
+  sample_.arg_perigee_deg = tle.arg_perigee_deg;
+  sample_.mean_anomaly_deg = tle.mean_anomaly_deg;
+  sample_.mean_motion_revpd = tle.mean_motion_revpd;
+  sample_.revolution_number = tle.revolution_number;
+  put_bounded(sample_.source, record.source, "source");
+  sample_.od_sequence = record.od_sequence;
+}
+
+Converted<ElementSetRecord> to_record(const argus_ElementSet& sample) {
+  try {
+    ElementSetRecord record;
+    io::Tle& tle = record.tle;
+    const std::string object_id = get_bounded(sample.object_id, "object_id");
+    if (object_id.empty()) {
+      reject("missing-field", "object_id is empty");
+    }
+    tle.catalog_number = sample.catalog_number;
+    if (object_id != std::to_string(tle.catalog_number)) {
+      reject("inconsistent-element-set", "object_id '" + object_id +
+                                             "' is not the catalog number " +
+                                             std::to_string(tle.catalog_number));
+    }
+    tle.name = get_bounded(sample.object_name, "object_name");
+    tle.international_designator =
+        get_bounded(sample.international_designator, "international_designator");
+    tle.classification = sample.classification;
+    if (tle.classification != 'U' && tle.classification != 'C' && tle.classification != 'S') {
+      reject("bad-elements", "classification is not U, C or S");
+    }
+    tle.epoch_year = static_cast<int>(sample.epoch_year);
+    tle.epoch_day_of_year = get_finite(sample.epoch_day_of_year, "epoch_day_of_year");
+    // SGP4's epoch convention (57..99 -> 19xx) bounds the years a TLE can name.
+    if (tle.epoch_year < 1957 || tle.epoch_year > 2099 || !(tle.epoch_day_of_year >= 1.0) ||
+        !(tle.epoch_day_of_year < 367.0)) {
+      reject("bad-elements", "epoch year " + std::to_string(tle.epoch_year) + " day " +
+                                 format_double(tle.epoch_day_of_year) + " is not a TLE epoch");
+    }
+    tle.mean_motion_dot_revpd2 = get_finite(sample.mean_motion_dot_revpd2, "mean_motion_dot");
+    tle.mean_motion_ddot_revpd3 = get_finite(sample.mean_motion_ddot_revpd3, "mean_motion_ddot");
+    tle.bstar_per_earth_radii = get_finite(sample.bstar_per_earth_radii, "bstar");
+    tle.ephemeris_type = static_cast<int>(sample.ephemeris_type);
+    tle.element_set_number = static_cast<int>(sample.element_set_number);
+    tle.inclination_deg = get_finite(sample.inclination_deg, "inclination_deg");
+    tle.raan_deg = get_finite(sample.raan_deg, "raan_deg");
+    tle.eccentricity = get_finite(sample.eccentricity, "eccentricity");
+    tle.arg_perigee_deg = get_finite(sample.arg_perigee_deg, "arg_perigee_deg");
+    tle.mean_anomaly_deg = get_finite(sample.mean_anomaly_deg, "mean_anomaly_deg");
+    tle.mean_motion_revpd = get_finite(sample.mean_motion_revpd, "mean_motion_revpd");
+    tle.revolution_number = static_cast<int>(sample.revolution_number);
+    if (!(tle.eccentricity >= 0.0 && tle.eccentricity < 1.0)) {
+      reject("bad-elements",
+             "eccentricity " + format_double(tle.eccentricity) + " is not in [0, 1)");
+    }
+    if (!(tle.mean_motion_revpd > 0.0)) {
+      reject("bad-elements",
+             "mean motion " + format_double(tle.mean_motion_revpd) + " rev/day is not positive");
+    }
+    if (!(tle.inclination_deg >= 0.0 && tle.inclination_deg <= 180.0)) {
+      reject("bad-elements",
+             "inclination " + format_double(tle.inclination_deg) + " deg is not in [0, 180]");
+    }
+    // The typed epoch must be the TLE's own (a producer that filled one and not the other).
+    std::int64_t epoch_tai_ns = 0;
+    try {
+      epoch_tai_ns = tle.epoch().tai_ns();
+    } catch (const astro::TimeError& e) {
+      reject("bad-elements", std::string("epoch: ") + e.what());
+    }
+    if (std::llabs(epoch_tai_ns - sample.epoch_tai_ns) > 1'000'000) {
+      reject("inconsistent-element-set", "epoch_tai_ns " + std::to_string(sample.epoch_tai_ns) +
+                                             " is not the element set's epoch (" +
+                                             std::to_string(epoch_tai_ns) + ")");
+    }
+    record.source = get_bounded(sample.source, "source");
+    record.od_sequence = sample.od_sequence;
+    return record;
   } catch (Rejection& rejection) {
     return ConversionError{salvage_id(sample.object_id), std::move(rejection.reason),
                            std::move(rejection.detail)};

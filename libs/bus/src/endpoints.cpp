@@ -78,5 +78,7 @@ template class TypedWriter<detail::ManeuverReportTopic>;
 template class TypedReader<detail::ManeuverReportTopic>;
 template class TypedWriter<detail::TrackEventTopic>;
 template class TypedReader<detail::TrackEventTopic>;
+template class TypedWriter<detail::ElementSetTopic>;
+template class TypedReader<detail::ElementSetTopic>;
 
 }  // namespace argus::bus

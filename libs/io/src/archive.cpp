@@ -40,6 +40,7 @@ class PrefixedStreambuf : public std::streambuf {
       : prefix_(std::move(prefix)), source_(source) {
     setg(prefix_.data(), prefix_.data(), prefix_.data() + prefix_.size());
   }
+  std::streambuf* source() const { return source_; }
 
  protected:
   int_type underflow() override {
@@ -100,6 +101,11 @@ class FileArchive : public ArchiveReader {
     if (jsonl_) return next_jsonl();
     if (next_ccsds_ < ccsds_items_.size()) return std::move(ccsds_items_[next_ccsds_++]);
     return std::nullopt;
+  }
+
+  std::uint64_t bytes_consumed() const override {
+    const auto position = buffer_->source()->pubseekoff(0, std::ios::cur, std::ios::in);
+    return position < 0 ? 0 : static_cast<std::uint64_t>(position);
   }
 
  private:

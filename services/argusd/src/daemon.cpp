@@ -74,6 +74,7 @@ Daemon::Daemon(DaemonConfig config, std::unique_ptr<store::Store> store)
       pipeline_(config_.pipeline),
       participant_(config_.domain_id),
       states_(participant_),
+      element_sets_(participant_),
       reports_(participant_),
       events_(participant_),
       stop_(participant_) {
@@ -94,22 +95,14 @@ void Daemon::count_rejection(const std::string& reason) {
 
 std::size_t Daemon::process_available() {
   auto samples = states_.take(config_.max_batch);
-  if (samples.empty()) {
+  auto element_sets = element_sets_.take(config_.max_batch);
+  if (samples.empty() && element_sets.empty()) {
     return 0;
   }
   const auto pipeline_start = std::chrono::steady_clock::now();
-  metrics_.set_queue_depth("dds_batch", static_cast<double>(samples.size()));
+  metrics_.set_queue_depth("dds_batch", static_cast<double>(samples.size() + element_sets.size()));
   store::StoreBatch batch;
-  for (auto& sample : samples) {
-    counters_.states_in++;
-    metrics_.state_received();
-    if (const auto* error = std::get_if<bus::ConversionError>(&sample)) {
-      batch.events.push_back(
-          pipeline::make_rejection_event(error->object_id, error->reason, error->detail, "dds"));
-      continue;
-    }
-    const auto& record = std::get<io::StateRecord>(sample);
-    auto step = pipeline_.ingest(record, "dds");
+  auto run_step = [&](pipeline::StepResult step) {
     if (step.accepted) {
       counters_.states_accepted++;
       metrics_.state_accepted();
@@ -126,6 +119,30 @@ std::size_t Daemon::process_available() {
           std::sqrt(d.test.threshold_chi2), d.test.driver, d.verdict);
     }
     add_step(batch, step);
+  };
+  for (auto& sample : samples) {
+    counters_.states_in++;
+    metrics_.state_received();
+    if (const auto* error = std::get_if<bus::ConversionError>(&sample)) {
+      batch.events.push_back(
+          pipeline::make_rejection_event(error->object_id, error->reason, error->detail, "dds"));
+      continue;
+    }
+    run_step(pipeline_.ingest(std::get<io::StateRecord>(sample), "dds"));
+  }
+  for (auto& sample : element_sets) {
+    counters_.states_in++;
+    metrics_.state_received();
+    if (const auto* error = std::get_if<bus::ConversionError>(&sample)) {
+      batch.events.push_back(pipeline::make_rejection_event(error->object_id, error->reason,
+                                                            error->detail, "dds element set"));
+      continue;
+    }
+    // The producer's source names the element set's origin (`argus replay` sends "file:line"),
+    // so that events and reports say where it came from as `argus detect` does.
+    const auto& element_set = std::get<bus::ElementSetRecord>(sample);
+    run_step(pipeline_.ingest_tle(element_set.tle,
+                                  element_set.source.empty() ? "dds" : element_set.source));
   }
   // Pending jumps the catalog's clock has passed by more than the timeout: unconfirmed reports.
   if (const auto now = pipeline_.latest_epoch()) {
@@ -137,7 +154,7 @@ std::size_t Daemon::process_available() {
   metrics_.set_tracks(static_cast<double>(pipeline_.track_count()));
   commit_and_publish(batch);
   metrics_.set_queue_depth("dds_batch", 0.0);
-  return samples.size();
+  return samples.size() + element_sets.size();
 }
 
 void Daemon::commit_and_publish(const store::StoreBatch& batch) {
@@ -180,6 +197,7 @@ void Daemon::commit_and_publish(const store::StoreBatch& batch) {
 void Daemon::run() {
   bus::WaitSet waitset(participant_);
   waitset.attach(states_.read_condition());
+  waitset.attach(element_sets_.read_condition());
   waitset.attach(stop_);
   // Tracks resumed with a pending jump the catalog's clock already passed: report them now.
   if (const auto now = pipeline_.latest_epoch()) {
@@ -208,6 +226,7 @@ void Daemon::run() {
   }
   waitset.detach(stop_);
   waitset.detach(states_.read_condition());
+  waitset.detach(element_sets_.read_condition());
   // Readers of our reports are transient-local, but give live ones a moment to acknowledge.
   reports_.wait_for_acknowledgments(std::chrono::seconds(2));
   std::string rejected;

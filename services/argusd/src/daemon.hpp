@@ -1,6 +1,6 @@
 #pragma once
-// The argusd main loop: one waitset thread takes OrbitState samples, runs them through the
-// catalog pipeline, commits the step's reports, tracks and events to the store in one
+// The argusd main loop: one waitset thread takes OrbitState and ElementSet samples, runs them
+// through the catalog pipeline, commits the step's reports, tracks and events to the store in one
 // transaction, and only then publishes reports and events (what is published is durable).
 #include <atomic>
 #include <cstdint>
@@ -50,6 +50,7 @@ class Daemon {
   pipeline::CatalogPipeline pipeline_;
   bus::Participant participant_;
   bus::OrbitStateReader states_;
+  bus::ElementSetReader element_sets_;  // TLEs / SGP4 OMMs: the pipeline's TLE path
   bus::ManeuverReportWriter reports_;
   bus::TrackEventWriter events_;
   bus::GuardCondition stop_;

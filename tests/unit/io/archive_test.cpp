@@ -101,6 +101,29 @@ TEST(Archive, TleIsStreamedNotLoaded) {
   EXPECT_LT(source.bytes_served(), 1000LL * 140 + (1 << 17));
 }
 
+TEST(Archive, BytesConsumedTellsProgressThroughTheSource) {
+  // A TLE history of 3000 sets (~420 kB): bytes_consumed grows with reading (64 KiB blocks) and
+  // reaches the size at the end; that is what `argus replay` bases its ETA on.
+  std::string text;
+  for (int i = 0; i < 3000; ++i) text += kTle06251;
+  std::istringstream in(text);
+  auto reader = open_archive(in, "history");
+  std::uint64_t previous = 0;
+  bool grew_before_the_end = false;
+  int count = 0;
+  while (auto item = reader->next()) {
+    ASSERT_TRUE(item->tle());
+    const std::uint64_t consumed = reader->bytes_consumed();
+    EXPECT_GE(consumed, previous);
+    grew_before_the_end |= consumed > previous && consumed < text.size();
+    previous = consumed;
+    ++count;
+  }
+  EXPECT_EQ(count, 3000);
+  EXPECT_TRUE(grew_before_the_end);
+  EXPECT_EQ(reader->bytes_consumed(), text.size());
+}
+
 TEST(Archive, RecognisesStateJsonLines) {
   std::istringstream in(
       "{\"object_id\":\"90001\",\"epoch\":\"2026-03-01T12:00:00Z\",\"frame\":\"GCRF\","

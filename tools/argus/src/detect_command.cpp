@@ -23,6 +23,8 @@ struct DetectOptions {
   std::string events_path;
   std::string explain_object;
   bool no_confirm = false;
+  std::string from_utc;      // --from
+  std::string sample_every;  // --sample-every
 };
 
 std::string vector_text(const Eigen::Vector3d& v, int decimals) {
@@ -82,11 +84,16 @@ int run_detect(const DetectOptions& options) {
     }
   };
 
-  std::vector<InputState> states;
+  std::unique_ptr<InputStream> inputs;
   try {
-    states = read_od_inputs(options.inputs, [&](const InputRejection& r) {
-      write_event(pipeline::make_rejection_event("", r.reason, r.message, r.origin));
-    });
+    inputs = std::make_unique<InputStream>(
+        options.inputs, parse_input_selection(options.from_utc, options.sample_every),
+        [&](const InputRejection& r) {
+          write_event(pipeline::make_rejection_event("", r.reason, r.message, r.origin));
+        });
+  } catch (const std::invalid_argument& e) {
+    spdlog::error("{}", e.what());
+    return kExitBadInput;
   } catch (const std::runtime_error& e) {
     spdlog::error("{}", e.what());
     return kExitBadInput;
@@ -117,9 +124,11 @@ int run_detect(const DetectOptions& options) {
       }
     }
   };
-  for (const auto& input : states) {
-    handle(input.tle ? pipeline.ingest_tle(*input.tle, input.origin)
-                     : pipeline.ingest(input.record, input.origin));
+  std::size_t records_used = 0;
+  while (const auto input = inputs->next()) {
+    ++records_used;
+    handle(input->tle ? pipeline.ingest_tle(*input->tle, input->origin)
+                      : pipeline.ingest(input->record, input->origin));
   }
   // End of input: what is still pending is reported, unconfirmed, never dropped.
   for (const auto& step : pipeline.finish()) {
@@ -131,9 +140,11 @@ int run_detect(const DetectOptions& options) {
     return kExitRuntimeFailure;
   }
   spdlog::info(
-      "{} states read, {} accepted, {} objects, {} maneuver reports ({} unconfirmed) written to {}",
-      states.size(), accepted, pipeline.track_count(), report_count, unconfirmed_count,
-      options.out_path);
+      "{} records read, {} used ({} before --from, {} thinned by --sample-every), {} accepted, {} "
+      "objects, {} maneuver reports ({} unconfirmed) written to {}",
+      inputs->records_read(), records_used, inputs->skipped_before_from(),
+      inputs->skipped_by_sampling(), accepted, pipeline.track_count(), report_count,
+      unconfirmed_count, options.out_path);
   return kExitOk;
 }
 
@@ -145,8 +156,11 @@ void add_detect_command(CLI::App& root, int& exit_code) {
       "detect",
       "Run the catalog pipeline offline on state JSON Lines and TLE files and write maneuver "
       "reports (the same code path as argusd, without DDS)");
-  cmd->add_option("inputs", options->inputs,
-                  "State JSON Lines (DESIGN.md contract) or TLE files, recognised by content")
+  cmd->add_option(
+         "inputs", options->inputs,
+         "Archives recognised by content: state JSON Lines (DESIGN.md contract), TLE files, "
+         "CCSDS OPM/OMM/OEM in KVN or XML; merged in epoch order, streamed (each file "
+         "in epoch order)")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", options->out_path, "Maneuver report JSON Lines to write")->required();
@@ -163,6 +177,11 @@ void add_detect_command(CLI::App& root, int& exit_code) {
                 "Report every jump at once (unconfirmed) instead of waiting for the next OD to "
                 "tell a maneuver from an outlier: faster, but each bad OD becomes a report "
                 "(the config key pipeline.confirm: false does the same)");
+  cmd->add_option("--from", options->from_utc,
+                  "Skip records before this UTC epoch (ISO-8601, e.g. 2021-12-20T00:00:00Z)");
+  cmd->add_option("--sample-every", options->sample_every,
+                  "Per object, take one record per interval (90s, 30m, 8h, 2d): OD-like "
+                  "sampling of a dense ephemeris such as an OEM");
   cmd->callback([options, &exit_code] { exit_code = run_detect(*options); });
 }
 

@@ -1,11 +1,14 @@
-// `argus replay INPUT... [--rate X | --max] [--domain N]`: publish archived ODs to DDS in epoch
-// order, as an OD producer would.
+// `argus replay INPUT... [--rate X | --max] [--domain N] [--from UTC] [--sample-every D]`:
+// publish archived ODs to DDS in epoch order, as an OD producer would: states on OrbitState,
+// TLEs and SGP4 OMMs on ElementSet. The inputs are streamed (state_inputs.hpp), so a 1 GB
+// history replays in bounded memory.
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
+#include <map>
 #include <thread>
 
 #include "argus/bus/endpoints.hpp"
@@ -23,80 +26,148 @@ struct ReplayOptions {
   std::uint32_t wait_for_readers = 1;
   double discovery_timeout_s = 10.0;
   double linger_s = 30.0;
+  std::string from_utc;
+  std::string sample_every;
+};
+
+std::chrono::nanoseconds as_duration(double seconds) {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+      std::chrono::duration<double>(seconds));
+}
+
+// A progress line: a bar with rate and ETA rewritten in place on a terminal, plain periodic log
+// lines otherwise (a pipe, a CI log). ETA from the fraction of the input bytes read.
+class ReplayProgress {
+ public:
+  ReplayProgress() : on_terminal_(::isatty(STDERR_FILENO) != 0) {}
+
+  void update(const InputStream& inputs, std::size_t published, const astro::Epoch& epoch) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_ < (on_terminal_ ? std::chrono::milliseconds(250) : std::chrono::seconds(5))) {
+      return;
+    }
+    last_ = now;
+    const double elapsed_s = std::chrono::duration<double>(now - start_).count();
+    const double fraction = inputs.fraction_read();
+    const double per_s = static_cast<double>(published) / std::max(elapsed_s, 1e-9);
+    const std::string eta =
+        fraction > 0.0 ? fmt::format("{:.0f} s", elapsed_s * (1.0 - fraction) / fraction) : "?";
+    const auto text = fmt::format("{} published, {:.0f}/s, ETA {}, at {}", published, per_s, eta,
+                                  epoch.to_utc_iso(0));
+    if (on_terminal_) {
+      constexpr int kWidth = 30;
+      const int filled = static_cast<int>(fraction * kWidth);
+      std::fprintf(stderr, "\r[%s%s] %3.0f%% %s   ", std::string(filled, '#').c_str(),
+                   std::string(kWidth - filled, '.').c_str(), 100.0 * fraction, text.c_str());
+      drawn_ = true;
+    } else {
+      spdlog::info("replay: {:.0f}% read, {}", 100.0 * fraction, text);
+    }
+  }
+
+  void finish() const {
+    if (drawn_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool on_terminal_;
+  bool drawn_ = false;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point last_ = start_;
 };
 
 int run_replay(const ReplayOptions& o) {
   std::size_t rejected = 0;
-  std::vector<InputState> states;
+  std::unique_ptr<InputStream> inputs;
   try {
-    states = read_state_files(o.inputs, [&rejected](const InputRejection& r) {
-      ++rejected;
-      spdlog::warn("{}: rejected ({}): {}", r.origin, r.reason, r.message);
-    });
+    inputs = std::make_unique<InputStream>(
+        o.inputs, parse_input_selection(o.from_utc, o.sample_every),
+        [&rejected](const InputRejection& r) {
+          ++rejected;
+          spdlog::warn("{}: rejected ({}): {}", r.origin, r.reason, r.message);
+        });
+  } catch (const std::invalid_argument& e) {
+    spdlog::error("{}", e.what());
+    return kExitBadInput;
   } catch (const std::runtime_error& e) {
     spdlog::error("{}", e.what());
     return kExitBadInput;
   }
   const bus::Participant participant(o.domain);
-  const bus::OrbitStateWriter writer(participant);
-  if (o.wait_for_readers > 0 &&
-      !writer.wait_for_readers(o.wait_for_readers,
-                               std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                   std::chrono::duration<double>(o.discovery_timeout_s)))) {
-    // The writer is transient-local, so a reader that joins later still gets the history; say
-    // so rather than fail.
-    spdlog::warn(
-        "no {} reader(s) of OrbitState on domain {} after {:.0f} s; publishing anyway "
-        "(transient-local: late readers get the history)",
-        o.wait_for_readers, o.domain, o.discovery_timeout_s);
-  }
-  const bool on_terminal = ::isatty(STDERR_FILENO) != 0;
+  const bus::OrbitStateWriter state_writer(participant);
+  const bus::ElementSetWriter element_set_writer(participant);
+  // Before the first record of each topic, wait for its readers (an argusd reads both; another
+  // consumer may read one): records written before a reader matched reach it only through the
+  // writer's transient-local history, which keeps the last kOrbitStateDepth per object.
+  bool states_waited = false;
+  bool element_sets_waited = false;
+  auto wait_for_readers = [&](const auto& writer, const char* topic, bool& waited) {
+    if (waited || o.wait_for_readers == 0) return;
+    waited = true;
+    if (!writer.wait_for_readers(o.wait_for_readers, as_duration(o.discovery_timeout_s))) {
+      spdlog::warn(
+          "no {} reader(s) of {} on domain {} after {:.0f} s; publishing anyway "
+          "(transient-local: late readers get the last {} records of each object)",
+          o.wait_for_readers, topic, o.domain, o.discovery_timeout_s, bus::qos::kOrbitStateDepth);
+    }
+  };
+  // Keep-last per object: a reader that has not yet acknowledged an object's older records
+  // loses them when the writer's history of that object overflows (DDS-NOTES.md). So once any
+  // object has half a history's depth written since the last acknowledgment, wait for it. A
+  // catalog snapshot (many objects, few records each) never waits; one object's long history
+  // waits every kOrbitStateDepth / 2 records.
+  std::map<std::string, int, std::less<>> unacknowledged_per_object;
+  auto pace_object = [&](const std::string& object_id) {
+    if (++unacknowledged_per_object[object_id] < bus::qos::kOrbitStateDepth / 2) return;
+    const auto timeout = as_duration(o.linger_s);
+    if (!state_writer.wait_for_acknowledgments(timeout) ||
+        !element_set_writer.wait_for_acknowledgments(timeout)) {
+      spdlog::warn("readers did not acknowledge within {:.0f} s; going on", o.linger_s);
+    }
+    unacknowledged_per_object.clear();
+  };
+  ReplayProgress progress;
   const auto wall_start = std::chrono::steady_clock::now();
-  auto last_progress = wall_start;
+  std::optional<astro::Epoch> first_epoch;
   std::size_t published = 0;
   std::size_t failed = 0;
-  for (const auto& input : states) {
+  std::uint64_t sequence = 0;
+  while (const auto input = inputs->next()) {
+    const astro::Epoch epoch = input->record.state.epoch;
+    if (!first_epoch) first_epoch = epoch;
     if (o.rate > 0.0 && !o.max) {
       // Pace by epoch: the first OD goes at once, the others at their scaled epoch offsets.
-      const double sim_s =
-          input.record.state.epoch.seconds_since(states.front().record.state.epoch);
-      const auto due = wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                        std::chrono::duration<double>(sim_s / o.rate));
-      std::this_thread::sleep_until(due);
+      std::this_thread::sleep_until(wall_start +
+                                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                        as_duration(epoch.seconds_since(*first_epoch) / o.rate)));
     }
     try {
-      writer.write(input.record);
+      if (input->tle) {
+        wait_for_readers(element_set_writer, "ElementSet", element_sets_waited);
+        element_set_writer.write({*input->tle, input->origin, ++sequence});
+      } else {
+        wait_for_readers(state_writer, "OrbitState", states_waited);
+        state_writer.write(input->record);
+      }
       ++published;
+      pace_object(input->record.object_id);
     } catch (const std::exception& e) {
       ++failed;
-      spdlog::warn("{}: not published: {}", input.origin, e.what());
+      spdlog::warn("{}: not published: {}", input->origin, e.what());
     }
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_progress > std::chrono::seconds(2)) {
-      last_progress = now;
-      const double elapsed = std::chrono::duration<double>(now - wall_start).count();
-      const double per_s = static_cast<double>(published) / elapsed;
-      const double eta = per_s > 0 ? static_cast<double>(states.size() - published) / per_s : 0.0;
-      const auto line =
-          fmt::format("replay: {}/{} published ({:.0f}/s, ETA {:.0f} s), epoch {}", published,
-                      states.size(), per_s, eta, input.record.state.epoch.to_utc_iso(0));
-      if (on_terminal) {
-        std::fprintf(stderr, "\r%s", line.c_str());
-      } else {
-        spdlog::info("{}", line);
-      }
-    }
+    progress.update(*inputs, published, epoch);
   }
-  if (on_terminal) {
-    std::fprintf(stderr, "\n");
-  }
+  progress.finish();
   // Stay until readers acknowledged everything: leaving earlier would lose the tail
   // (DDS-NOTES.md).
-  const bool acknowledged =
-      writer.wait_for_acknowledgments(std::chrono::duration_cast<std::chrono::nanoseconds>(
-          std::chrono::duration<double>(o.linger_s)));
-  spdlog::info("replay: {} published, {} rejected lines, {} not published{}", published, rejected,
-               failed, acknowledged ? ", all acknowledged" : ", NOT all acknowledged in time");
+  const auto linger = as_duration(o.linger_s);
+  const bool acknowledged = state_writer.wait_for_acknowledgments(linger) &&
+                            element_set_writer.wait_for_acknowledgments(linger);
+  spdlog::info(
+      "replay: {} published, {} rejected, {} not published, {} skipped before --from, {} "
+      "thinned by --sample-every{}",
+      published, rejected, failed, inputs->skipped_before_from(), inputs->skipped_by_sampling(),
+      acknowledged ? ", all acknowledged" : ", NOT all acknowledged in time");
   return failed == 0 && acknowledged ? kExitOk : kExitRuntimeFailure;
 }
 
@@ -105,8 +176,13 @@ int run_replay(const ReplayOptions& o) {
 void add_replay_command(CLI::App& root, int& exit_code) {
   auto o = std::make_shared<ReplayOptions>();
   auto* cmd = root.add_subcommand(
-      "replay", "Publish state JSON Lines archives to DDS (topic OrbitState) in epoch order");
-  cmd->add_option("inputs", o->inputs, "State JSON Lines files (DESIGN.md contract)")
+      "replay",
+      "Publish archives to DDS in epoch order: states on OrbitState, TLEs and SGP4 OMMs on "
+      "ElementSet (streamed: bounded memory whatever the file size)");
+  cmd->add_option("inputs", o->inputs,
+                  "Archives recognised by content: state JSON Lines (DESIGN.md contract), TLE "
+                  "files, CCSDS OPM/OMM/OEM in KVN or XML; merged in epoch order (each file in "
+                  "epoch order)")
       ->required()
       ->check(CLI::ExistingFile);
   auto* rate = cmd->add_option("--rate", o->rate,
@@ -115,8 +191,15 @@ void add_replay_command(CLI::App& root, int& exit_code) {
                    ->check(CLI::PositiveNumber);
   cmd->add_flag("--max", o->max, "As fast as possible (the default)")->excludes(rate);
   cmd->add_option("--domain", o->domain, "DDS domain id")->capture_default_str();
+  cmd->add_option("--from", o->from_utc,
+                  "Resume: skip records before this UTC epoch (ISO-8601, e.g. "
+                  "2021-12-20T00:00:00Z)");
+  cmd->add_option("--sample-every", o->sample_every,
+                  "Per object, publish one record per interval (90s, 30m, 8h, 2d): OD-like "
+                  "sampling of a dense ephemeris such as an OEM");
   cmd->add_option("--wait-for-readers", o->wait_for_readers,
-                  "Wait for this many OrbitState readers before publishing (0: do not wait)")
+                  "Before the first record of each topic (OrbitState, ElementSet), wait for this "
+                  "many of its readers (0: do not wait)")
       ->capture_default_str();
   cmd->add_option("--discovery-timeout", o->discovery_timeout_s,
                   "How long to wait for those readers [s]")

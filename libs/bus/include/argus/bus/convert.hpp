@@ -16,6 +16,11 @@
 //   "bad-covariance"  a covariance that is neither empty nor 21 values, or a negative variance
 //   "bad-sequence"    a sequence longer than its IDL bound, or with a null buffer
 //   "inconsistent-report" report_json names another report or object than the typed fields
+//   "bad-elements"    an element set outside SGP4's domain (eccentricity not in [0, 1), mean
+//                     motion <= 0, inclination not in [0, 180] deg, classification not U/C/S,
+//                     epoch year not 1957..2099 or day of year not in [1, 367))
+//   "inconsistent-element-set" object_id is not the catalog number, or epoch_tai_ns is not the
+//                     TLE epoch (year, day) within 1 ms
 // Cyclone refuses to serialize out-of-range enums and over-long sequences, but a foreign or
 // buggy peer is not Cyclone, and the reader must never crash on what arrives.
 #include <array>
@@ -26,6 +31,7 @@
 #include "argus.h"
 #include "argus/bus/error.hpp"
 #include "argus/io/records.hpp"
+#include "argus/io/tle.hpp"
 
 namespace argus::bus {
 
@@ -109,5 +115,25 @@ class TrackEventSample {
 };
 
 Converted<io::TrackEvent> to_record(const argus_TrackEvent& sample);
+
+// What travels on the ElementSet topic: a TLE (or SGP4 OMM) with the producer's bookkeeping.
+struct ElementSetRecord {
+  io::Tle tle;  // line_number is not carried (0 on receipt)
+  std::string source;
+  std::uint64_t od_sequence = 0;
+};
+
+class ElementSetSample {
+ public:
+  explicit ElementSetSample(const ElementSetRecord& record);
+  ElementSetSample(const ElementSetSample&) = delete;
+  ElementSetSample& operator=(const ElementSetSample&) = delete;
+  const argus_ElementSet& get() const { return sample_; }
+
+ private:
+  argus_ElementSet sample_{};
+};
+
+Converted<ElementSetRecord> to_record(const argus_ElementSet& sample);
 
 }  // namespace argus::bus

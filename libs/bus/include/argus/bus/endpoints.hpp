@@ -1,5 +1,5 @@
 #pragma once
-// Typed endpoints of the three Argus topics (DESIGN.md, "DDS contract"): writers take records,
+// Typed endpoints of the four Argus topics (DESIGN.md, "DDS contract"): writers take records,
 // readers return records or ConversionErrors. QoS comes from qos.hpp, conversion from
 // convert.hpp.
 //
@@ -32,6 +32,7 @@ namespace argus::bus {
 inline constexpr const char* kOrbitStateTopic = "argus_OrbitState";
 inline constexpr const char* kManeuverReportTopic = "argus_ManeuverReport";
 inline constexpr const char* kTrackEventTopic = "argus_TrackEvent";
+inline constexpr const char* kElementSetTopic = "argus_ElementSet";
 
 struct EndpointOptions {
   std::string topic_name;               // empty: the contract's topic name
@@ -78,6 +79,17 @@ struct TrackEventTopic {
   static constexpr const char* kName = kTrackEventTopic;
   static Qos writer_qos() { return qos::track_events_writer(); }
   static Qos reader_qos() { return qos::track_events_reader(); }
+};
+
+// Element sets are ODs too (mean elements instead of a state): the same QoS as OrbitState.
+struct ElementSetTopic {
+  using Record = ElementSetRecord;
+  using Wire = argus_ElementSet;
+  using Sample = ElementSetSample;
+  static const dds_topic_descriptor_t& descriptor() { return argus_ElementSet_desc; }
+  static constexpr const char* kName = kElementSetTopic;
+  static Qos writer_qos() { return qos::orbit_states_writer(); }
+  static Qos reader_qos() { return qos::orbit_states_reader(); }
 };
 
 }  // namespace detail
@@ -140,6 +152,8 @@ using ManeuverReportWriter = TypedWriter<detail::ManeuverReportTopic>;
 using ManeuverReportReader = TypedReader<detail::ManeuverReportTopic>;
 using TrackEventWriter = TypedWriter<detail::TrackEventTopic>;
 using TrackEventReader = TypedReader<detail::TrackEventTopic>;
+using ElementSetWriter = TypedWriter<detail::ElementSetTopic>;
+using ElementSetReader = TypedReader<detail::ElementSetTopic>;
 
 // What OrbitStateReader::take() returns per sample.
 using TakeResult = OrbitStateReader::Result;
@@ -151,5 +165,7 @@ extern template class TypedWriter<detail::ManeuverReportTopic>;
 extern template class TypedReader<detail::ManeuverReportTopic>;
 extern template class TypedWriter<detail::TrackEventTopic>;
 extern template class TypedReader<detail::TrackEventTopic>;
+extern template class TypedWriter<detail::ElementSetTopic>;
+extern template class TypedReader<detail::ElementSetTopic>;
 
 }  // namespace argus::bus

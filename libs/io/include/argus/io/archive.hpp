@@ -20,6 +20,7 @@
 // allows it: with the next TLE set or JSON line; a CCSDS file is one message, so its first error
 // ends that file.
 #include <cstddef>
+#include <cstdint>
 #include <istream>
 #include <memory>
 #include <optional>
@@ -57,6 +58,9 @@ class ArchiveReader {
   virtual std::optional<ArchiveItem> next() = 0;
   ArchiveFormat format() const { return format_; }
   const std::string& name() const { return name_; }
+  // Bytes of the source consumed so far (read ahead in 64 KiB blocks; a CCSDS message is read
+  // whole at open), for progress; 0 when the source cannot tell (a pipe).
+  virtual std::uint64_t bytes_consumed() const = 0;
 
  protected:
   ArchiveReader(ArchiveFormat format, std::string name) : format_(format), name_(std::move(name)) {}
