@@ -10,6 +10,7 @@
 #include "argus/io/report_jsonl.hpp"
 #include "argus/io/state_jsonl.hpp"
 #include "migration.hpp"
+#include "residual_checks.hpp"
 
 namespace argus::store::detail {
 
@@ -69,8 +70,39 @@ CREATE TABLE commit_log (
 CREATE INDEX commit_log_by_time ON commit_log (committed_at);
 )sql";
 
+// Version 2: nothing to change (version 1 already has the track columns SQLite added in its
+// version 2); a recorded no-op step so that both backends count versions alike from here on.
+constexpr std::string_view kSchemaV2 = R"sql(
+COMMENT ON TABLE tracks IS 'pipeline_state_version and pending_epoch_tai_ns: since version 1'
+)sql";
+
+// Version 3 (issue 7): the residual history, as SQLite schema version 3. double precision holds
+// NaN (ordered above every number, so ">= 0" would pass it): the checks name it; +infinity (a
+// singular covariance) is kept.
+constexpr std::string_view kSchemaV3 = R"sql(
+CREATE TABLE residuals (
+  object_id             text             NOT NULL CHECK (length(object_id) > 0),
+  epoch_tai_ns          bigint           NOT NULL,
+  previous_epoch_tai_ns bigint           NOT NULL,
+  comparison            text             NOT NULL CHECK (length(comparison) > 0),
+  test                  text             NOT NULL,
+  distance_sigma        double precision NOT NULL
+                        CHECK (distance_sigma >= 0 AND distance_sigma <> 'NaN'),
+  threshold_sigma       double precision NOT NULL
+                        CHECK (threshold_sigma >= 0 AND threshold_sigma <> 'NaN'),
+  position_residual_m   double precision NOT NULL
+                        CHECK (position_residual_m >= 0 AND position_residual_m <> 'NaN'),
+  velocity_residual_mps double precision NOT NULL
+                        CHECK (velocity_residual_mps >= 0 AND velocity_residual_mps <> 'NaN'),
+  verdict               text             NOT NULL CHECK (length(verdict) > 0),
+  PRIMARY KEY (object_id, epoch_tai_ns, previous_epoch_tai_ns, comparison)
+);
+)sql";
+
 constexpr std::array kMigrations = {
     Migration{1, "create reports, tracks, events and the commit log", kSchemaV1},
+    Migration{2, "align version numbers with the SQLite schema", kSchemaV2},
+    Migration{3, "residual history", kSchemaV3},
 };
 static_assert(versions_are_consecutive(kMigrations), "migration versions must be 1, 2, 3...");
 
@@ -97,6 +129,8 @@ constexpr const char* kUpsertTrack = "upsert_track";
 constexpr const char* kInsertEvent = "insert_event";
 constexpr const char* kLogCommit = "log_commit";
 constexpr const char* kQueryReports = "query_reports";
+constexpr const char* kUpsertResidual = "upsert_residual";
+constexpr const char* kQueryResiduals = "query_residuals";
 
 // PostgreSQL text is UTF-8 without NUL. Event texts come from hostile inputs (a file line, a
 // DDS sample): invalid UTF-8 and NUL bytes are replaced by U+FFFD rather than failing the whole
@@ -176,6 +210,12 @@ class PostgresStore final : public Store {
              "'");
       }
     }
+    for (const ResidualRecord& r : batch.residuals) {
+      if (const auto why = residual_refusal(r)) {
+        fail("commit: " + *why + " [residual of object '" + r.object_id + "' at " +
+             r.epoch.to_utc_iso() + "]");
+      }
+    }
     // Exactly once across reconnections: the transaction also writes a fresh token to the
     // commit log. If the connection breaks while COMMIT is in flight (libpqxx: in_doubt_error),
     // the outcome is unknown; after reconnecting, the token's presence says whether it landed,
@@ -191,6 +231,7 @@ class PostgresStore final : public Store {
       write_reports(tx, batch.reports);
       write_tracks(tx, batch.tracks);
       write_events(tx, batch.events);
+      write_residuals(tx, batch.residuals);
       tx.exec_prepared0(kLogCommit, token);
       tx.commit();
     });
@@ -327,6 +368,66 @@ class PostgresStore final : public Store {
     return result;
   }
 
+  std::vector<ResidualRecord> residuals(const std::string& object_id,
+                                        std::optional<astro::Epoch> since,
+                                        std::optional<astro::Epoch> until,
+                                        std::size_t limit) override {
+    refuse_unstorable_key(object_id, "object id");
+    const auto epoch_text = [](const std::optional<astro::Epoch>& epoch) {
+      return epoch ? std::optional<std::string>(std::to_string(epoch->tai_ns())) : std::nullopt;
+    };
+    const std::optional<std::string> since_text = epoch_text(since);
+    const std::optional<std::string> until_text = epoch_text(until);
+    const std::optional<std::string> limit_text =
+        limit > 0
+            ? std::optional<std::string>(std::to_string(std::min<std::uint64_t>(
+                  limit, static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))))
+            : std::nullopt;
+    const std::lock_guard lock(mutex_);
+    std::vector<ResidualRecord> result;
+    with_reconnect("read residuals", [&](bool) {
+      result.clear();
+      pqxx::read_transaction tx(*connection_);
+      const pqxx::result rows = tx.exec_prepared(kQueryResiduals, object_id, nullable(since_text),
+                                                 nullable(until_text), nullable(limit_text));
+      for (const auto& row : rows) {
+        ResidualRecord r;
+        r.object_id = row[0].c_str();
+        r.epoch = astro::Epoch::from_tai_ns(row[1].as<std::int64_t>());
+        r.previous_epoch = astro::Epoch::from_tai_ns(row[2].as<std::int64_t>());
+        r.comparison = row[3].c_str();
+        r.test = row[4].c_str();
+        r.distance_sigma = row[5].as<double>();
+        r.threshold_sigma = row[6].as<double>();
+        r.position_residual_m = row[7].as<double>();
+        r.velocity_residual_mps = row[8].as<double>();
+        r.verdict = row[9].c_str();
+        result.push_back(std::move(r));
+      }
+    });
+    return result;
+  }
+
+  std::vector<ObjectReportSummary> report_summaries() override {
+    const std::lock_guard lock(mutex_);
+    std::vector<ObjectReportSummary> result;
+    with_reconnect("summarise reports", [&](bool) {
+      result.clear();
+      pqxx::read_transaction tx(*connection_);
+      const pqxx::result rows = tx.exec(
+          "SELECT object_id, count(*), max(detected_after_tai_ns) FROM reports "
+          "GROUP BY object_id ORDER BY object_id COLLATE \"C\"");
+      for (const auto& row : rows) {
+        ObjectReportSummary summary;
+        summary.object_id = row[0].c_str();
+        summary.report_count = row[1].as<std::uint64_t>();
+        summary.last_detected_after = astro::Epoch::from_tai_ns(row[2].as<std::int64_t>());
+        result.push_back(std::move(summary));
+      }
+    });
+    return result;
+  }
+
   int schema_version() override {
     const std::lock_guard lock(mutex_);
     int version = 0;
@@ -384,6 +485,33 @@ ON CONFLICT (object_id) DO UPDATE SET
     connection_->prepare(kInsertEvent, R"sql(
 INSERT INTO events (object_id, epoch_tai_ns, kind, reason, detail, source, json)
 VALUES ($1, $2::bigint, $3, $4, $5, $6, $7)
+)sql");
+    connection_->prepare(kUpsertResidual, R"sql(
+INSERT INTO residuals (object_id, epoch_tai_ns, previous_epoch_tai_ns, comparison, test,
+                       distance_sigma, threshold_sigma, position_residual_m,
+                       velocity_residual_mps, verdict)
+VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10)
+ON CONFLICT (object_id, epoch_tai_ns, previous_epoch_tai_ns, comparison) DO UPDATE SET
+  test = excluded.test,
+  distance_sigma = excluded.distance_sigma,
+  threshold_sigma = excluded.threshold_sigma,
+  position_residual_m = excluded.position_residual_m,
+  velocity_residual_mps = excluded.velocity_residual_mps,
+  verdict = excluded.verdict
+)sql");
+    // The newest $4 (all when NULL), then back in epoch order; comparisons order byte-wise as in
+    // the SQLite store.
+    connection_->prepare(kQueryResiduals, R"sql(
+SELECT * FROM (
+  SELECT object_id, epoch_tai_ns, previous_epoch_tai_ns, comparison, test, distance_sigma,
+         threshold_sigma, position_residual_m, velocity_residual_mps, verdict
+  FROM residuals
+  WHERE object_id = $1
+    AND ($2::bigint IS NULL OR epoch_tai_ns >= $2::bigint)
+    AND ($3::bigint IS NULL OR epoch_tai_ns <= $3::bigint)
+  ORDER BY epoch_tai_ns DESC, previous_epoch_tai_ns DESC, comparison COLLATE "C" DESC
+  LIMIT $4::bigint) newest
+ORDER BY epoch_tai_ns, previous_epoch_tai_ns, comparison COLLATE "C"
 )sql");
     connection_->prepare(kLogCommit, "INSERT INTO commit_log (token) VALUES ($1)");
     // COLLATE "C": report ids order byte-wise, as in the SQLite store.
@@ -522,6 +650,18 @@ LIMIT $6::bigint
         tx.exec_prepared0(kInsertEvent, storable_text(e.object_id), nullable(epoch),
                           storable_text(e.kind), storable_text(e.reason), storable_text(e.detail),
                           storable_text(e.source), column_json(io::event_to_json(e)));
+      });
+    }
+  }
+
+  void write_residuals(pqxx::work& tx, const std::vector<ResidualRecord>& residuals) {
+    for (const ResidualRecord& r : residuals) {
+      write_record("residual of object '" + r.object_id + "' at " + r.epoch.to_utc_iso(), [&] {
+        refuse_unstorable_key(r.object_id, "object id");
+        refuse_unstorable_key(r.comparison, "comparison");
+        tx.exec_prepared0(kUpsertResidual, r.object_id, r.epoch.tai_ns(), r.previous_epoch.tai_ns(),
+                          r.comparison, storable_text(r.test), r.distance_sigma, r.threshold_sigma,
+                          r.position_residual_m, r.velocity_residual_mps, storable_text(r.verdict));
       });
     }
   }

@@ -60,9 +60,30 @@ ALTER TABLE tracks ADD COLUMN pipeline_state_version INTEGER NOT NULL DEFAULT 0
 ALTER TABLE tracks ADD COLUMN pending_epoch_tai_ns INTEGER;
 )sql";
 
+// Version 3 (issue 7): the residual history, one row per jump test of an OD pair (what the
+// dashboard and `argus plot` draw). The natural key makes a replay upsert, not duplicate. NaN
+// cannot reach a REAL column of SQLite (it binds as NULL, refused by NOT NULL); +infinity (a
+// singular covariance) is kept.
+constexpr std::string_view kSchemaV3 = R"sql(
+CREATE TABLE residuals (
+  object_id             TEXT    NOT NULL CHECK (length(object_id) > 0),
+  epoch_tai_ns          INTEGER NOT NULL,
+  previous_epoch_tai_ns INTEGER NOT NULL,
+  comparison            TEXT    NOT NULL CHECK (length(comparison) > 0),
+  test                  TEXT    NOT NULL,
+  distance_sigma        REAL    NOT NULL CHECK (distance_sigma >= 0),
+  threshold_sigma       REAL    NOT NULL CHECK (threshold_sigma >= 0),
+  position_residual_m   REAL    NOT NULL CHECK (position_residual_m >= 0),
+  velocity_residual_mps REAL    NOT NULL CHECK (velocity_residual_mps >= 0),
+  verdict               TEXT    NOT NULL CHECK (length(verdict) > 0),
+  PRIMARY KEY (object_id, epoch_tai_ns, previous_epoch_tai_ns, comparison)
+) STRICT;
+)sql";
+
 constexpr std::array kMigrations = {
     Migration{1, "create reports, tracks and events", kSchemaV1},
     Migration{2, "track pipeline state version and pending jump epoch", kSchemaV2},
+    Migration{3, "residual history", kSchemaV3},
 };
 
 static_assert(versions_are_consecutive(kMigrations),

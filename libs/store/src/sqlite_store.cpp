@@ -6,6 +6,7 @@
 
 #include "argus/io/report_jsonl.hpp"
 #include "argus/io/state_jsonl.hpp"
+#include "residual_checks.hpp"
 #include "sqlite_handle.hpp"
 #include "sqlite_migrations.hpp"
 
@@ -66,6 +67,21 @@ INSERT INTO events (object_id, epoch_tai_ns, kind, reason, detail, source, json)
 VALUES (:object_id, :epoch_tai_ns, :kind, :reason, :detail, :source, :json)
 )sql";
 
+constexpr std::string_view kUpsertResidual = R"sql(
+INSERT INTO residuals (object_id, epoch_tai_ns, previous_epoch_tai_ns, comparison, test,
+                       distance_sigma, threshold_sigma, position_residual_m,
+                       velocity_residual_mps, verdict)
+VALUES (:object_id, :epoch_tai_ns, :previous_epoch_tai_ns, :comparison, :test, :distance_sigma,
+        :threshold_sigma, :position_residual_m, :velocity_residual_mps, :verdict)
+ON CONFLICT (object_id, epoch_tai_ns, previous_epoch_tai_ns, comparison) DO UPDATE SET
+  test = excluded.test,
+  distance_sigma = excluded.distance_sigma,
+  threshold_sigma = excluded.threshold_sigma,
+  position_residual_m = excluded.position_residual_m,
+  velocity_residual_mps = excluded.velocity_residual_mps,
+  verdict = excluded.verdict
+)sql";
+
 class SqliteStore final : public Store {
  public:
   explicit SqliteStore(const std::string& path) : db_(path) {
@@ -104,6 +120,7 @@ class SqliteStore final : public Store {
       write_reports(batch.reports);
       write_tracks(batch.tracks);
       write_events(batch.events);
+      write_residuals(batch.residuals);
       transaction.commit();
     } catch (const StoreError&) {
       throw;
@@ -239,6 +256,76 @@ class SqliteStore final : public Store {
     return result;
   }
 
+  std::vector<ResidualRecord> residuals(const std::string& object_id,
+                                        std::optional<astro::Epoch> since,
+                                        std::optional<astro::Epoch> until,
+                                        std::size_t limit) override {
+    // The newest `limit` (by key, descending), then put back in epoch order.
+    std::string inner =
+        "SELECT object_id, epoch_tai_ns, previous_epoch_tai_ns, comparison, test, "
+        "distance_sigma, threshold_sigma, position_residual_m, velocity_residual_mps, verdict "
+        "FROM residuals WHERE object_id = :object_id";
+    if (since) {
+      inner += " AND epoch_tai_ns >= :since_tai_ns";
+    }
+    if (until) {
+      inner += " AND epoch_tai_ns <= :until_tai_ns";
+    }
+    inner += " ORDER BY epoch_tai_ns DESC, previous_epoch_tai_ns DESC, comparison DESC";
+    if (limit > 0) {
+      inner += " LIMIT :limit";
+    }
+    const std::string sql =
+        "SELECT * FROM (" + inner + ") ORDER BY epoch_tai_ns, previous_epoch_tai_ns, comparison";
+
+    const std::lock_guard lock(mutex_);
+    Statement select(db_, sql, "read residuals");
+    select.bind(":object_id", object_id);
+    if (since) {
+      select.bind(":since_tai_ns", since->tai_ns());
+    }
+    if (until) {
+      select.bind(":until_tai_ns", until->tai_ns());
+    }
+    if (limit > 0) {
+      select.bind(":limit", to_sql_limit(limit));
+    }
+    std::vector<ResidualRecord> result;
+    while (select.step()) {
+      ResidualRecord r;
+      r.object_id = select.column_text(0);
+      r.epoch = astro::Epoch::from_tai_ns(select.column_int64(1));
+      r.previous_epoch = astro::Epoch::from_tai_ns(select.column_int64(2));
+      r.comparison = select.column_text(3);
+      r.test = select.column_text(4);
+      r.distance_sigma = select.column_double(5);
+      r.threshold_sigma = select.column_double(6);
+      r.position_residual_m = select.column_double(7);
+      r.velocity_residual_mps = select.column_double(8);
+      r.verdict = select.column_text(9);
+      result.push_back(std::move(r));
+    }
+    return result;
+  }
+
+  std::vector<ObjectReportSummary> report_summaries() override {
+    const std::lock_guard lock(mutex_);
+    // One pass over the reports_by_object index.
+    Statement select(db_,
+                     "SELECT object_id, count(*), max(detected_after_tai_ns) FROM reports "
+                     "GROUP BY object_id ORDER BY object_id",
+                     "summarise reports");
+    std::vector<ObjectReportSummary> result;
+    while (select.step()) {
+      ObjectReportSummary summary;
+      summary.object_id = select.column_text(0);
+      summary.report_count = static_cast<std::uint64_t>(select.column_int64(1));
+      summary.last_detected_after = astro::Epoch::from_tai_ns(select.column_int64(2));
+      result.push_back(std::move(summary));
+    }
+    return result;
+  }
+
   int schema_version() override {
     const std::lock_guard lock(mutex_);
     return read_schema_version(db_);
@@ -318,6 +405,31 @@ class SqliteStore final : public Store {
         insert.bind(":source", e.source);
         insert.bind(":json", to_column_json(io::event_to_json(e)));
         insert.run();
+      });
+    }
+  }
+
+  void write_residuals(const std::vector<ResidualRecord>& residuals) {
+    if (residuals.empty()) {
+      return;
+    }
+    Statement upsert(db_, kUpsertResidual, "commit: upsert residual");
+    for (const ResidualRecord& r : residuals) {
+      write_record("residual of object '" + r.object_id + "' at " + r.epoch.to_utc_iso(), [&] {
+        if (const auto why = residual_refusal(r)) {
+          throw StoreError("sqlite store " + db_.path() + ": commit: " + *why);
+        }
+        upsert.bind(":object_id", r.object_id);
+        upsert.bind(":epoch_tai_ns", r.epoch.tai_ns());
+        upsert.bind(":previous_epoch_tai_ns", r.previous_epoch.tai_ns());
+        upsert.bind(":comparison", r.comparison);
+        upsert.bind(":test", r.test);
+        upsert.bind(":distance_sigma", r.distance_sigma);
+        upsert.bind(":threshold_sigma", r.threshold_sigma);
+        upsert.bind(":position_residual_m", r.position_residual_m);
+        upsert.bind(":velocity_residual_mps", r.velocity_residual_mps);
+        upsert.bind(":verdict", r.verdict);
+        upsert.run();
       });
     }
   }

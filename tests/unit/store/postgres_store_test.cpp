@@ -37,13 +37,18 @@ TEST(PostgresStoreSchema, FreshDatabaseReachesTheLatestVersionWithEveryTable) {
   ARGUS_POSTGRES_OR_SKIP();
   const TestSchema schema(testing_postgres::server_url());
   auto store = open_store(schema.url());
-  EXPECT_EQ(store->schema_version(), 1);
+  // The same version number as the SQLite store with the same features.
+  EXPECT_EQ(store->schema_version(), 3);
+  EXPECT_EQ(store->schema_version(), latest_sqlite_schema_version());
   EXPECT_EQ(
       texts(schema, "SELECT table_name FROM information_schema.tables WHERE table_schema = '" +
                         schema.name() + "' ORDER BY table_name"),
-      (std::vector<std::string>{"commit_log", "events", "reports", "schema_version", "tracks"}));
-  EXPECT_EQ(texts(schema, "SELECT description FROM schema_version"),
-            std::vector<std::string>{"create reports, tracks, events and the commit log"});
+      (std::vector<std::string>{"commit_log", "events", "reports", "residuals", "schema_version",
+                                "tracks"}));
+  EXPECT_EQ(texts(schema, "SELECT description FROM schema_version ORDER BY version"),
+            (std::vector<std::string>{"create reports, tracks, events and the commit log",
+                                      "align version numbers with the SQLite schema",
+                                      "residual history"}));
 }
 
 TEST(PostgresStoreSchema, ReopeningSkipsAppliedStepsAndKeepsTheData) {
@@ -52,10 +57,10 @@ TEST(PostgresStoreSchema, ReopeningSkipsAppliedStepsAndKeepsTheData) {
   open_store(schema.url())->commit({{make_report("r1", "90001", 1, "impulsive-1", 0.5)}, {}, {}});
   for (int i = 0; i < 2; ++i) {  // step 1 is plain CREATE TABLE: re-running it would fail
     auto store = open_store(schema.url());
-    EXPECT_EQ(store->schema_version(), 1);
+    EXPECT_EQ(store->schema_version(), 3);
     EXPECT_EQ(ids_of(store->query_reports({})), std::vector<std::string>{"r1"});
   }
-  EXPECT_EQ(texts(schema, "SELECT count(*) FROM schema_version"), std::vector<std::string>{"1"});
+  EXPECT_EQ(texts(schema, "SELECT count(*) FROM schema_version"), std::vector<std::string>{"3"});
 }
 
 TEST(PostgresStoreSchema, InstancesStartingTogetherMigrateOnce) {
@@ -69,9 +74,9 @@ TEST(PostgresStoreSchema, InstancesStartingTogetherMigrateOnce) {
         std::async(std::launch::async, [&] { return open_store(schema.url())->schema_version(); }));
   }
   for (auto& version : opened) {
-    EXPECT_EQ(version.get(), 1);
+    EXPECT_EQ(version.get(), 3);
   }
-  EXPECT_EQ(texts(schema, "SELECT count(*) FROM schema_version"), std::vector<std::string>{"1"});
+  EXPECT_EQ(texts(schema, "SELECT count(*) FROM schema_version"), std::vector<std::string>{"3"});
 }
 
 TEST(PostgresStoreSchema, RefusesADatabaseFromANewerArgus) {

@@ -91,11 +91,13 @@ TEST(SqliteStoreMigrations, FreshDatabaseReachesLatestVersionWithWalAndSchema) {
   const auto tables = raw.texts(
       "SELECT name FROM sqlite_master WHERE type = 'table' AND name NOT LIKE 'sqlite_%' "
       "ORDER BY name");
-  EXPECT_EQ(tables, (std::vector<std::string>{"events", "reports", "tracks"}));
+  EXPECT_EQ(tables, (std::vector<std::string>{"events", "reports", "residuals", "tracks"}));
   const auto indexes = raw.texts(
       "SELECT name FROM sqlite_master WHERE type = 'index' AND sql IS NOT NULL ORDER BY name");
+  // The residuals' primary key is their index (an automatic one, without SQL text).
   EXPECT_EQ(indexes, (std::vector<std::string>{"events_by_object", "reports_by_detected_after",
                                                "reports_by_object"}));
+  EXPECT_EQ(latest_sqlite_schema_version(), 3);
 }
 
 TEST(SqliteStoreMigrations, ReopeningKeepsVersionSchemaAndData) {

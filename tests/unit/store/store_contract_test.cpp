@@ -4,6 +4,7 @@
 // readers concurrent with a writer. Backend-specific behaviour is in sqlite_store_test.cpp and
 // postgres_store_test.cpp.
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <atomic>
 #include <cmath>
@@ -41,6 +42,28 @@ class StoreContract : public ::testing::TestWithParam<std::string> {
       return open_store(schema_->url());
     }
     return open_store("sqlite://" + dir_.file("store.db").string());
+  }
+
+  // Turns the store's database back into what the previous release left (SQLite schema version
+  // 2, PostgreSQL version 1): version 3 only added the residuals table, so dropping it and the
+  // version records gives exactly the older schema, with its data.
+  void downgrade_to_previous_release() {
+    if (schema_) {
+      pqxx::connection raw(schema_->url());
+      pqxx::work tx(raw);
+      tx.exec0("DROP TABLE residuals");
+      tx.exec0("DELETE FROM schema_version WHERE version >= 2");
+      tx.commit();
+      return;
+    }
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(dir_.file("store.db").c_str(), &db), SQLITE_OK);
+    char* error = nullptr;
+    const int rc = sqlite3_exec(db, "DROP TABLE residuals; PRAGMA user_version = 2;", nullptr,
+                                nullptr, &error);
+    EXPECT_EQ(rc, SQLITE_OK) << (error ? error : "");
+    sqlite3_free(error);
+    sqlite3_close(db);
   }
 
   // How each database words a CHECK constraint violation.
@@ -315,6 +338,163 @@ TEST_P(StoreContract, EventsAppendInOrderAndFilterByObject) {
   EXPECT_TRUE(store->events("nobody", 0).empty());
 }
 
+// A residual of `object` at `hours`, predicted from the OD 6 h earlier.
+ResidualRecord make_residual(const std::string& object, double hours, double distance_sigma,
+                             std::string verdict = "consistent") {
+  ResidualRecord r;
+  r.object_id = object;
+  r.epoch = at_hours(hours);
+  r.previous_epoch = at_hours(hours - 6);
+  r.comparison = "track";
+  r.test = "mahalanobis";
+  r.distance_sigma = distance_sigma;
+  r.threshold_sigma = 4.5;
+  r.position_residual_m = 125.5 * distance_sigma;
+  r.velocity_residual_mps = 0.0625 * distance_sigma;
+  r.verdict = std::move(verdict);
+  return r;
+}
+
+std::vector<double> distances_of(const std::vector<ResidualRecord>& residuals) {
+  std::vector<double> out;
+  out.reserve(residuals.size());
+  for (const auto& r : residuals) {
+    out.push_back(r.distance_sigma);
+  }
+  return out;
+}
+
+TEST_P(StoreContract, ResidualsRoundTripExactlyAcrossReopen) {
+  ResidualRecord odd = make_residual("90001", 12, 3.141592653589793, "jump-pending");
+  odd.epoch = astro::Epoch::from_tai_ns(kBaseTaiNs + 987654321);  // odd nanoseconds
+  odd.previous_epoch = astro::Epoch::from_tai_ns(kBaseTaiNs - 123456789);
+  odd.comparison = "post-jump";
+  odd.test = "tle";
+  odd.threshold_sigma = 0.0;  // a test without a chi-square threshold
+  odd.position_residual_m = 1.0 / 3.0;
+  odd.velocity_residual_mps = 2.0e-7;
+  // A singular residual covariance makes the distance infinite (maneuver/jump_test.cpp): kept.
+  ResidualRecord singular = make_residual("90001", 24, std::numeric_limits<double>::infinity());
+  {
+    auto store = open();
+    store->commit({{}, {}, {}, {odd, singular, make_residual("90002", 18, 1.5)}});
+  }
+  auto store = open();
+  const auto loaded = store->residuals("90001", std::nullopt, std::nullopt, 0);
+  ASSERT_EQ(loaded.size(), 2u);
+  const auto& a = loaded[0];
+  EXPECT_EQ(a.object_id, odd.object_id);
+  EXPECT_EQ(a.epoch, odd.epoch);
+  EXPECT_EQ(a.previous_epoch, odd.previous_epoch);
+  EXPECT_EQ(a.comparison, "post-jump");
+  EXPECT_EQ(a.test, "tle");
+  EXPECT_EQ(a.distance_sigma, odd.distance_sigma);  // bit for bit
+  EXPECT_EQ(a.threshold_sigma, 0.0);
+  EXPECT_EQ(a.position_residual_m, odd.position_residual_m);
+  EXPECT_EQ(a.velocity_residual_mps, odd.velocity_residual_mps);
+  EXPECT_EQ(a.verdict, "jump-pending");
+  EXPECT_TRUE(std::isinf(loaded[1].distance_sigma));
+  EXPECT_GT(loaded[1].distance_sigma, 0.0);
+  EXPECT_EQ(store->residuals("90002", std::nullopt, std::nullopt, 0).size(), 1u);
+  EXPECT_TRUE(store->residuals("nobody", std::nullopt, std::nullopt, 0).empty());
+}
+
+TEST_P(StoreContract, ResidualsOrderByEpochAndLimitKeepsTheNewest) {
+  auto store = open();
+  // Committed out of order, over two batches; two comparisons at one epoch (a confirming OD is
+  // tested against the jump and against the old track).
+  store->commit({{}, {}, {}, {make_residual("90001", 30, 3.0), make_residual("90001", 6, 1.0)}});
+  ResidualRecord old_track = make_residual("90001", 18, 2.5, "maneuver-confirmed");
+  old_track.comparison = "old-track";
+  old_track.previous_epoch = at_hours(6);
+  store->commit(
+      {{}, {}, {}, {make_residual("90001", 18, 2.0), old_track, make_residual("90001", 12, 1.5)}});
+  EXPECT_EQ(distances_of(store->residuals("90001", std::nullopt, std::nullopt, 0)),
+            (std::vector<double>{1.0, 1.5, 2.5, 2.0, 3.0}));  // epoch, then previous_epoch
+  // limit: the most recent ones, still oldest first.
+  EXPECT_EQ(distances_of(store->residuals("90001", std::nullopt, std::nullopt, 2)),
+            (std::vector<double>{2.0, 3.0}));
+  EXPECT_EQ(distances_of(store->residuals("90001", std::nullopt, std::nullopt, 100)).size(), 5u);
+  EXPECT_EQ(distances_of(store->residuals("90001", std::nullopt, std::nullopt,
+                                          std::numeric_limits<std::size_t>::max()))
+                .size(),
+            5u);
+}
+
+TEST_P(StoreContract, ResidualsSinceAndUntilAreInclusiveOnEpoch) {
+  auto store = open();
+  StoreBatch batch;
+  for (int i = 1; i <= 5; ++i) {
+    batch.residuals.push_back(make_residual("90001", 6.0 * i, i));
+  }
+  store->commit(batch);
+  EXPECT_EQ(distances_of(store->residuals("90001", at_hours(12), std::nullopt, 0)),
+            (std::vector<double>{2, 3, 4, 5}));
+  EXPECT_EQ(distances_of(store->residuals(
+                "90001", astro::Epoch::from_tai_ns(at_hours(12).tai_ns() + 1), std::nullopt, 0)),
+            (std::vector<double>{3, 4, 5}));
+  EXPECT_EQ(distances_of(store->residuals("90001", std::nullopt, at_hours(18), 0)),
+            (std::vector<double>{1, 2, 3}));
+  EXPECT_EQ(distances_of(store->residuals("90001", at_hours(12), at_hours(24), 0)),
+            (std::vector<double>{2, 3, 4}));
+  EXPECT_EQ(distances_of(store->residuals("90001", at_hours(12), at_hours(24), 1)),
+            (std::vector<double>{4}));
+  EXPECT_TRUE(store->residuals("90001", at_hours(31), std::nullopt, 0).empty());
+}
+
+TEST_P(StoreContract, ReplayedResidualsUpsertByTheirKey) {
+  auto store = open();
+  const StoreBatch batch{
+      {},
+      {},
+      {},
+      {make_residual("90001", 6, 1.0), make_residual("90001", 12, 9.0, "jump-pending")}};
+  store->commit(batch);
+  store->commit(batch);  // a replay of the same input
+  // The same pair decided again later (a restarted daemon re-reading its last input): one row,
+  // the latest values.
+  store->commit({{}, {}, {}, {make_residual("90001", 12, 9.5, "maneuver-confirmed")}});
+  const auto loaded = store->residuals("90001", std::nullopt, std::nullopt, 0);
+  ASSERT_EQ(loaded.size(), 2u);
+  EXPECT_EQ(loaded[1].distance_sigma, 9.5);
+  EXPECT_EQ(loaded[1].verdict, "maneuver-confirmed");
+  EXPECT_EQ(loaded[1].position_residual_m, 125.5 * 9.5);
+}
+
+TEST_P(StoreContract, ReportSummariesCountPerObjectInOneQuery) {
+  auto store = open();
+  store->commit({{make_report("a1", "90001", 1, "impulsive-1", 0.1),
+                  make_report("a2", "90001", 5, "impulsive-1", 0.2),
+                  make_report("b1", "90002", 3, "impulsive-1", 0.3)},
+                 {},
+                 {}});
+  const auto summaries = store->report_summaries();
+  ASSERT_EQ(summaries.size(), 2u);
+  EXPECT_EQ(summaries[0].object_id, "90001");
+  EXPECT_EQ(summaries[0].report_count, 2u);
+  EXPECT_EQ(summaries[0].last_detected_after, at_hours(5));
+  EXPECT_EQ(summaries[1].object_id, "90002");
+  EXPECT_EQ(summaries[1].report_count, 1u);
+  EXPECT_EQ(summaries[1].last_detected_after, at_hours(3));
+}
+
+TEST_P(StoreContract, ADatabaseOfThePreviousReleaseMigratesAndKeepsItsData) {
+  {
+    auto store = open();
+    store->commit({{make_report("old", "90001", 1, "impulsive-1", 0.5)}, {}, {}});
+  }
+  downgrade_to_previous_release();
+  if (HasFatalFailure()) {
+    return;
+  }
+  auto store = open();
+  EXPECT_EQ(store->schema_version(), 3);
+  EXPECT_EQ(ids_of(store->query_reports({})), std::vector<std::string>{"old"});
+  store->commit({{}, {}, {}, {make_residual("90001", 6, 1.25)}});
+  EXPECT_EQ(distances_of(store->residuals("90001", std::nullopt, std::nullopt, 0)),
+            std::vector<double>{1.25});
+}
+
 // A batch that fails anywhere writes nothing; what was there before stays.
 class StoreRollback : public StoreContract {
  protected:
@@ -349,6 +529,7 @@ class StoreRollback : public StoreContract {
     event.kind = "rejected";
     event.reason = "bad-epoch";
     batch.events = {event, event};
+    batch.residuals = {make_residual("90002", 2, 0.5)};
     return batch;
   }
 
@@ -369,11 +550,13 @@ class StoreRollback : public StoreContract {
     EXPECT_EQ(tracks[0].accepted_count, 5u);
     EXPECT_EQ(tracks[0].last_od.state.epoch, at_hours(1));
     EXPECT_EQ(store_->events(std::nullopt, 0).size(), 1u);
+    EXPECT_TRUE(store_->residuals("90002", std::nullopt, std::nullopt, 0).empty());
     // The store is still usable: a good batch then goes through whole.
     store_->commit(good_batch());
     EXPECT_EQ(ids_of(store_->query_reports({})), (std::vector<std::string>{"kept", "new"}));
     EXPECT_EQ(store_->track("90001")->accepted_count, 6u);
     EXPECT_EQ(store_->events(std::nullopt, 0).size(), 3u);
+    EXPECT_EQ(store_->residuals("90002", std::nullopt, std::nullopt, 0).size(), 1u);
   }
 
   std::unique_ptr<Store> store_;
@@ -416,12 +599,33 @@ TEST_P(StoreRollback, TrackHoldingAnotherObjectsOdIsRefused) {
   expect_rolled_back(bad, "'90006'");
 }
 
+TEST_P(StoreRollback, ResidualWithoutObjectIdIsRefused) {
+  StoreBatch bad = good_batch();
+  bad.residuals.push_back(make_residual("", 3, 1.0));
+  expect_rolled_back(bad, "empty object_id");
+}
+
+TEST_P(StoreRollback, ResidualWithNaNDistanceIsRefused) {
+  StoreBatch bad = good_batch();
+  bad.residuals.push_back(make_residual("90003", 3, std::numeric_limits<double>::quiet_NaN()));
+  expect_rolled_back(bad, "distance_sigma is NaN");
+}
+
+TEST_P(StoreRollback, ResidualWithNegativeNormIsRefused) {
+  StoreBatch bad = good_batch();
+  auto negative = make_residual("90003", 3, 1.0);
+  negative.position_residual_m = -1.0;
+  bad.residuals.push_back(negative);
+  expect_rolled_back(bad, "position_residual_m is negative");
+}
+
 TEST_P(StoreContract, EmptyBatchTouchesNothing) {
   auto store = open();
   store->commit({});
   EXPECT_TRUE(store->query_reports({}).empty());
   EXPECT_TRUE(store->tracks().empty());
   EXPECT_TRUE(store->events(std::nullopt, 0).empty());
+  EXPECT_TRUE(store->report_summaries().empty());
 }
 
 TEST_P(StoreContract, QueriesWhileCommittingSeeWholeBatches) {

@@ -41,13 +41,43 @@ struct ReportQuery {
   std::size_t limit = 0;  // 0 = no limit; results ordered by detected_after, report_id
 };
 
+// One jump test of one OD pair (pipeline::Decision), kept so that operators can see how far each
+// new OD fell from its prediction, against the threshold, over time (the dashboard's and `argus
+// plot`'s residual history). Key: (object_id, epoch, previous_epoch, comparison); a replay of the
+// same input upserts instead of duplicating (schema version 3).
+struct ResidualRecord {
+  std::string object_id;
+  astro::Epoch epoch;           // the new OD's
+  astro::Epoch previous_epoch;  // the OD the prediction was made from
+  std::string comparison;       // pipeline::Decision::comparison: "track", "post-jump", ...
+  std::string test;             // maneuver::JumpTestResult::test: "mahalanobis", "tle", ...
+  // sqrt(chi2), in sigmas; +infinity when the residual covariance was singular.
+  double distance_sigma = 0.0;
+  double threshold_sigma = 0.0;  // sqrt(threshold_chi2); 0 when the test has no such threshold
+  double position_residual_m = 0.0;
+  double velocity_residual_mps = 0.0;
+  std::string verdict;  // pipeline::Decision::verdict: "consistent", "jump-pending", ...
+};
+
+// Per object: how many reports it has and the latest detected_after among them.
+struct ObjectReportSummary {
+  std::string object_id;
+  std::uint64_t report_count = 0;
+  astro::Epoch last_detected_after;
+};
+
 // Everything one pipeline step produced, written in one transaction: it is durable when
 // commit() returns, and only then may the input be acknowledged.
 struct StoreBatch {
   std::vector<io::ManeuverReport> reports;  // upserted by report_id (a replay never duplicates)
   std::vector<TrackRecord> tracks;          // upserted by object_id
   std::vector<io::TrackEvent> events;       // appended
-  bool empty() const { return reports.empty() && tracks.empty() && events.empty(); }
+  // Upserted by (object_id, epoch, previous_epoch, comparison). The default initializer lets
+  // callers write {reports, tracks, events} without naming it.
+  std::vector<ResidualRecord> residuals = {};
+  bool empty() const {
+    return reports.empty() && tracks.empty() && events.empty() && residuals.empty();
+  }
 };
 
 // Thread safety: every method may be called from any thread. A Store serialises its calls
@@ -61,7 +91,8 @@ class Store {
   // All or nothing, durable on return (SQLite: WAL, synchronous=FULL). Throws StoreError, and
   // writes nothing of the batch, when any record is refused: an empty report_id, object_id or
   // model, a negative or NaN dv_total_mps, detected_after before detected_before, a track whose
-  // last_od names another object, an event without a kind; or when the database fails.
+  // last_od names another object, an event without a kind, a residual with an empty object_id,
+  // comparison or verdict or with a NaN or negative number; or when the database fails.
   virtual void commit(const StoreBatch& batch) = 0;
   virtual std::vector<io::ManeuverReport> query_reports(const ReportQuery& query) = 0;
   virtual std::optional<io::ManeuverReport> report(const std::string& report_id) = 0;
@@ -72,6 +103,16 @@ class Store {
   // limit > 0, the `limit` most recent ones (still oldest first); 0 = all.
   virtual std::vector<io::TrackEvent> events(const std::optional<std::string>& object_id,
                                              std::size_t limit) = 0;
+  // Residuals of one object ordered by epoch (then previous_epoch, comparison), with since <=
+  // epoch <= until when given. With a limit > 0, the `limit` most recent ones (still oldest
+  // first); 0 = all.
+  virtual std::vector<ResidualRecord> residuals(const std::string& object_id,
+                                                std::optional<astro::Epoch> since,
+                                                std::optional<astro::Epoch> until,
+                                                std::size_t limit) = 0;
+  // One row per object that has reports, ordered by object_id (one query, for the catalog
+  // view: no query per object).
+  virtual std::vector<ObjectReportSummary> report_summaries() = 0;
   // Schema version after migrations (for diagnostics and tests).
   virtual int schema_version() = 0;
 };
