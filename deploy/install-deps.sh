@@ -22,6 +22,9 @@ packages=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   # Vallado's SGP4 verification data ships here (tests/data keeps a copy)
   python3-sgp4
+  # the dashboard's end-to-end test drives Debian's Chromium (tests/e2e; Node.js and npm come
+  # with the machine, and playwright-core from the npm registry, pinned in its lock file)
+  chromium
 )
 
 missing=()

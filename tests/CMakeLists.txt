@@ -1,8 +1,9 @@
 # Tests: unit/<lib> (one GoogleTest suite per library, label "unit"), integration/ (real argusd
 # over real DDS on loopback, label "integration"), validation/ (published tables, label
-# "validation"), fuzz/ (libFuzzer targets, built by the `fuzz` preset).
+# "validation"), e2e/ (argusd's dashboard in headless Chromium, label "e2e"), fuzz/ (libFuzzer
+# targets, built by the `fuzz` preset).
 if(ARGUS_BUILD_TESTS)
-  foreach(dir unit integration validation)
+  foreach(dir unit integration validation e2e)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
       add_subdirectory(${dir})
     endif()

@@ -3,9 +3,10 @@
 # .ci/run calls. Steps:
 #   1. install the Debian packages (deploy/install-deps.sh; needs root or sudo)
 #   2. check formatting (clang-format, the repo's .clang-format)
-#   3. release build, then every ctest suite: unit, validation, and integration (the real argusd
+#   3. release build, then every ctest suite: unit, validation, integration (the real argusd
 #      and argus over real Cyclone DDS on loopback, deploy/cyclonedds-loopback.xml, with the
-#      tests' own domain ids; no DDS daemon is needed, Cyclone is brokerless)
+#      tests' own domain ids; no DDS daemon is needed, Cyclone is brokerless) and e2e (argusd's
+#      dashboard in headless Chromium through playwright-core, installed here by `npm ci`)
 #   4. ASan+UBSan build (preset dev), unit tests
 #   5. libFuzzer build (preset fuzz), every fuzz target for ARGUS_FUZZ_SECONDS (default 20)
 # Servers: a throw-away PostgreSQL 15 on 127.0.0.1 (tests/support/postgres-test-server.sh; its
@@ -45,6 +46,9 @@ echo "$ARGUS_TEST_POSTGRES_URL"
 step "3/5 release build and all tests"
 cmake --preset release >/dev/null
 cmake --build --preset release -j "$jobs"
+# tests/e2e: playwright-core (pinned in its package-lock.json; it downloads no browser) drives
+# Debian's chromium against the real argusd.
+(cd tests/e2e && npm ci --no-audit --no-fund)
 ctest --preset release -j "$jobs"
 
 if [ "${ARGUS_SKIP_SANITIZE:-0}" != 1 ]; then

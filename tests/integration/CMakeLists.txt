@@ -4,15 +4,15 @@
 set(argus_integration_definitions
   ARGUSD_BIN="$<TARGET_FILE:argusd>" ARGUS_BIN="$<TARGET_FILE:argus>")
 argus_add_test_suite(integration_daemon
-  SOURCES daemon_dds_test.cpp
+  SOURCES daemon_dds_test.cpp daemon_api_test.cpp
   LIBS argus::bus argus::store argus::io PkgConfig::HTTPLIB
   LABELS integration
   TIMEOUT 240
   ENVIRONMENT "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml"
   DEFINITIONS ${argus_integration_definitions} ARGUS_TEST_DOMAIN=72)
 argus_add_test_suite(integration_cli
-  SOURCES cli_test.cpp
-  LIBS argus::io
+  SOURCES cli_test.cpp query_plot_test.cpp
+  LIBS argus::store argus::io
   LABELS integration
   DEFINITIONS ${argus_integration_definitions})
 # Archives (TLE histories, OEMs) replayed over DDS against `argus detect` on the same files.

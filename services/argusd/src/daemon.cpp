@@ -5,65 +5,14 @@
 #include <chrono>
 #include <cmath>
 
+#include "argus/catalog_store/step_batch.hpp"
+
 namespace argus::argusd {
-
-pipeline::Track to_pipeline_track(const store::TrackRecord& record) {
-  pipeline::Track track;
-  track.object_id = record.object_id;
-  track.last_od = record.last_od;
-  track.accepted_count = record.accepted_count;
-  // The layout version is in the JSON too, so a backend that does not keep the column (or a
-  // row written before it existed, version 0 and an empty object) still restores correctly.
-  const int version = record.pipeline_state.is_object()
-                          ? record.pipeline_state.value("version", record.pipeline_state_version)
-                          : record.pipeline_state_version;
-  try {
-    pipeline::restore_track_state(track, record.pipeline_state, version);
-  } catch (const std::invalid_argument& e) {
-    // One unreadable track must not keep the daemon from starting: resume it from its head.
-    spdlog::error("{}; resuming the track from its last OD only", e.what());
-    track = pipeline::Track{};
-    track.object_id = record.object_id;
-    track.last_od = record.last_od;
-    track.accepted_count = record.accepted_count;
-  }
-  return track;
-}
-
-store::TrackRecord to_track_record(const pipeline::Track& track) {
-  store::TrackRecord record;
-  record.object_id = track.object_id;
-  record.last_od = track.last_od;
-  record.accepted_count = track.accepted_count;
-  record.pipeline_state = pipeline::track_state_to_json(track);
-  record.pipeline_state_version = pipeline::kTrackStateVersion;
-  if (track.pending) {
-    record.pending_epoch = track.pending->jump.od.state.epoch;
-  }
-  return record;
-}
 
 namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-// Adds one pipeline step to a batch: one record per object per batch (the latest state of the
-// track wins), reports and events appended.
-void add_step(store::StoreBatch& batch, pipeline::StepResult& step) {
-  if (step.updated_track) {
-    std::erase_if(batch.tracks, [&](const store::TrackRecord& t) {
-      return t.object_id == step.updated_track->object_id;
-    });
-    batch.tracks.push_back(to_track_record(*step.updated_track));
-  }
-  for (auto& report : step.reports) {
-    batch.reports.push_back(std::move(report));
-  }
-  for (auto& event : step.events) {
-    batch.events.push_back(std::move(event));
-  }
 }
 
 }  // namespace
@@ -79,7 +28,12 @@ Daemon::Daemon(DaemonConfig config, std::unique_ptr<store::Store> store)
       events_(participant_),
       stop_(participant_) {
   for (const auto& record : store_->tracks()) {
-    pipeline_.restore_track(to_pipeline_track(record));
+    std::string unreadable;
+    pipeline_.restore_track(catalog_store::to_pipeline_track(record, &unreadable));
+    if (!unreadable.empty()) {
+      // One unreadable track must not keep the daemon from starting: resumed from its head.
+      spdlog::error("{}; resuming the track from its last OD only", unreadable);
+    }
   }
 }
 
@@ -118,7 +72,7 @@ std::size_t Daemon::process_available() {
           d.test.position_residual_m, d.test.velocity_residual_mps, d.test.distance,
           std::sqrt(d.test.threshold_chi2), d.test.driver, d.verdict);
     }
-    add_step(batch, step);
+    catalog_store::add_step(batch, step);
   };
   for (auto& sample : samples) {
     counters_.states_in++;
@@ -147,7 +101,7 @@ std::size_t Daemon::process_available() {
   // Pending jumps the catalog's clock has passed by more than the timeout: unconfirmed reports.
   if (const auto now = pipeline_.latest_epoch()) {
     for (auto& step : pipeline_.flush_expired(*now)) {
-      add_step(batch, step);
+      catalog_store::add_step(batch, step);
     }
   }
   metrics_.observe_stage(Stage::Pipeline, seconds_since(pipeline_start));
@@ -203,7 +157,7 @@ void Daemon::run() {
   if (const auto now = pipeline_.latest_epoch()) {
     store::StoreBatch batch;
     for (auto& step : pipeline_.flush_expired(*now)) {
-      add_step(batch, step);
+      catalog_store::add_step(batch, step);
     }
     commit_and_publish(batch);
   }

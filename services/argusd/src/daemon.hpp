@@ -60,7 +60,4 @@ class Daemon {
   DaemonMetrics metrics_;
 };
 
-pipeline::Track to_pipeline_track(const store::TrackRecord& record);
-store::TrackRecord to_track_record(const pipeline::Track& track);
-
 }  // namespace argus::argusd

@@ -14,6 +14,7 @@ void add_propagate_command(CLI::App& root, int& exit_code);
 void add_detect_command(CLI::App& root, int& exit_code);
 void add_replay_command(CLI::App& root, int& exit_code);
 void add_query_command(CLI::App& root, int& exit_code);
+void add_plot_command(CLI::App& root, int& exit_code);
 void add_simulate_command(CLI::App& root, int& exit_code);
 void add_entry_command(CLI::App& root, int& exit_code);
 

@@ -1,15 +1,19 @@
 // `argus detect INPUT... --out REPORTS.jsonl [--config FILE] [--events EVENTS.jsonl]
-//  [--explain OBJECT] [--no-confirm]`: the catalog pipeline offline, on state JSON Lines and TLE
-// files, without DDS. Jumps still pending when the input ends are reported unconfirmed.
+//  [--explain OBJECT] [--no-confirm] [--store URL]`: the catalog pipeline offline, on state JSON
+// Lines and TLE files, without DDS. Jumps still pending when the input ends are reported
+// unconfirmed.
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <memory>
 
+#include "argus/catalog_store/step_batch.hpp"
 #include "argus/io/report_jsonl.hpp"
 #include "argus/pipeline/catalog_pipeline.hpp"
+#include "argus/store/store.hpp"
 #include "commands.hpp"
 #include "state_inputs.hpp"
 
@@ -23,6 +27,7 @@ struct DetectOptions {
   std::string events_path;
   std::string explain_object;
   bool no_confirm = false;
+  std::string store_url;     // --store: also commit everything to this store, as argusd does
   std::string from_utc;      // --from
   std::string sample_every;  // --sample-every
 };
@@ -50,6 +55,51 @@ void print_decision(const pipeline::Decision& d) {
       t.distance, std::sqrt(t.threshold_chi2), t.driver, d.verdict);
 }
 
+// `argus detect --store`: every step's reports, track, events and residuals, committed in
+// batches of kStepsPerCommit steps (one fsync per batch, as argusd commits one per DDS take).
+// The first failed commit is kept and ends the writing; finish() reports it.
+class StoreWriter {
+ public:
+  explicit StoreWriter(const std::string& url) : store_(store::open_store(url)) {}
+
+  void add_event(const io::TrackEvent& event) { batch_.events.push_back(event); }
+  // The step's events come through add_event (with the input rejections), not from here.
+  void add_step(pipeline::StepResult step) {
+    step.events.clear();
+    catalog_store::add_step(batch_, step);
+    if (++steps_in_batch_ >= kStepsPerCommit) {
+      commit();
+    }
+  }
+  // Commits what is left; returns the first commit failure, if any.
+  std::optional<std::string> finish() {
+    commit();
+    return failure_;
+  }
+
+ private:
+  static constexpr std::size_t kStepsPerCommit = 512;
+
+  void commit() {
+    steps_in_batch_ = 0;
+    if (failure_) {
+      batch_ = {};
+      return;
+    }
+    try {
+      store_->commit(batch_);
+    } catch (const store::StoreError& e) {
+      failure_ = e.what();
+    }
+    batch_ = {};
+  }
+
+  std::unique_ptr<store::Store> store_;
+  store::StoreBatch batch_;
+  std::size_t steps_in_batch_ = 0;
+  std::optional<std::string> failure_;
+};
+
 int run_detect(const DetectOptions& options) {
   pipeline::PipelineConfig config;
   try {
@@ -76,7 +126,19 @@ int run_detect(const DetectOptions& options) {
       return kExitRuntimeFailure;
     }
   }
+  std::unique_ptr<StoreWriter> store_writer;
+  if (!options.store_url.empty()) {
+    try {
+      store_writer = std::make_unique<StoreWriter>(options.store_url);
+    } catch (const store::StoreError& e) {
+      spdlog::error("{}", e.what());
+      return kExitRuntimeFailure;
+    }
+  }
   auto write_event = [&](const io::TrackEvent& event) {
+    if (store_writer) {
+      store_writer->add_event(event);
+    }
     spdlog::warn("{}: {} {} ({}): {}", event.source, event.object_id, event.kind, event.reason,
                  event.detail);
     if (events_out.is_open()) {
@@ -105,6 +167,9 @@ int run_detect(const DetectOptions& options) {
   std::size_t unconfirmed_count = 0;
   auto handle = [&](const pipeline::StepResult& step) {
     accepted += step.accepted ? 1 : 0;
+    if (store_writer) {
+      store_writer->add_step(step);
+    }
     for (const auto& event : step.events) {
       write_event(event);
       if (event.object_id == options.explain_object) {
@@ -133,6 +198,12 @@ int run_detect(const DetectOptions& options) {
   // End of input: what is still pending is reported, unconfirmed, never dropped.
   for (const auto& step : pipeline.finish()) {
     handle(step);
+  }
+  if (store_writer) {
+    if (const auto failure = store_writer->finish()) {
+      spdlog::error("--store: {}", *failure);
+      return kExitRuntimeFailure;
+    }
   }
   out.flush();
   if (!out) {
@@ -182,6 +253,10 @@ void add_detect_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--sample-every", options->sample_every,
                   "Per object, take one record per interval (90s, 30m, 8h, 2d): OD-like "
                   "sampling of a dense ephemeris such as an OEM");
+  cmd->add_option("--store", options->store_url,
+                  "Also commit every step's reports, tracks, events and residual history to "
+                  "this store (sqlite:///abs/path.db, a path, postgresql://...) as argusd does, "
+                  "for `argus query` and `argus plot` offline");
   cmd->callback([options, &exit_code] { exit_code = run_detect(*options); });
 }
 

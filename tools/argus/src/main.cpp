@@ -22,6 +22,7 @@ int run_argus(int argc, char** argv) {
   argus::cli::add_detect_command(app, exit_code);
   argus::cli::add_replay_command(app, exit_code);
   argus::cli::add_query_command(app, exit_code);
+  argus::cli::add_plot_command(app, exit_code);
   argus::cli::add_simulate_command(app, exit_code);
   argus::cli::add_entry_command(app, exit_code);
   try {

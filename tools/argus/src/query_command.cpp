@@ -1,10 +1,15 @@
-// `argus query [--db URL] [--object ID] [--since UTC] [--until UTC] [--model M] [--min-dv MPS]
-//  [--format table|json|csv]`: maneuver reports from the store.
+// `argus query [--db URL | --api http://HOST:PORT] [--object ID] [--since UTC] [--until UTC]
+//  [--model M] [--min-dv MPS] [--limit N] [--format table|json|csv|opm]`: maneuver reports from
+// the store, or from a running argusd through its HTTP API (the same filters, the same output).
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <chrono>
+#include <ctime>
 #include <iostream>
 
+#include "api_client.hpp"
+#include "argus/io/ccsds.hpp"
 #include "argus/io/report_jsonl.hpp"
 #include "argus/store/store.hpp"
 #include "commands.hpp"
@@ -14,6 +19,7 @@ namespace {
 
 struct QueryOptions {
   std::string db_url = "sqlite://argus.db";
+  std::string api_url;  // non-empty: read through argusd's HTTP API instead of db_url
   std::string object_id;
   std::string since_utc;
   std::string until_utc;
@@ -59,6 +65,34 @@ void print_csv(const std::vector<io::ManeuverReport>& reports) {
   }
 }
 
+// The wall clock as an Epoch, for the OPMs' CREATION_DATE (whole seconds: the header writes no
+// more).
+astro::Epoch now_utc() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  return astro::Epoch::from_calendar(utc.tm_year + 1900, utc.tm_mon + 1, utc.tm_mday, utc.tm_hour,
+                                     utc.tm_min, utc.tm_sec);
+}
+
+// One complete OPM document per report (libs/io ccsds.hpp opm_from_report: the post-maneuver
+// state, its covariance, one maneuver block per burn), one after the other. Returns false when a
+// report cannot be written as an OPM (a non-finite number): nothing of it is printed.
+bool print_opms(const std::vector<io::ManeuverReport>& reports) {
+  io::OpmFromReportOptions options;
+  options.creation_date = now_utc();
+  bool all_written = true;
+  for (const auto& r : reports) {
+    try {
+      std::cout << io::format_opm_report(r, options);
+    } catch (const std::exception& e) {
+      spdlog::error("report {}: cannot write an OPM: {}", r.report_id, e.what());
+      all_written = false;
+    }
+  }
+  return all_written;
+}
+
 int run_query(const QueryOptions& o) {
   store::ReportQuery query;
   try {
@@ -85,10 +119,18 @@ int run_query(const QueryOptions& o) {
 
   std::vector<io::ManeuverReport> reports;
   try {
-    reports = store::open_store(o.db_url)->query_reports(query);
+    reports = o.api_url.empty() ? store::open_store(o.db_url)->query_reports(query)
+                                : api_query_reports(o.api_url, query);
+  } catch (const ApiError& e) {
+    spdlog::error("{}", e.what());
+    // A refused filter (400) is the caller's input; anything else is a failure to get an answer.
+    return e.status() == 400 ? kExitBadInput : kExitRuntimeFailure;
   } catch (const store::StoreError& e) {
     spdlog::error("{}", e.what());
     return kExitRuntimeFailure;
+  }
+  if (o.format == "opm") {
+    return print_opms(reports) ? kExitOk : kExitRuntimeFailure;
   }
   if (o.format == "json") {
     for (const auto& r : reports) {
@@ -106,10 +148,16 @@ int run_query(const QueryOptions& o) {
 
 void add_query_command(CLI::App& root, int& exit_code) {
   auto o = std::make_shared<QueryOptions>();
-  auto* cmd = root.add_subcommand("query", "Print maneuver reports from the store");
-  cmd->add_option("--db", o->db_url,
-                  "Store URL: sqlite:///abs/path.db, sqlite://rel/path.db or a path")
-      ->capture_default_str();
+  auto* cmd = root.add_subcommand(
+      "query", "Print maneuver reports from the store, or from argusd through its HTTP API");
+  auto* db = cmd->add_option("--db", o->db_url,
+                             "Store URL: sqlite:///abs/path.db, sqlite://rel/path.db, a path, or "
+                             "postgresql://...")
+                 ->capture_default_str();
+  cmd->add_option("--api", o->api_url,
+                  "Read the reports from a running argusd's HTTP API instead "
+                  "(http://HOST:PORT, its `http` setting): same filters, same output")
+      ->excludes(db);
   cmd->add_option("--object", o->object_id, "Only this object id");
   cmd->add_option("--since", o->since_utc, "Only reports whose later OD is at or after this UTC");
   cmd->add_option("--until", o->until_utc, "Only reports whose later OD is at or before this UTC");
@@ -117,8 +165,12 @@ void add_query_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--min-dv", o->min_dv_mps, "Only reports with dv_total_mps at least this")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--limit", o->limit, "At most this many reports (0: all)");
-  cmd->add_option("--format", o->format, "table (aligned), json (report JSON Lines) or csv")
-      ->check(CLI::IsMember({"table", "json", "csv"}))
+  cmd->add_option("--format", o->format,
+                  "table (aligned), json (report JSON Lines), csv, or opm: for each report a "
+                  "complete CCSDS OPM 3.0 KVN document (its post-maneuver state and covariance, "
+                  "one maneuver block per burn, dv in RTN), documents concatenated one after "
+                  "the other, each starting with its own CCSDS_OPM_VERS line")
+      ->check(CLI::IsMember({"table", "json", "csv", "opm"}))
       ->capture_default_str();
   cmd->callback([o, &exit_code] { exit_code = run_query(*o); });
 }

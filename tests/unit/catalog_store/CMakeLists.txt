@@ -1,0 +1,1 @@
+argus_add_test_suite(catalog_store LIBS argus::catalog_store LABELS unit)
