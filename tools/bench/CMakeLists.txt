@@ -28,3 +28,9 @@ if(TARGET argus::entry)
 endif()
 # Archive readers: TLE lines and OEM states parsed per second (issue 7).
 argus_add_benchmark(io_bench LIBS argus::io)
+# TLE maneuver detection scored against the operators' maneuver lists on the full histories of
+# shared/data/tle-maneuvers (issue 4): recall and false alarms per satellite-year (own main).
+argus_add_benchmark(tle_score_bench LIBS argus::pipeline argus::maneuver argus::io fmt::fmt)
+if(TARGET tle_score_bench)
+  target_compile_definitions(tle_score_bench PRIVATE ARGUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -198,6 +198,15 @@ nlohmann::json track_state_to_json(const Track& track) {
     state["pending"] = {{"jump", track_od_to_json(track.pending->jump)},
                         {"report", io::format_report_line(track.pending->report)}};
   }
+  if (!track.tle_residuals.empty()) {
+    nlohmann::json residuals = nlohmann::json::array();
+    for (const auto& r : track.tle_residuals) {
+      residuals.push_back({r.gap_days, r.semi_major_axis_jump_m, r.inclination_jump_deg,
+                           r.position_residual_rtn_m.x(), r.position_residual_rtn_m.y(),
+                           r.position_residual_rtn_m.z()});
+    }
+    state["tle_residuals"] = std::move(residuals);
+  }
   state["duplicate_count"] = track.duplicate_count;
   state["outlier_count"] = track.outlier_count;
   return state;
@@ -207,7 +216,7 @@ void restore_track_state(Track& track, const nlohmann::json& state, int version)
   if (version == 0 || state.empty()) {
     return;  // a track stored before issue 4: head only
   }
-  if (version != kTrackStateVersion) {
+  if (version != 1 && version != kTrackStateVersion) {
     throw std::invalid_argument(
         fmt::format("track '{}': pipeline state version {} unknown", track.object_id, version));
   }
@@ -224,6 +233,14 @@ void restore_track_state(Track& track, const nlohmann::json& state, int version)
       const auto& pending = state.at("pending");
       track.pending = PendingJump{track_od_from_json(pending.at("jump")),
                                   io::parse_report_line(pending.at("report").get<std::string>())};
+    }
+    track.tle_residuals.clear();
+    if (version >= 2 && state.contains("tle_residuals")) {
+      for (const auto& r : state.at("tle_residuals")) {
+        track.tle_residuals.push_back(maneuver::TleResidualSample{
+            r.at(0).get<double>(), r.at(1).get<double>(), r.at(2).get<double>(),
+            Eigen::Vector3d(r.at(3).get<double>(), r.at(4).get<double>(), r.at(5).get<double>())});
+      }
     }
     track.duplicate_count = state.value("duplicate_count", std::uint64_t{0});
     track.outlier_count = state.value("outlier_count", std::uint64_t{0});
@@ -348,8 +365,8 @@ void CatalogPipeline::advance_head(Track& track, TrackOd od) const {
   track.accepted_count += 1;
 }
 
-Decision CatalogPipeline::test_pair(const TrackOd& from, const TrackOd& to,
-                                    std::string comparison) const {
+Decision CatalogPipeline::test_pair(const TrackOd& from, const TrackOd& to, std::string comparison,
+                                    const Track& track) const {
   Decision decision;
   decision.object_id = to.od.object_id;
   decision.previous_epoch = from.od.state.epoch;
@@ -360,13 +377,19 @@ Decision CatalogPipeline::test_pair(const TrackOd& from, const TrackOd& to,
                                        from.tle->mean_motion_dot_revpd2};
     const maneuver::TleSample next{astro::Sgp4(io::to_sgp4_elements(*to.tle)),
                                    to.tle->mean_motion_dot_revpd2};
-    decision.tle = tle_detector_.test(previous, next);
+    decision.tle = tle_detector_.test(previous, next, track.tle_residuals);
     decision.test = as_jump_test(*decision.tle);
   } else {
     decision.test = detector_.test(sample_of(from.od), sample_of(to.od));
   }
   decision.verdict = decision.test.is_jump ? "jump" : "consistent";
   return decision;
+}
+
+void CatalogPipeline::remember_tle_pair(Track& track, const Decision& consistent) const {
+  if (consistent.tle && !consistent.test.is_jump) {
+    tle_detector_.remember(*consistent.tle, track.tle_residuals);
+  }
 }
 
 io::ManeuverReport CatalogPipeline::estimate_maneuver(const TrackOd& before, const TrackOd& after,
@@ -418,7 +441,8 @@ void CatalogPipeline::refine_estimate(io::ManeuverReport& report, const TrackOd&
   nlohmann::json estimation = nlohmann::json::object();
   if (before.tle || after.front()->tle) {
     estimation["refined"] = false;
-    estimation["why"] = "TLE pair: no OD covariance to weigh a fit with; orbit-intersection kept";
+    estimation["why"] =
+        "TLE pair: no OD covariance to weigh a fit with; orbit-intersection kept";
     report.extensions["estimation"] = std::move(estimation);
     return;
   }
@@ -573,9 +597,10 @@ StepResult CatalogPipeline::compare_with_track(Track& track, TrackOd od) {
     return result;
   }
 
-  Decision decision = test_pair(head, od, "track");
+  Decision decision = test_pair(head, od, "track", track);
   result.accepted = true;
   if (!decision.test.is_jump) {
+    remember_tle_pair(track, decision);
     advance_head(track, std::move(od));
   } else if (config_.confirm) {
     decision.verdict = "jump-pending";
@@ -616,7 +641,7 @@ StepResult CatalogPipeline::check_against_history(Track& track, const TrackOd& o
         od.origin));
     return result;
   }
-  Decision decision = test_pair(*base, od, "history");
+  Decision decision = test_pair(*base, od, "history", track);
   decision.verdict =
       decision.test.is_jump ? "out-of-order-inconsistent" : "out-of-order-consistent";
   // The track's head stays: a late OD never rewinds it. Whether it agreed is on record.
@@ -636,8 +661,8 @@ StepResult CatalogPipeline::resolve_pending(Track& track, TrackOd od) {
   PendingJump pending = std::move(*track.pending);
   track.pending.reset();
   const TrackOd old_head{track.last_od, track.last_tle, track.last_origin};
-  Decision post_jump = test_pair(pending.jump, od, "post-jump");
-  Decision old_track = test_pair(old_head, od, "old-track");
+  Decision post_jump = test_pair(pending.jump, od, "post-jump", track);
+  Decision old_track = test_pair(old_head, od, "old-track", track);
   const bool continues_jump = !post_jump.test.is_jump;
   const bool continues_old = !old_track.test.is_jump;
 
@@ -669,7 +694,30 @@ StepResult CatalogPipeline::resolve_pending(Track& track, TrackOd od) {
                     pending.jump.origin, pending.report.extensions["detection"].value("driver", ""),
                     od.origin, old_track.test.distance, post_jump.test.distance),
         pending.jump.origin));
+    remember_tle_pair(track, old_track);
     advance_head(track, std::move(od));
+  } else if (post_jump.tle && old_track.tle) {
+    // TLEs of one catalog number: a set that continues neither orbit is not a cross-tag but the
+    // orbit moving on: the first sets after a burn are often fitted across it, and a campaign
+    // burns on consecutive days (Jason-2's orbit changes, CryoSat-2's 2010 acquisition). The old
+    // orbit has ended, so the pending jump is reported as a maneuver, and the new set's jump from
+    // the jump set is held pending in turn (a fit still settling is reported one set after its
+    // burn, within the one-gap margin the TLE literature scores with).
+    old_track.verdict = "not-continued";
+    post_jump.verdict = "jump-pending";
+    io::ManeuverReport report = std::move(pending.report);
+    finish_estimate(report, old_head, {&pending.jump});
+    report.confirmed = true;
+    report.extensions["detection"]["confirmation"] = {
+        {"status", "confirmed-old-orbit-left"},
+        {"by_epoch", od.od.state.epoch.to_utc_iso(6)},
+        {"by_origin", od.origin},
+        {"distance", post_jump.test.distance},
+        {"old_track_distance", old_track.test.distance}};
+    result.reports.push_back(std::move(report));
+    io::ManeuverReport next_report = estimate_maneuver(pending.jump, od, post_jump);
+    advance_head(track, std::move(pending.jump));
+    track.pending = PendingJump{std::move(od), std::move(next_report)};
   } else {
     // Neither orbit explains the next OD: the ODs are not of one object (cross-tag), or the
     // object moved again. The track restarts at the new OD.

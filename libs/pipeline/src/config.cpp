@@ -102,8 +102,72 @@ void parse_regimes(const YAML::Node& node, maneuver::StatisticalTestSettings& te
   }
 }
 
+// A whole number >= minimum.
+std::size_t count_at_least(const YAML::Node& node, const std::string& key, std::size_t minimum,
+                           std::size_t maximum) {
+  const double value = number(node, key);
+  if (value != std::floor(value) || value < static_cast<double>(minimum) ||
+      value > static_cast<double>(maximum)) {
+    throw std::invalid_argument(fmt::format(
+        "pipeline.{}: must be a whole number in [{}, {}], got {}", key, minimum, maximum, value));
+  }
+  return static_cast<std::size_t>(value);
+}
+
+void parse_tle_adaptive(const YAML::Node& node, maneuver::TleAdaptiveSettings& adaptive) {
+  check_keys(
+      node,
+      {"enabled", "window_pairs", "min_pairs", "threshold_sigma", "deep_space_threshold_sigma",
+       "sigma_floor_fraction", "gap_exponent", "position_threshold_scale"},
+      ".tle.adaptive");
+  if (node["enabled"]) {
+    try {
+      adaptive.enabled = node["enabled"].as<bool>();
+    } catch (const YAML::Exception&) {
+      throw std::invalid_argument("pipeline.tle.adaptive.enabled: must be true or false");
+    }
+  }
+  if (node["window_pairs"]) {
+    adaptive.window_pairs = count_at_least(node["window_pairs"], "tle.adaptive.window_pairs", 2,
+                                           maneuver::kMaxTleWindowPairs);
+  }
+  if (node["min_pairs"]) {
+    adaptive.min_pairs = count_at_least(node["min_pairs"], "tle.adaptive.min_pairs", 2,
+                                        maneuver::kMaxTleWindowPairs);
+  }
+  if (adaptive.min_pairs > adaptive.window_pairs) {
+    throw std::invalid_argument("pipeline.tle.adaptive.min_pairs: must be <= window_pairs");
+  }
+  if (node["threshold_sigma"]) {
+    adaptive.threshold_sigma =
+        positive_number(node["threshold_sigma"], "tle.adaptive.threshold_sigma");
+  }
+  if (node["deep_space_threshold_sigma"]) {
+    adaptive.deep_space_threshold_sigma = positive_number(
+        node["deep_space_threshold_sigma"], "tle.adaptive.deep_space_threshold_sigma");
+  }
+  if (node["gap_exponent"]) {
+    adaptive.gap_exponent = number(node["gap_exponent"], "tle.adaptive.gap_exponent");
+    if (adaptive.gap_exponent < 0.0) {
+      throw std::invalid_argument("pipeline.tle.adaptive.gap_exponent: must be >= 0");
+    }
+  }
+  if (node["sigma_floor_fraction"]) {
+    adaptive.sigma_floor_fraction =
+        positive_number(node["sigma_floor_fraction"], "tle.adaptive.sigma_floor_fraction");
+  }
+  if (node["position_threshold_scale"]) {
+    adaptive.position_threshold_scale =
+        positive_number(node["position_threshold_scale"], "tle.adaptive.position_threshold_scale");
+  }
+}
+
 void parse_tle(const YAML::Node& node, maneuver::TleJumpSettings& tle) {
-  check_keys(node, {"false_alarm_probability", "near_earth", "deep_space"}, ".tle");
+  check_keys(node, {"false_alarm_probability", "near_earth", "deep_space", "adaptive"}, ".tle");
+  if (node["adaptive"]) {
+    parse_tle_adaptive(node["adaptive"], tle.adaptive);
+  }
+
   if (node["false_alarm_probability"]) {
     tle.false_alarm_probability =
         probability(node["false_alarm_probability"], "tle.false_alarm_probability");

@@ -11,8 +11,26 @@
 // sigma that grows with the gap (TLE errors grow mostly along-track), and the three are tested
 // against chi-square quantiles at p/3 each (Bonferroni), p the configured false-alarm
 // probability per TLE pair.
+//
+// Per-object noise (TleAdaptiveSettings, on by default): a TLE's errors differ by an order of
+// magnitude between objects (tracking, drag, the fit the catalog runs), so fixed sigmas either
+// miss the small burns of a quiet object or flag the noise of a rough one. The TLE-detection
+// literature therefore lets each object's own history set its threshold: Lemmens & Krag (2014)
+// and Kelecy, Hall, Hamada & Stocker ("Satellite Maneuver Detection Using Two-line Element (TLE)
+// Data", AMOS 2007) compare each jump with robust statistics of the object's recent element-set
+// differences. Here the caller keeps the residuals of the object's last consistent pairs
+// (TleResidualSample, a window of window_pairs) and the mean-a and inclination jumps are
+// normalised by their median and 1.4826 x MAD (the MAD's consistency factor for a normal
+// distribution; Rousseeuw & Croux, JASA 88, 1993), floored so that a window of near-identical
+// sets cannot make the threshold vanish, and flagged above threshold_sigma robust sigmas. The
+// SGP4-space position residual is still computed and reported, but with per-object statistics
+// it only flags at the fixed sigmas' threshold scaled by position_threshold_scale: TLE position
+// residuals grow with the gap and with drag in ways a short window does not capture, and on the
+// operators' lists (tools/bench/tle_score_bench) they add false alarms, not detections.
 #include <Eigen/Dense>
 #include <array>
+#include <cstddef>
+#include <deque>
 #include <string>
 
 #include "argus/astro/sgp4.hpp"
@@ -29,6 +47,44 @@ struct TleRegimeSigmas {
   double inclination_growth_deg_per_day = 0.0;
 };
 
+// The residuals of one consistent TLE pair, as the per-object window keeps them.
+struct TleResidualSample {
+  double gap_days = 0.0;
+  double semi_major_axis_jump_m = 0.0;
+  double inclination_jump_deg = 0.0;
+  Eigen::Vector3d position_residual_rtn_m = Eigen::Vector3d::Zero();
+};
+
+// Per-object robust thresholds (see the header comment).
+struct TleAdaptiveSettings {
+  bool enabled = true;
+  // Consistent pairs kept per object: ~a month of daily sets, long enough for a stable MAD,
+  // short enough to follow the solar cycle's drag and a change of tracking.
+  std::size_t window_pairs = 30;
+  // Below this many pairs in the window the fixed sigmas apply (a new track).
+  std::size_t min_pairs = 8;
+  // |jump - median| / (1.4826 MAD) above this flags, near-Earth (SGP4) and deep-space (SDP4)
+  // sets. TLE differences are heavy-tailed (a set fitted across a burn, a re-fit after a
+  // tracking gap), so the Gaussian 1e-3 quantile (3.4) would flag weekly. The values are the
+  // ones that kept false alarms near 1 per satellite-year on the four benchmark histories
+  // (tools/bench/tle_score_bench; tuned there, so optimistic for other objects): in LEO a
+  // 0.02 m/s burn moves the mean a by 30-40 m, tens of robust sigmas of a well-tracked object;
+  // a GEO set's mean a scatters by ~50 m with km-scale tails, and an east-west station-keeping
+  // burn moves it by km.
+  double threshold_sigma = 8.0;
+  double deep_space_threshold_sigma = 60.0;
+  // The robust sigmas grow as (gap / the window's median gap)^gap_exponent for a longer gap.
+  // Off by default: on the benchmark histories 0.5 and 1 cut CryoSat-2's false alarms from 22
+  // to 18 but lost Jason-2 maneuvers in its campaigns (recall 0.77 -> 0.68 and 0.55).
+  double gap_exponent = 0.0;
+  // Floors of the robust sigmas, as fractions of the regime's fixed zero-gap sigmas.
+  double sigma_floor_fraction = 0.05;
+  // With the window, the SGP4-space position test flags only above this multiple of its fixed
+  // chi-square threshold (in sigmas).
+  double position_threshold_scale = 3.0;
+};
+inline constexpr std::size_t kMaxTleWindowPairs = 128;
+
 struct TleJumpSettings {
   double false_alarm_probability = 1e-3;  // per TLE pair, over the three statistics
   // Near-Earth (SGP4 branch, period < 225 min): TLE errors of a well-tracked LEO object are
@@ -40,6 +96,7 @@ struct TleJumpSettings {
   // Deep space (SDP4 branch: MEO, GEO, HEO): TLE errors of several km, growing by km per day.
   TleRegimeSigmas deep_space{
       {2000.0, 5000.0, 2000.0}, {500.0, 3000.0, 500.0}, 300.0, 100.0, 0.005, 0.002};
+  TleAdaptiveSettings adaptive;
 };
 
 struct TleJumpResult {
@@ -56,7 +113,11 @@ struct TleJumpResult {
   // The largest of the three normalised statistics, as a distance in sigmas (sqrt of chi2).
   double distance = 0.0;
   bool is_jump = false;
-  bool sgp4_failed = false;  // one of the propagations returned an SGP4 error
+  bool sgp4_failed = false;
+  // Pairs of the object's window the sigmas came from (0: the fixed sigmas applied).
+  std::size_t window_pairs = 0;
+  double semi_major_axis_median_m = 0.0;  // the window's median jumps, subtracted before testing
+  double inclination_median_deg = 0.0;    // one of the propagations returned an SGP4 error
   // "position", "semi-major-axis", "inclination" joined by '+', or "none".
   std::string driver = "none";
 };
@@ -74,6 +135,14 @@ class TleJumpDetector {
   const TleJumpSettings& settings() const { return settings_; }
   // `previous` and `next` of one object, next after previous. Allocates nothing.
   TleJumpResult test(const TleSample& previous, const TleSample& next) const;
+  // The same with the object's recent consistent pairs (oldest first): with at least
+  // adaptive.min_pairs of them (and adaptive.enabled), the mean-element jumps are tested against
+  // the window's robust statistics. Allocates nothing.
+  TleJumpResult test(const TleSample& previous, const TleSample& next,
+                     const std::deque<TleResidualSample>& window) const;
+  // Appends the residuals of a pair the caller accepted as consistent, keeping the window at
+  // adaptive.window_pairs.
+  void remember(const TleJumpResult& consistent, std::deque<TleResidualSample>& window) const;
 
  private:
   TleJumpSettings settings_;

@@ -10,7 +10,10 @@
 // object's next OD. If that OD continues the post-jump orbit, the jump was a maneuver (reported,
 // confirmed); if it continues the old track, the jump OD was an outlier (TrackEvent "outlier",
 // the track goes on from the old orbit); if neither, the pair is a cross-tag or the track is lost
-// (TrackEvent "cross-tag", the track restarts at the new OD). A pending jump whose object sends
+// (TrackEvent "cross-tag", the track restarts at the new OD). TLE tracks read "neither" as the
+// orbit moving on (a first set fitted across the burn, or the next burn of a campaign): the
+// pending jump is reported as a maneuver (status "confirmed-old-orbit-left") and the new set's
+// jump is held pending in turn. A pending jump whose object sends
 // no OD within pending_timeout_s (flush_expired), or that is still pending when an offline input
 // ends (finish), is reported as an unconfirmed maneuver (confirmed = false): never dropped.
 #include <deque>
@@ -50,6 +53,9 @@ struct Track {
   std::deque<TrackOd>
       history;  // earlier accepted ODs, oldest first (PipelineConfig::history_length)
   std::optional<PendingJump> pending;
+  // TLE tracks: the residuals of the last consistent element-set pairs, whose robust statistics
+  // set this object's thresholds (maneuver::TleAdaptiveSettings).
+  std::deque<maneuver::TleResidualSample> tle_residuals;
   std::uint64_t duplicate_count = 0;
   std::uint64_t outlier_count = 0;
 };
@@ -114,7 +120,10 @@ class CatalogPipeline {
   // the jump OD. `why`: "timeout" | "end-of-input".
   void report_unconfirmed(Track& track, const std::string& why, StepResult& result);
   void advance_head(Track& track, TrackOd od) const;
-  Decision test_pair(const TrackOd& from, const TrackOd& to, std::string comparison) const;
+  Decision test_pair(const TrackOd& from, const TrackOd& to, std::string comparison,
+                     const Track& track) const;
+  // A consistent TLE pair's residuals join the track's noise window.
+  void remember_tle_pair(Track& track, const Decision& consistent) const;
   // The provisional estimate made when a jump is seen: the orbit-intersection impulse (cheap,
   // held with the pending jump), and the report's detection block.
   io::ManeuverReport estimate_maneuver(const TrackOd& before, const TrackOd& after,
@@ -151,8 +160,9 @@ std::string make_report_id(const std::string& object_id, astro::Epoch before, as
 
 // The pipeline-private part of a track (history, pending jump, TLE, counters) as JSON, for the
 // store's pipeline_state column, and back. kTrackStateVersion names the layout; restoring a
-// state of version 0 (written before issue 4: an empty object) gives a track without history.
-inline constexpr int kTrackStateVersion = 1;
+// state of version 0 (written before issue 4: an empty object) gives a track without history;
+// version 1 has no TLE noise window (tle_residuals, added in version 2): it restarts empty.
+inline constexpr int kTrackStateVersion = 2;
 nlohmann::json track_state_to_json(const Track& track);
 // Fills the pipeline-private members of `track` (whose object_id, last_od and accepted_count
 // the caller set) from `state`. Throws std::invalid_argument when it cannot be read.

@@ -1,0 +1,119 @@
+// The pipeline's TLE path (CatalogPipeline::ingest_tle, what argusd and `argus detect` run)
+// scored against operators' maneuver lists on real element-set histories (issue 4).
+//
+// Data: slices of the benchmark dataset of D. Shorten et al., "Wide-scale Monitoring of
+// Satellite Lifetimes: Pitfalls and a Benchmark Dataset" (arXiv 2212.08662), repository
+// dpshorten/TLE_observation_benchmark_dataset, copied into tests/data/tle-maneuvers/ (see
+// tests/data/README.md): CryoSat-2 2011-09..2012-02, Jason-2 2016-08..2016-12 (an orbit-change
+// campaign), SARAL 2013-03..2013-08 (commissioning), Fengyun-2F 2014-01..2014-06, each with the
+// operator's maneuver records of that period. The full histories run in
+// tools/bench/tle_score_bench, which prints the per-satellite table.
+//
+// The bounds are the slice figures measured when the per-object robust test landed (recall 1.0
+// on all four slices; false alarms 6 CryoSat-2, 0 Jason-2, 3 SARAL, 0 Fengyun-2F: a slice starts
+// with an empty noise window, so its first weeks run on the fixed sigmas and its false-alarm
+// rate is above the full histories'), with a margin of one maneuver and one false alarm, so
+// that a regression of the detector fails here.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "argus/io/archive.hpp"
+#include "argus/maneuver/detection_score.hpp"
+#include "argus/pipeline/catalog_pipeline.hpp"
+
+namespace argus {
+namespace {
+
+const std::string kDir = std::string(ARGUS_TEST_DATA_DIR) + "/tle-maneuvers/";
+
+struct SliceScore {
+  maneuver::DetectionScore score;
+  std::size_t element_sets = 0;
+};
+
+SliceScore run_slice(const std::string& tle_file,
+                     const std::vector<maneuver::LabelledManeuver>& labels) {
+  pipeline::CatalogPipeline pipeline{pipeline::PipelineConfig{}};
+  std::vector<astro::Epoch> epochs;
+  std::vector<maneuver::ScoredDetection> detections;
+  auto take = [&detections](const pipeline::StepResult& step) {
+    for (const auto& report : step.reports) {
+      detections.push_back({report.detected_before, report.detected_after});
+    }
+  };
+  auto reader = io::open_archive(kDir + tle_file);
+  while (auto item = reader->next()) {
+    const io::Tle* tle = item->tle();
+    EXPECT_NE(tle, nullptr) << item->origin << " did not read as a TLE";
+    if (tle == nullptr) {
+      continue;
+    }
+    epochs.push_back(tle->epoch());
+    take(pipeline.ingest_tle(*tle, item->origin));
+  }
+  for (const auto& step : pipeline.finish()) {
+    take(step);
+  }
+  SliceScore result;
+  result.element_sets = epochs.size();
+  result.score = maneuver::score_detections(epochs, labels, detections);
+  return result;
+}
+
+std::vector<maneuver::LabelledManeuver> ids_labels(const std::string& file) {
+  std::ifstream in(kDir + file);
+  EXPECT_TRUE(in) << file << " missing";
+  return maneuver::to_labels(
+      maneuver::read_ids_maneuver_file(in, file, maneuver::IdsDayCount::ZeroBased), file);
+}
+
+TEST(TleArchiveScore, CryoSat2) {
+  const auto labels = ids_labels("cs2man.txt");
+  ASSERT_EQ(labels.size(), 7u);
+  const auto slice = run_slice("CryoSat-2.tle", labels);
+  EXPECT_EQ(slice.element_sets, 182u);
+  EXPECT_EQ(slice.score.labels_counted, 3u);
+  EXPECT_GE(slice.score.labels_matched, 2u);
+  EXPECT_LE(slice.score.false_alarms, 7u);
+}
+
+TEST(TleArchiveScore, Jason2OrbitChangeCampaign) {
+  const auto labels = ids_labels("ja2man.txt");
+  ASSERT_EQ(labels.size(), 7u);
+  const auto slice = run_slice("Jason-2.tle", labels);
+  EXPECT_EQ(slice.element_sets, 151u);
+  EXPECT_EQ(slice.score.labels_counted, 5u);
+  EXPECT_GE(slice.score.labels_matched, 4u);
+  EXPECT_LE(slice.score.false_alarms, 1u);
+}
+
+TEST(TleArchiveScore, SaralCommissioning) {
+  const auto labels = ids_labels("srlman.txt");
+  ASSERT_EQ(labels.size(), 11u);
+  const auto slice = run_slice("SARAL.tle", labels);
+  EXPECT_EQ(slice.element_sets, 135u);
+  EXPECT_EQ(slice.score.labels_counted, 4u);
+  EXPECT_GE(slice.score.labels_matched, 3u);
+  EXPECT_LE(slice.score.false_alarms, 4u);
+}
+
+TEST(TleArchiveScore, Fengyun2fStationKeeping) {
+  // Fengyun's list prints China Standard Time (UTC+8) as if UTC, and gives no dv: every label
+  // counts.
+  std::ifstream in(kDir + "manoeuvres_Fengyun-2F.yaml");
+  ASSERT_TRUE(in);
+  const auto labels = maneuver::read_maneuver_timestamps_yaml(
+      in, maneuver::LabelTimeScale::ChinaStandardTimeAsUtc, "manoeuvres_Fengyun-2F.yaml");
+  ASSERT_EQ(labels.size(), 3u);
+  const auto slice = run_slice("Fengyun-2F.tle", labels);
+  EXPECT_EQ(slice.element_sets, 141u);
+  EXPECT_EQ(slice.score.labels_counted, 3u);
+  EXPECT_GE(slice.score.labels_matched, 2u);
+  EXPECT_LE(slice.score.false_alarms, 1u);
+}
+
+}  // namespace
+}  // namespace argus

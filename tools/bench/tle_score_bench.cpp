@@ -1,0 +1,284 @@
+// TLE maneuver detection scored against operators' maneuver lists (issue 4), on the full
+// histories of the benchmark dataset of D. Shorten et al., "Wide-scale Monitoring of Satellite
+// Lifetimes: Pitfalls and a Benchmark Dataset" (arXiv 2212.08662; repository
+// dpshorten/TLE_observation_benchmark_dataset), kept in shared/data/tle-maneuvers/.
+//
+// Runs the pipeline's TLE path (CatalogPipeline::ingest_tle, the code argusd and `argus detect`
+// run) over each history and scores its reports with maneuver::score_detections; beside it, the
+// naive baseline of the literature: a jump in mean semi-major axis above one robust threshold
+// (k times the satellite's own 1.4826 MAD of |da|, one k for all four satellites, chosen as the
+// smallest k whose pooled false alarms are <= 1 per satellite-year).
+//
+// Columns: ODs = element sets in the scored period, years = its length, labels = maneuvers
+// recall counts, detect = detections scored, found = counted labels some detection matches,
+// det-ok = detections near some label (any size), FA = the others.
+//
+// Usage: tle_score_bench [DATA_DIR] [--config PIPELINE.yaml] [--list SATELLITE]
+//                        [--label-shift-days D]
+//   DATA_DIR defaults to ../shared/data/tle-maneuvers next to the source tree.
+//   --list prints every label and detection of one satellite with its verdict.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "argus/io/archive.hpp"
+#include "argus/maneuver/detection_score.hpp"
+#include "argus/pipeline/catalog_pipeline.hpp"
+#include "argus/pipeline/config.hpp"
+
+#ifndef ARGUS_SOURCE_DIR
+#define ARGUS_SOURCE_DIR "."
+#endif
+
+namespace {
+
+using argus::maneuver::DetectionScore;
+using argus::maneuver::LabelledManeuver;
+using argus::maneuver::ScoredDetection;
+
+struct Satellite {
+  std::string name;
+  std::string tle_file;
+  std::string label_file;
+  enum class Labels { Ids, FengyunYaml } labels;
+};
+
+std::vector<LabelledManeuver> read_labels(const std::string& dir, const Satellite& satellite) {
+  const std::string path = dir + "/" + satellite.label_file;
+  std::ifstream in(path);
+  if (!in) {
+    throw std::runtime_error("cannot open " + path);
+  }
+  if (satellite.labels == Satellite::Labels::Ids) {
+    // Day 0 = January 1: what the element sets say (detection_score.hpp, IdsDayCount).
+    return argus::maneuver::to_labels(
+        argus::maneuver::read_ids_maneuver_file(in, path, argus::maneuver::IdsDayCount::ZeroBased),
+        path);
+  }
+  return argus::maneuver::read_maneuver_timestamps_yaml(
+      in, argus::maneuver::LabelTimeScale::ChinaStandardTimeAsUtc, path);
+}
+
+std::vector<argus::io::Tle> read_tles(const std::string& path) {
+  std::vector<argus::io::Tle> tles;
+  auto reader = argus::io::open_archive(path);
+  while (auto item = reader->next()) {
+    if (const auto* tle = item->tle()) {
+      tles.push_back(*tle);
+    }
+  }
+  return tles;
+}
+
+struct Run {
+  std::vector<ScoredDetection> detections;
+  std::vector<std::string> drivers;  // per detection, what flagged it
+  std::size_t accepted = 0;
+  std::size_t outliers = 0;
+  std::size_t unconfirmed = 0;
+};
+
+Run run_pipeline(const std::vector<argus::io::Tle>& tles,
+                 const argus::pipeline::PipelineConfig& config) {
+  argus::pipeline::CatalogPipeline pipeline(config);
+  Run run;
+  auto take = [&run](const argus::pipeline::StepResult& step) {
+    for (const auto& report : step.reports) {
+      run.detections.push_back({report.detected_before, report.detected_after});
+      const auto detection = report.extensions.find("detection");
+      run.drivers.push_back(detection == report.extensions.end()
+                                ? std::string("?")
+                                : detection->value("driver", std::string("?")));
+      run.unconfirmed += report.confirmed ? 0 : 1;
+    }
+    for (const auto& event : step.events) {
+      run.outliers += event.kind == "outlier" ? 1 : 0;
+    }
+  };
+  for (std::size_t i = 0; i < tles.size(); ++i) {
+    const auto step = pipeline.ingest_tle(tles[i], fmt::format("tle:{}", tles[i].line_number));
+    run.accepted += step.accepted ? 1 : 0;
+    take(step);
+  }
+  for (const auto& step : pipeline.finish()) {
+    take(step);
+  }
+  return run;
+}
+
+// |da| between consecutive distinct-epoch sets (Brouwer mean a, SGP4's), with the pair.
+struct SemiMajorAxisStep {
+  ScoredDetection pair;
+  double abs_da_m = 0.0;
+};
+
+std::vector<SemiMajorAxisStep> semi_major_axis_steps(const std::vector<argus::io::Tle>& tles) {
+  std::vector<SemiMajorAxisStep> steps;
+  for (std::size_t i = 1; i < tles.size(); ++i) {
+    if (!(tles[i].epoch() > tles[i - 1].epoch())) {
+      continue;
+    }
+    const argus::astro::Sgp4 before(argus::io::to_sgp4_elements(tles[i - 1]));
+    const argus::astro::Sgp4 after(argus::io::to_sgp4_elements(tles[i]));
+    const double da_m = (after.semi_major_axis_er() - before.semi_major_axis_er()) *
+                        argus::astro::sgp4_wgs72::kEarthRadius_km * 1e3;
+    steps.push_back({{tles[i - 1].epoch(), tles[i].epoch()}, std::abs(da_m)});
+  }
+  return steps;
+}
+
+double median(std::vector<double> values) {
+  if (values.empty()) {
+    return 0.0;
+  }
+  const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), mid, values.end());
+  return *mid;
+}
+
+struct SatelliteData {
+  Satellite satellite;
+  std::vector<argus::io::Tle> tles;
+  std::vector<argus::astro::Epoch> epochs;
+  std::vector<LabelledManeuver> labels;
+  std::vector<SemiMajorAxisStep> steps;
+  double robust_scale_m = 0.0;  // 1.4826 MAD of |da| about its median
+  double median_m = 0.0;
+};
+
+std::vector<ScoredDetection> baseline_detections(const SatelliteData& data, double k) {
+  std::vector<ScoredDetection> detections;
+  for (const auto& step : data.steps) {
+    if (step.abs_da_m > data.median_m + k * data.robust_scale_m) {
+      detections.push_back(step.pair);
+    }
+  }
+  return detections;
+}
+
+void print_row(const std::string& name, const std::string& method, std::size_t ods,
+               const DetectionScore& s) {
+  fmt::print("{:<11} {:<9} {:>5} {:>5.2f} {:>6} {:>6} {:>6} {:>7} {:>6.3f} {:>5} {:>7.2f}\n", name,
+             method, ods, s.satellite_years, s.labels_counted, s.detections, s.labels_matched,
+             s.detections_matched, s.recall, s.false_alarms, s.false_alarms_per_year);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    std::string dir = std::string(ARGUS_SOURCE_DIR) + "/../shared/data/tle-maneuvers";
+    std::string config_path;
+    std::string list_name;
+    double label_shift_days = 0.0;  // diagnostic: shift the DORIS labels (IDS day-of-year check)
+    for (int i = 1; i < argc; ++i) {
+      const std::string arg = argv[i];
+      if (arg == "--config" && i + 1 < argc) {
+        config_path = argv[++i];
+      } else if (arg == "--label-shift-days" && i + 1 < argc) {
+        label_shift_days = std::stod(argv[++i]);
+      } else if (arg == "--list" && i + 1 < argc) {
+        list_name = argv[++i];
+      } else {
+        dir = arg;
+      }
+    }
+    const argus::pipeline::PipelineConfig config =
+        config_path.empty() ? argus::pipeline::PipelineConfig{}
+                            : argus::pipeline::load_pipeline_config_file(config_path);
+    const std::vector<Satellite> satellites = {
+        {"CryoSat-2", "CryoSat-2.tle", "cs2man.txt", Satellite::Labels::Ids},
+        {"Jason-2", "Jason-2.tle", "ja2man.txt", Satellite::Labels::Ids},
+        {"SARAL", "SARAL.tle", "srlman.txt", Satellite::Labels::Ids},
+        {"Fengyun-2F", "Fengyun-2F.tle", "manoeuvres_Fengyun-2F.yaml",
+         Satellite::Labels::FengyunYaml},
+    };
+    std::vector<SatelliteData> all;
+    for (const auto& satellite : satellites) {
+      SatelliteData data;
+      data.satellite = satellite;
+      data.tles = read_tles(dir + "/" + satellite.tle_file);
+      for (const auto& tle : data.tles) {
+        data.epochs.push_back(tle.epoch());
+      }
+      data.labels = read_labels(dir, satellite);
+      if (satellite.labels == Satellite::Labels::Ids) {
+        for (auto& label : data.labels) {
+          label.start = label.start.plus_seconds(label_shift_days * 86400.0);
+        }
+      }
+      data.steps = semi_major_axis_steps(data.tles);
+      std::vector<double> abs_da;
+      for (const auto& step : data.steps) {
+        abs_da.push_back(step.abs_da_m);
+      }
+      data.median_m = median(abs_da);
+      for (double& v : abs_da) {
+        v = std::abs(v - data.median_m);
+      }
+      data.robust_scale_m = 1.4826 * median(abs_da);
+      all.push_back(std::move(data));
+    }
+
+    // The baseline's one k: the smallest on a grid whose pooled false alarms are <= 1/sat-yr.
+    double baseline_k = 0.0;
+    for (double k = 1.0; k <= 200.0; k *= 1.02) {
+      double false_alarms = 0.0;
+      double years = 0.0;
+      for (const auto& data : all) {
+        const auto s = argus::maneuver::score_detections(data.epochs, data.labels,
+                                                         baseline_detections(data, k));
+        false_alarms += static_cast<double>(s.false_alarms);
+        years += s.satellite_years;
+      }
+      if (false_alarms <= years) {
+        baseline_k = k;
+        break;
+      }
+    }
+
+    fmt::print(
+        "TLE maneuver detection against operator lists ({}), match: labelled gap +-1,\n"
+        "recall over labels >= 0.02 m/s (all for Fengyun), TLE false-alarm p = {:g}\n",
+        dir, config.tle.false_alarm_probability);
+    fmt::print("{:<11} {:<9} {:>5} {:>5} {:>6} {:>6} {:>6} {:>7} {:>6} {:>5} {:>7}\n", "satellite",
+               "method", "ODs", "years", "labels", "detect", "found", "det-ok", "recall", "FA",
+               "FA/yr");
+    for (const auto& data : all) {
+      const Run run = run_pipeline(data.tles, config);
+      const auto score =
+          argus::maneuver::score_detections(data.epochs, data.labels, run.detections);
+      const auto baseline = argus::maneuver::score_detections(
+          data.epochs, data.labels, baseline_detections(data, baseline_k));
+      print_row(data.satellite.name, "argus", score.element_sets, score);
+      print_row("", fmt::format("da>{:.1f}s", baseline_k), baseline.element_sets, baseline);
+      fmt::print(
+          "{:<11} period {} .. {}, {} TLEs read, {} accepted, {} outlier events, {} "
+          "unconfirmed reports, baseline |da| scale {:.1f} m\n",
+          "", score.period_start.to_utc_iso(0), score.period_end.to_utc_iso(0), data.tles.size(),
+          run.accepted, run.outliers, run.unconfirmed, data.robust_scale_m);
+      if (data.satellite.name == list_name) {
+        for (std::size_t l = 0; l < data.labels.size(); ++l) {
+          fmt::print("  label {} dv {:.4f} {}\n", data.labels[l].start.to_utc_iso(0),
+                     data.labels[l].dv_mps.value_or(-1.0),
+                     score.label_matched[l] ? "found" : "missed");
+        }
+        for (std::size_t d = 0; d < run.detections.size(); ++d) {
+          fmt::print("  detection {} -> {} {} {}\n", run.detections[d].before.to_utc_iso(0),
+                     run.detections[d].after.to_utc_iso(0), run.drivers[d],
+                     score.detection_is_false_alarm[d] ? "FALSE-ALARM" : "ok");
+        }
+      }
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "tle_score_bench: " << e.what() << "\n";
+    return 1;
+  }
+}
