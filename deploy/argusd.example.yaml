@@ -82,6 +82,19 @@ pipeline:
       semi_major_axis_growth_m_per_day: 100
       inclination_sigma_deg: 0.005
       inclination_growth_deg_per_day: 0.002
+    # Per-object thresholds from the object's own TLE noise: the median and 1.4826 MAD of the
+    # mean-a and inclination jumps over its last window_pairs consistent pairs (the fixed sigmas
+    # above apply until min_pairs are known). Tuned on the four histories of Shorten et al.
+    # (tools/bench/tle_score_bench).
+    adaptive:
+      enabled: true
+      window_pairs: 30
+      min_pairs: 8
+      threshold_sigma: 8           # near-Earth (SGP4), robust sigmas
+      deep_space_threshold_sigma: 60
+      gap_exponent: 0              # > 0: the sigmas grow as gap^exponent (off: lost Jason-2 burns)
+      sigma_floor_fraction: 0.05   # of the fixed sigmas
+      position_threshold_scale: 3  # the SGP4-space position test flags at this x its threshold
   # ODs farther apart than this are not compared; the track restarts ("lost" event).
   max_prediction_gap_days: 10
   # Integrator tolerances (relative; absolute in m and m/s).

@@ -11,6 +11,7 @@
 #include "argus/maneuver/first_guess.hpp"
 #include "argus/maneuver/model_choice.hpp"
 #include "argus/maneuver/single_impulse.hpp"
+#include "argus/maneuver/tle_delta_v.hpp"
 #include "argus/pipeline/validate.hpp"
 #include "frame_conversion.hpp"
 
@@ -395,8 +396,21 @@ void CatalogPipeline::remember_tle_pair(Track& track, const Decision& consistent
 io::ManeuverReport CatalogPipeline::estimate_maneuver(const TrackOd& before, const TrackOd& after,
                                                       const Decision& decision) const {
   const astro::Propagator& propagator = detector_.propagator_for(sample_of(before.od));
-  const auto impulse =
+  auto impulse =
       maneuver::estimate_impulse_at_orbit_intersection(propagator, before.od.state, after.od.state);
+  // Between TLEs the intersection impulse is mostly TLE noise (hundreds of metres of position
+  // error against cm/s burns); its epoch is kept, its dv replaced by the mean-element estimate
+  // (tle_delta_v.hpp), which averages the noise out.
+  const double intersection_dv_mps = impulse.dv_mps();
+  const bool mean_element_dv = decision.tle && before.tle && !decision.tle->sgp4_failed;
+  if (mean_element_dv) {
+    const astro::Sgp4 previous(io::to_sgp4_elements(*before.tle));
+    const double mean_a_m =
+        previous.semi_major_axis_er() * astro::sgp4_wgs72::kEarthRadius_km * 1e3;
+    impulse.dv_rtn_mps = maneuver::tle_delta_v(mean_a_m, decision.tle->semi_major_axis_jump_m,
+                                               decision.tle->inclination_jump_deg)
+                             .dv_rtn_mps();
+  }
   const astro::Matrix6d residual_covariance =
       detector_.predict(sample_of(before.od), after.od.state.epoch).covariance +
       detector_.od_covariance(sample_of(after.od));
@@ -420,13 +434,17 @@ io::ManeuverReport CatalogPipeline::estimate_maneuver(const TrackOd& before, con
                               after.od.state, residual_covariance)
           .value_or(0.0);
   report.fit.iterations = 0;
-  report.fit.method = maneuver::kOrbitIntersectionMethod;
+  report.fit.method =
+      mean_element_dv ? maneuver::kTleMeanElementMethod : maneuver::kOrbitIntersectionMethod;
   report.post_state = io::PostState{astro::Frame::GCRF, after.od.state, after.od.covariance};
   report.confirmed = false;
   nlohmann::json detection = decision_json(decision);
   detection["false_alarm_probability"] =
       decision.tle ? config_.tle.false_alarm_probability : config_.test.false_alarm_probability;
   detection["orbit_miss_distance_m"] = impulse.miss_distance_m;
+  if (mean_element_dv) {
+    detection["orbit_intersection_dv_mps"] = intersection_dv_mps;
+  }
   detection["origin"] = after.origin;
   detection["confirmation"] = {{"status", config_.confirm ? "pending" : "not-requested"}};
   report.extensions["detection"] = std::move(detection);
@@ -442,7 +460,7 @@ void CatalogPipeline::refine_estimate(io::ManeuverReport& report, const TrackOd&
   if (before.tle || after.front()->tle) {
     estimation["refined"] = false;
     estimation["why"] =
-        "TLE pair: no OD covariance to weigh a fit with; orbit-intersection kept";
+        "TLE pair: no OD covariance to weigh a fit with; the mean-element estimate is kept";
     report.extensions["estimation"] = std::move(estimation);
     return;
   }

@@ -2,8 +2,13 @@
 // end of input; duplicates and out-of-order ODs; the track's stored state across a restart.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+
 #include "argus/astro/frames.hpp"
+#include "argus/astro/sgp4.hpp"
 #include "argus/io/tle.hpp"
+#include "argus/maneuver/tle_delta_v.hpp"
 #include "argus/pipeline/catalog_pipeline.hpp"
 
 namespace argus::pipeline {
@@ -258,6 +263,21 @@ TEST(TleTracks, ConsecutiveElementSetsAreComparedInSgp4Space) {
   ASSERT_EQ(jump.decisions.size(), 1u);
   EXPECT_EQ(jump.decisions[0].verdict, "jump-pending");
   EXPECT_NE(jump.decisions[0].test.driver.find("inclination"), std::string::npos);
+  // Reported at the end of input: its dv is the mean-element (Gauss) estimate, v di for a plane
+  // change (tle_delta_v.hpp), not the orbit-intersection impulse.
+  const auto end = pipeline.finish();
+  ASSERT_EQ(end.size(), 1u);
+  ASSERT_EQ(end[0].reports.size(), 1u);
+  const auto& report = end[0].reports[0];
+  EXPECT_EQ(report.fit.method, maneuver::kTleMeanElementMethod);
+  const double a_m = astro::Sgp4(io::to_sgp4_elements(first)).semi_major_axis_er() *
+                     astro::sgp4_wgs72::kEarthRadius_km * 1e3;
+  const double v_mps = std::sqrt(astro::sgp4_wgs72::kMu_km3s2 * 1e9 / a_m);
+  const double expected_mps = v_mps * 0.1 * std::numbers::pi / 180.0;  // 13.4 m/s
+  ASSERT_EQ(report.burns.size(), 1u);
+  EXPECT_NEAR(report.burns[0].dv_rtn_mps.z(), expected_mps, 0.01 * expected_mps);
+  EXPECT_NEAR(report.dv_total_mps, expected_mps, 0.02 * expected_mps);
+  EXPECT_TRUE(report.extensions.at("detection").contains("orbit_intersection_dv_mps"));
 }
 
 }  // namespace

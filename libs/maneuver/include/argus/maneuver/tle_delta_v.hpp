@@ -18,6 +18,10 @@
 
 namespace argus::maneuver {
 
+// The fit.method of a report whose dv comes from tle_delta_v.
+inline constexpr const char* kTleMeanElementMethod =
+    "mean-element change (Gauss), burn epoch from orbit intersection";
+
 struct TleDeltaV {
   double tangential_mps = 0.0;  // signed: > 0 raises the orbit
   double normal_mps = 0.0;      // signed like di (the sign of cos(u) is not known: |dv_N| >= this)
