@@ -20,6 +20,8 @@ packages=(
   libtinyxml2-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev googletest libbenchmark-dev
+  # tools/bench/replay_bench.sh: peak memory (GNU time) and arithmetic (bc)
+  time bc
   # Vallado's SGP4 verification data ships here (tests/data keeps a copy)
   python3-sgp4
   # the dashboard's end-to-end test drives Debian's Chromium (tests/e2e; Node.js and npm come

@@ -11,7 +11,7 @@ set(ARGUS_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=und
 
 # The parsers live in these libraries: give them coverage instrumentation (without libFuzzer's
 # main) so that the fuzzer is guided by the parser code, not only by the harness.
-foreach(lib argus_io argus_astro)
+foreach(lib argus_io argus_astro argus_maneuver)
   if(TARGET ${lib})
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${ARGUS_FUZZ_SANITIZERS})
     # Whatever else links them (unit tests, tools) then needs the sanitizer runtimes too.
@@ -28,3 +28,5 @@ foreach(source ${fuzz_sources})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer ${ARGUS_FUZZ_SANITIZERS})
   target_link_libraries(${name} PRIVATE argus::io)
 endforeach()
+# The label readers of the detection score live in libs/maneuver.
+target_link_libraries(fuzz_labels PRIVATE argus::maneuver)

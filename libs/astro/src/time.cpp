@@ -188,6 +188,14 @@ std::int64_t ns_of_day_checked(std::int64_t mjd, int hour, int minute, double se
 }
 
 Epoch epoch_from_day_time(std::int64_t mjd, std::int64_t ns_of_day, TimeScale scale) {
+  // An Epoch is int64 ns from J2000: +-292 years. A date beyond (a year "11" in a label file,
+  // found by fuzz_labels) must be refused, not overflow. 106 000 days keeps a margin for the
+  // scale offsets added below.
+  constexpr std::int64_t kMaxDaysFromJ2000 = 106'000;
+  if (mjd - kMjdOf20000101 > kMaxDaysFromJ2000 || kMjdOf20000101 - mjd > kMaxDaysFromJ2000) {
+    throw TimeError("date out of the representable range (years 1710-2290): MJD " +
+                    std::to_string(mjd));
+  }
   if (scale == TimeScale::UTC) {
     const std::int64_t t = tai_from_utc(mjd, ns_of_day);
     return Epoch::from_tai_ns(t + kTtMinusTai_ns - kNsPerDay / 2);

@@ -207,3 +207,21 @@ TEST(Time, YearsBeyondTheEpochRangeAreRejectedNotOverflowed) {
 
 }  // namespace
 }  // namespace argus::astro
+
+namespace argus::astro {
+namespace {
+
+TEST(Time, DatesBeyondTheInt64NanosecondRangeAreRefused) {
+  // An Epoch holds int64 ns from J2000 (+-292 years): a year 11 or 2400 (a label file's
+  // mangled year, found by fuzz_labels) is a TimeError, not a signed overflow.
+  EXPECT_THROW(Epoch::from_calendar(11, 9, 1, 11, 13, 0.0, TimeScale::TAI), TimeError);
+  EXPECT_THROW(Epoch::from_calendar(2400, 1, 1, 0, 0, 0.0, TimeScale::TT), TimeError);
+  EXPECT_THROW(Epoch::from_calendar(11, 9, 1, 11, 13, 0.0, TimeScale::UTC), TimeError);
+  EXPECT_THROW(Epoch::from_utc_iso("0011-09-01T11:13:00Z"), TimeError);
+  // Inside the range, still fine.
+  EXPECT_NO_THROW(Epoch::from_calendar(2250, 1, 1, 0, 0, 0.0, TimeScale::TAI));
+  EXPECT_NO_THROW(Epoch::from_calendar(1750, 1, 1, 0, 0, 0.0, TimeScale::TT));
+}
+
+}  // namespace
+}  // namespace argus::astro
