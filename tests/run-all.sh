@@ -48,7 +48,12 @@ cmake --preset release >/dev/null
 cmake --build --preset release -j "$jobs"
 # tests/e2e: playwright-core (pinned in its package-lock.json; it downloads no browser) drives
 # Debian's chromium against the real argusd.
-(cd tests/e2e && npm ci --no-audit --no-fund)
+# Without Node.js, CMake registers no e2e test (tests/e2e/CMakeLists.txt), so nothing to install.
+if command -v npm >/dev/null; then
+  (cd tests/e2e && npm ci --no-audit --no-fund)
+else
+  echo "npm not found: the e2e tests are not registered"
+fi
 ctest --preset release -j "$jobs"
 
 if [ "${ARGUS_SKIP_SANITIZE:-0}" != 1 ]; then
