@@ -1,20 +1,22 @@
 #!/usr/bin/env bash
 # Replay throughput and memory (issue 7): `argus replay` on a generated TLE catalog history of
-# SIZE_MB (default 1024: "memory while replaying a 1 GB file"), published to DDS on loopback:
+# SIZE_MB (default 1024: "memory while replaying a 1 GB file") for OBJECTS objects (default
+# 20 000), published to DDS on loopback:
 #   1. no reader matched (--wait-for-readers 0): what reading, parsing and writing cost, and the
-#      replay's peak memory (max RSS), which must not grow with the file (streamed input);
+#      replay's peak memory (max RSS) for the whole file and for a quarter of it: the input is
+#      streamed and the writers keep --durable-depth records per object, so the two peaks must
+#      be the same (memory follows the catalog's size, not the file's); then the quarter again
+#      at --durable-depth 64 (the topic's default depth) for what a deep late-joiner history
+#      costs;
 #   2. into a real argusd (SQLite store in a temp dir) for the first E2E_SETS sets: the rate at
 #      which the daemon takes them through the TLE path into its store, and both peaks.
-# Usage: tools/bench/replay_bench.sh [BUILD_DIR] ; env SIZE_MB, E2E_SETS, DOMAIN.
-# Measured 2026-12-13 on 2 shared cores, 1 GB = 7.67 M sets of 41 600 objects: 76 800 sets/s
-# without a reader, max RSS 11.2 GB: the input is streamed, but each writer's transient-local
-# history keeps kOrbitStateDepth (64) records per object (~4 kB each in Cyclone's writer
-# history), so memory grows with the number of objects, not with the file. Into argusd:
-# 3 900 sets/s (TLE path plus SQLite commits), argusd 178 MB.
+# Usage: tools/bench/replay_bench.sh [BUILD_DIR] ; env SIZE_MB, OBJECTS, E2E_SETS, DOMAIN.
+# Measured 2026-12-13 on 2 shared cores: see the commit message that last touched this file.
 set -euo pipefail
 repo=$(cd "$(dirname "$0")/../.." && pwd)
 build=${1:-$repo/build/release}
 size_mb=${SIZE_MB:-1024}
+objects=${OBJECTS:-20000}
 e2e_sets=${E2E_SETS:-100000}
 domain=${DOMAIN:-91}
 argus=$build/tools/argus/argus
@@ -24,39 +26,59 @@ work=$(mktemp -d /tmp/argus-replay-bench-XXXXXX)
 daemon=
 trap '[ -n "$daemon" ] && kill "$daemon" 2>/dev/null; rm -rf "$work"' EXIT
 
-echo "== generating a ${size_mb} MB TLE history in $work"
-# A real history (CryoSat-2, 2010-2022, tests/data/tle-maneuvers: Shorten et al., arXiv
-# 2212.08662) given to as many objects as the size needs, each under its own catalog number
-# (checksums recomputed), interleaved in epoch order: a catalog whose every object behaves like a
-# real one, maneuvers included.
-python3 - "$repo/tests/data/tle-maneuvers/CryoSat-2.tle" "$work/history.tle" "$size_mb" <<'PY'
+echo "== generating a ${size_mb} MB TLE history of $objects objects in $work"
+# A real history (CryoSat-2, 2011-2012, tests/data/tle-maneuvers: Shorten et al., arXiv
+# 2212.08662) given to every object under its own catalog number (checksums recomputed). To fill
+# the size with a fixed catalog, the history repeats in rounds shifted by 4 years (leap years
+# stay leap years), each round a real sequence of ODs, maneuvers included. Written in epoch
+# order, all objects at each epoch.
+python3 - "$repo/tests/data/tle-maneuvers/CryoSat-2.tle" "$work/history.tle" "$size_mb" \
+  "$objects" <<'PY'
 import sys
-source, path, size_mb = sys.argv[1], sys.argv[2], int(sys.argv[3])
+source, path, size_mb, objects = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4])
 def checksum(line):
     return sum(int(c) if c.isdigit() else (1 if c == '-' else 0) for c in line[:68]) % 10
 lines = [l.rstrip('\n') for l in open(source) if l.strip()]
 sets = list(zip(lines[0::2], lines[1::2]))
-per_object = sum(len(a) + len(b) + 2 for a, b in sets)
-objects = max(1, (size_mb * 1024 * 1024) // per_object)
+wanted_per_object = size_mb * 1024 * 1024 // (objects * 140)
+written = 0
 with open(path, 'w') as out:
-    for l1, l2 in sets:
-        for k in range(objects):
-            number = f"{10000 + k:05d}"
-            a = l1[:2] + number + l1[7:68]
-            b = l2[:2] + number + l2[7:68]
-            out.write(f"{a}{checksum(a)}\n{b}{checksum(b)}\n")
-print(f"{len(sets)} sets x {objects} objects")
+    for shift in range(0, 44, 4):  # two-digit TLE years: stay before 2057
+        for l1, l2 in sets:
+            if written >= wanted_per_object:
+                break
+            written += 1
+            head = l1[:18] + f"{int(l1[18:20]) + shift:02d}" + l1[20:68]
+            for k in range(objects):
+                number = f"{10000 + k:05d}"
+                a = head[:2] + number + head[7:68]
+                b = l2[:2] + number + l2[7:68]
+                out.write(f"{a}{checksum(a)}\n{b}{checksum(b)}\n")
+if written < wanted_per_object:
+    sys.exit(f"{objects} objects cannot fill {size_mb} MB with this history: use more OBJECTS")
+print(f"{written} sets x {objects} objects")
 PY
 sets=$(( $(wc -l < "$work/history.tle") / 2 ))
+head -n $(( (sets / 4) * 2 )) "$work/history.tle" > "$work/quarter.tle"
 
-echo "== 1. argus replay, no reader (parse + publish)"
-/usr/bin/time -f "%e s wall, %M kB max RSS" -o "$work/time1" \
-  "$argus" replay "$work/history.tle" --domain "$domain" --wait-for-readers 0 --linger 0 \
-  2> "$work/replay1.err" || { echo "replay failed:"; tail -3 "$work/replay1.err"; exit 1; }
-grep "replay:" "$work/replay1.err" | tail -1
-read -r wall1 _ _ rss1 _ < <(tail -1 "$work/time1")
-printf 'replay, no reader: %d sets in %s s = %.0f sets/s; max RSS %.1f MB for a %d MB file\n' \
-  "$sets" "$wall1" "$(echo "$sets / $wall1" | bc -l)" "$(echo "$rss1 / 1024" | bc -l)" "$size_mb"
+# replay_without_reader FILE LABEL [OPTIONS...]: one replay with no reader; prints its line.
+replay_without_reader() {
+  local file=$1 label=$2; shift 2
+  local n=$(( $(wc -l < "$file") / 2 ))
+  /usr/bin/time -f "%e s wall, %M kB max RSS" -o "$work/time1" \
+    "$argus" replay "$file" --domain "$domain" --wait-for-readers 0 --linger 0 "$@" \
+    2> "$work/replay1.err" || { echo "replay failed:"; tail -3 "$work/replay1.err"; exit 1; }
+  local wall _a _b rss _c
+  read -r wall _a _b rss _c < <(tail -1 "$work/time1")
+  printf 'replay, no reader, %s: %d sets (%d MB) in %s s = %.0f sets/s; max RSS %.1f MB\n' \
+    "$label" "$n" $(( $(stat -c %s "$file") / 1048576 )) "$wall" "$(echo "$n / $wall" | bc -l)" \
+    "$(echo "$rss / 1024" | bc -l)"
+}
+
+echo "== 1. argus replay, no reader (parse + publish), $objects objects"
+replay_without_reader "$work/history.tle" "whole file, default --durable-depth"
+replay_without_reader "$work/quarter.tle" "a quarter, default --durable-depth"
+replay_without_reader "$work/quarter.tle" "a quarter, --durable-depth 64" --durable-depth 64
 
 echo "== 2. argus replay into argusd (TLE path, SQLite store), first $e2e_sets sets"
 head -n $((2 * e2e_sets)) "$work/history.tle" > "$work/slice.tle"

@@ -1,6 +1,8 @@
 #include "argus/bus/endpoints.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <utility>
 
 namespace argus::bus {
 
@@ -17,13 +19,23 @@ Qos with_partitions(Qos qos, const EndpointOptions& options) {
   return qos;
 }
 
+Qos with_writer_options(Qos qos, const EndpointOptions& options) {
+  if (options.durable_depth < 0) {
+    throw std::invalid_argument("durable_depth must be >= 0 (0: the topic's default)");
+  }
+  if (options.durable_depth > 0) {
+    qos.durability_service_keep_last(options.durable_depth);
+  }
+  return with_partitions(std::move(qos), options);
+}
+
 }  // namespace
 
 template <class TopicTraits>
 TypedWriter<TopicTraits>::TypedWriter(const Participant& participant,
                                       const EndpointOptions& options)
     : topic_(participant, TopicTraits::descriptor(), topic_name(options, TopicTraits::kName)),
-      writer_(participant, topic_, with_partitions(TopicTraits::writer_qos(), options)) {}
+      writer_(participant, topic_, with_writer_options(TopicTraits::writer_qos(), options)) {}
 
 template <class TopicTraits>
 void TypedWriter<TopicTraits>::write(const Record& record) const {

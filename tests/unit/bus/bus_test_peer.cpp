@@ -4,7 +4,7 @@
 //   bus_test_peer states TOPIC OBJECTS PER_OBJECT
 //       waits for one reader, writes OBJECTS x PER_OBJECT ODs (testing::make_state), waits until
 //       the reader acknowledged them, prints "done" and exits.
-//   bus_test_peer late-states TOPIC OBJECTS PER_OBJECT
+//   bus_test_peer late-states TOPIC OBJECTS PER_OBJECT [DURABLE_DEPTH]
 //   bus_test_peer late-reports TOPIC COUNT
 //       writes before any reader exists, prints "ready", and keeps the writer (and so its
 //       transient-local history) alive until its stdin closes.
@@ -49,6 +49,9 @@ int run(int argc, char** argv) {
     }
     const int objects = std::atoi(argv[3]);
     const int per_object = std::atoi(argv[4]);
+    if (argc > 5) {
+      options.durable_depth = std::atoi(argv[5]);
+    }
     bus::OrbitStateWriter writer(participant, options);
     if (role == "states" && !writer.wait_for_readers(1, kPatience)) {
       return 3;

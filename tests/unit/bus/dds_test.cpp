@@ -8,8 +8,10 @@
 #include <cstring>
 #include <map>
 #include <set>
+#include <stdexcept>
 #include <thread>
 #include <utility>
+#include <vector>
 
 #include "argus/bus/endpoints.hpp"
 #include "argus/bus/waitset.hpp"
@@ -248,6 +250,54 @@ TEST(BusOrbitStates, LateReaderGetsTheProducersHistory) {
     testing::expect_same_state(make_state(object, static_cast<int>(record.od_sequence) - 1),
                                record);
   }
+}
+
+TEST(BusOrbitStates, ADurableDepthBoundsWhatALateReaderGets) {
+  // EndpointOptions::durable_depth (argus replay --durable-depth): the producer keeps only the
+  // last 5 of each object's 20 ODs for late joiners, which is what bounds a catalog replay's
+  // memory. The late reader gets exactly those, in order, and nothing older.
+  constexpr int kObjects = 3;
+  constexpr int kPerObject = 20;
+  constexpr int kDurableDepth = 5;
+  const std::string topic = unique_topic("durable_depth");
+  testing::PeerProcess peer({"late-states", topic, std::to_string(kObjects),
+                             std::to_string(kPerObject), std::to_string(kDurableDepth)});
+  ASSERT_EQ(peer.read_line(), "ready");
+
+  const Participant participant(test_domain());
+  EndpointOptions options;
+  options.topic_name = topic;
+  OrbitStateReader reader(participant, options);
+  auto results = take_until(participant, reader, std::size_t{kObjects} * kDurableDepth);
+  // Anything beyond the depth would have come in the same burst; give it a moment anyway.
+  WaitSet waitset(participant);
+  waitset.attach(reader.read_condition());
+  if (!waitset.wait(std::chrono::milliseconds(500)).empty()) {
+    for (auto& result : reader.take()) results.push_back(std::move(result));
+  }
+  peer.close_stdin();
+  EXPECT_EQ(peer.wait(), 0);
+
+  ASSERT_EQ(results.size(), std::size_t{kObjects} * kDurableDepth);
+  std::map<std::string, std::vector<std::uint64_t>> sequences;
+  for (const TakeResult& result : results) {
+    ASSERT_TRUE(std::holds_alternative<io::StateRecord>(result));
+    const auto& record = std::get<io::StateRecord>(result);
+    sequences[record.object_id].push_back(record.od_sequence);
+  }
+  ASSERT_EQ(sequences.size(), std::size_t{kObjects});
+  const std::vector<std::uint64_t> last_five{16, 17, 18, 19, 20};
+  for (const auto& [object_id, received] : sequences) {
+    EXPECT_EQ(received, last_five) << object_id;
+  }
+}
+
+TEST(BusEndpoints, ANegativeDurableDepthIsRefused) {
+  const Participant participant(test_domain());
+  EndpointOptions options;
+  options.topic_name = unique_topic("negative_depth");
+  options.durable_depth = -1;
+  EXPECT_THROW(OrbitStateWriter(participant, options), std::invalid_argument);
 }
 
 TEST(BusOrbitStates, ACrashedProducerLosesItsLiveliness) {

@@ -18,6 +18,17 @@
 namespace argus::cli {
 namespace {
 
+// Records per object the writers keep for readers that join late or restart (see
+// --durable-depth). Memory is objects x depth x ~4 kB (Cyclone 0.10 serializes each sample into
+// a 4 kB block), whatever the file size: with the topic's default (bus::qos::kOrbitStateDepth =
+// 64) a generated 41 600-object history took 11.2 GB; 4 keeps it near 0.7 GB. A reader matched
+// all along loses nothing at any depth: the writers' keep-last depth for unacknowledged records
+// stays kOrbitStateDepth, and pace_object below waits for acknowledgments long before it fills.
+// A reader that restarts mid-replay gets the last 4 records of each object, which covers what a
+// daemon has in flight for an interleaved catalog (one or two records per object); for more,
+// resume with --from or replay again (report ids are deterministic, so nothing duplicates).
+constexpr std::int32_t kDefaultDurableDepth = 4;
+
 struct ReplayOptions {
   std::vector<std::string> inputs;
   double rate = 0.0;  // simulated seconds per wall-clock second; 0 = as fast as possible
@@ -26,6 +37,7 @@ struct ReplayOptions {
   std::uint32_t wait_for_readers = 1;
   double discovery_timeout_s = 10.0;
   double linger_s = 30.0;
+  std::int32_t durable_depth = kDefaultDurableDepth;
   std::string from_utc;
   std::string sample_every;
 };
@@ -94,11 +106,13 @@ int run_replay(const ReplayOptions& o) {
     return kExitBadInput;
   }
   const bus::Participant participant(o.domain);
-  const bus::OrbitStateWriter state_writer(participant);
-  const bus::ElementSetWriter element_set_writer(participant);
+  bus::EndpointOptions writer_options;
+  writer_options.durable_depth = o.durable_depth;
+  const bus::OrbitStateWriter state_writer(participant, writer_options);
+  const bus::ElementSetWriter element_set_writer(participant, writer_options);
   // Before the first record of each topic, wait for its readers (an argusd reads both; another
   // consumer may read one): records written before a reader matched reach it only through the
-  // writer's transient-local history, which keeps the last kOrbitStateDepth per object.
+  // writer's transient-local history, which keeps the last --durable-depth per object.
   bool states_waited = false;
   bool element_sets_waited = false;
   auto wait_for_readers = [&](const auto& writer, const char* topic, bool& waited) {
@@ -108,7 +122,7 @@ int run_replay(const ReplayOptions& o) {
       spdlog::warn(
           "no {} reader(s) of {} on domain {} after {:.0f} s; publishing anyway "
           "(transient-local: late readers get the last {} records of each object)",
-          o.wait_for_readers, topic, o.domain, o.discovery_timeout_s, bus::qos::kOrbitStateDepth);
+          o.wait_for_readers, topic, o.domain, o.discovery_timeout_s, o.durable_depth);
     }
   };
   // Keep-last per object: a reader that has not yet acknowledged an object's older records
@@ -203,6 +217,11 @@ void add_replay_command(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--discovery-timeout", o->discovery_timeout_s,
                   "How long to wait for those readers [s]")
+      ->capture_default_str();
+  cmd->add_option("--durable-depth", o->durable_depth,
+                  "Records per object kept for readers that join late or restart (transient-local "
+                  "history); memory is about objects x depth x 4 kB whatever the file size")
+      ->check(CLI::Range(1, bus::qos::kOrbitStateDepth))
       ->capture_default_str();
   cmd->add_option("--linger", o->linger_s,
                   "How long to wait at the end for readers to acknowledge everything [s]")

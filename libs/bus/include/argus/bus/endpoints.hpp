@@ -37,6 +37,12 @@ inline constexpr const char* kElementSetTopic = "argus_ElementSet";
 struct EndpointOptions {
   std::string topic_name;               // empty: the contract's topic name
   std::vector<std::string> partitions;  // empty: the default partition
+  // Writers only: how many records per instance the transient-local history keeps for readers
+  // that join late or restart (the durability service's keep-last depth); 0 = the topic's QoS
+  // (qos.hpp). Must not exceed the topic's keep-last depth. Each kept record costs memory for
+  // as long as the writer lives (about 4 kB in Cyclone 0.10, whose serializer allocates in 4 kB
+  // blocks), so a producer of a whole catalog's history trades late-joiner depth for memory.
+  std::int32_t durable_depth = 0;
 };
 
 // What a typed reader saw besides records, cumulative since its creation.
