@@ -12,6 +12,9 @@ packages=(
   libeigen3-dev libceres-dev liberfa-dev
   # DDS (C API + idlc); Fast DDS for the interop peer
   cyclonedds-dev cyclonedds-tools
+  # DDS Security: Cyclone's plugins (libdds_security_*.so) and openssl for the test PKI
+  # (deploy/security/make-test-pki.sh)
+  libddsc0debian openssl
   # storage
   libsqlite3-dev sqlite3 libpqxx-dev postgresql-15 postgresql-client-15
   # service plumbing

@@ -17,5 +17,6 @@ void add_query_command(CLI::App& root, int& exit_code);
 void add_plot_command(CLI::App& root, int& exit_code);
 void add_simulate_command(CLI::App& root, int& exit_code);
 void add_entry_command(CLI::App& root, int& exit_code);
+void add_subscribe_command(CLI::App& root, int& exit_code);
 
 }  // namespace argus::cli

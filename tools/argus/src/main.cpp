@@ -25,6 +25,7 @@ int run_argus(int argc, char** argv) {
   argus::cli::add_plot_command(app, exit_code);
   argus::cli::add_simulate_command(app, exit_code);
   argus::cli::add_entry_command(app, exit_code);
+  argus::cli::add_subscribe_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
