@@ -6,8 +6,9 @@
 # deploy/cyclonedds-loopback.xml.
 domain: 0
 
-# Report and track store: sqlite:///abs/path.db, sqlite://relative.db or a plain path.
-# (postgresql://... arrives with issue 6.)
+# Report and track store: sqlite:///abs/path.db, sqlite://relative.db or a plain path, or
+# postgresql://user@host:port/db (several sharded instances on one database; the daemon
+# reconnects by itself when the server restarts).
 store: sqlite://argus.db
 
 # HTTP endpoints (/healthz, /readyz, /v1/reports): HOST:PORT, HOST:0 for a free port (logged),

@@ -1,28 +1,36 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package that Argus needs to build, test and run its demo.
 # Idempotent and non-interactive: a package already installed is left as it is.
-# Usage: sudo deploy/install-deps.sh   (root on CI and on the development machines)
+# Usage: sudo deploy/install-deps.sh [--build]   (root on CI and on the development machines)
+#   --build: only what building needs (the Dockerfile's build stage), not the test servers,
+#            browsers and tools.
 set -euo pipefail
 
-packages=(
+build_packages=(
   # toolchain
   build-essential cmake ninja-build pkg-config git clang clang-format clang-tidy
   libclang-rt-14-dev
   # numerics
   libeigen3-dev libceres-dev liberfa-dev
-  # DDS (C API + idlc); Fast DDS for the interop peer
+  # DDS (C API + idlc)
   cyclonedds-dev cyclonedds-tools
   # DDS Security: Cyclone's plugins (libdds_security_*.so) and openssl for the test PKI
   # (deploy/security/make-test-pki.sh)
   libddsc0debian openssl
-  # storage
-  libsqlite3-dev sqlite3 libpqxx-dev postgresql-15 postgresql-client-15
+  # storage (the PostgreSQL server for tests is in test_packages)
+  libsqlite3-dev sqlite3 libpqxx-dev
   # service plumbing
   libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libyaml-cpp-dev
   libcpp-httplib-dev prometheus-cpp-dev libsystemd-dev
   libtinyxml2-dev
-  # tests and benchmarks
+  # the tests and benchmarks are part of the build tree (CMake finds them at configure time)
   libgtest-dev libgmock-dev googletest libbenchmark-dev
+)
+test_packages=(
+  # a throw-away PostgreSQL 15 (tests/support/postgres-test-server.sh)
+  postgresql-15 postgresql-client-15
+  # the unit file's check (systemd-analyze verify)
+  systemd
   # tools/bench/replay_bench.sh: peak memory (GNU time) and arithmetic (bc)
   time bc
   # Vallado's SGP4 verification data ships here (tests/data keeps a copy)
@@ -31,6 +39,9 @@ packages=(
   # with the machine, and playwright-core from the npm registry, pinned in its lock file)
   chromium
 )
+
+packages=("${build_packages[@]}")
+[ "${1:-}" = "--build" ] || packages+=("${test_packages[@]}")
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,6 +1,7 @@
 # argusd: the daemon. Thin wiring: DDS (libs/bus) -> pipeline (libs/pipeline) -> store
 # (libs/store) -> DDS, plus the HTTP endpoints and the dashboard page.
 find_package(PkgConfig REQUIRED)
+pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)  # sd_notify: Type=notify unit
 file(GLOB argusd_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 
 # The dashboard's web files (web/), embedded into the binary at build time: a generated source
@@ -22,4 +23,7 @@ target_include_directories(argusd PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(argusd PRIVATE ${ARGUS_WARNINGS})
 target_link_libraries(argusd PRIVATE argus::pipeline argus::store argus::catalog_store argus::bus CLI11::CLI11
                                      spdlog::spdlog fmt::fmt yaml-cpp PkgConfig::HTTPLIB
-                                     prometheus-cpp::core Threads::Threads)
+                                     prometheus-cpp::core PkgConfig::SYSTEMD Threads::Threads)
+# `cmake --install build/release` puts it where deploy/argusd.service expects it
+# (/usr/local/bin with the default prefix).
+install(TARGETS argusd RUNTIME DESTINATION bin)

@@ -26,13 +26,14 @@ argus_add_test_suite(integration_replay
 add_dependencies(test_integration_replay argusd argus)
 add_dependencies(test_integration_daemon argusd argus)
 add_dependencies(test_integration_cli argusd argus)
-# DDS Security: Cyclone's plugins with the test PKI of deploy/security/make-test-pki.sh; each
-# child process gets its own identity's profile, so no CYCLONEDDS_URI for the suite.
-argus_add_test_suite(integration_security
-  SOURCES dds_security_test.cpp
+# Deployment: DDS Security (Cyclone's plugins with the test PKI of
+# deploy/security/make-test-pki.sh) and the systemd notification protocol. Each child process
+# gets its own profile in its environment, so no CYCLONEDDS_URI for the suite.
+argus_add_test_suite(integration_deploy
+  SOURCES dds_security_test.cpp service_notify_test.cpp
   LIBS argus::store argus::io
   LABELS integration
   TIMEOUT 240
   DEFINITIONS ${argus_integration_definitions} ARGUS_TEST_DOMAIN=79
               ARGUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(test_integration_security argusd argus)
+add_dependencies(test_integration_deploy argusd argus)

@@ -6,3 +6,4 @@ target_compile_options(argus PRIVATE ${ARGUS_WARNINGS})
 target_link_libraries(argus PRIVATE argus::pipeline argus::io argus::astro argus::entry argus::store argus::catalog_store
                                     argus::bus CLI11::CLI11 spdlog::spdlog fmt::fmt
                                     PkgConfig::HTTPLIB)  # --api: argusd's HTTP API
+install(TARGETS argus RUNTIME DESTINATION bin)

@@ -1,11 +1,13 @@
 #include "daemon.hpp"
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <cmath>
 
 #include "argus/catalog_store/step_batch.hpp"
+#include "service_notify.hpp"
 
 namespace argus::argusd {
 
@@ -162,17 +164,26 @@ void Daemon::run() {
     commit_and_publish(batch);
   }
   ready_ = true;
-  spdlog::info("argusd ready: domain {}, store {}, {} tracks resumed ({} with a pending jump)",
-               config_.domain_id, config_.store_url, pipeline_.track_count(),
-               pipeline_.pending_count());
+  const std::string ready_status = fmt::format(
+      "domain {}, store {}, {} tracks resumed ({} with a pending jump)", config_.domain_id,
+      config_.store_url, pipeline_.track_count(), pipeline_.pending_count());
+  spdlog::info("argusd ready: {}", ready_status);
+  ServiceNotifier service;
+  service.ready(ready_status);
+  // Wake at least every second (the stop check), and often enough for a short watchdog.
+  const auto wake_every =
+      service.watchdog_enabled() ? std::chrono::milliseconds(100) : std::chrono::milliseconds(1000);
   while (!stop_requested_) {
-    const auto triggered = waitset.wait(std::chrono::seconds(1));
+    service.keep_alive();
+    const auto triggered = waitset.wait(wake_every);
     if (triggered.contains(stop_)) {
       break;
     }
     while (process_available() > 0) {
+      service.keep_alive();  // a long backlog is work, not a hang
     }
   }
+  service.stopping("draining what DDS delivered");
   // Drain: everything DDS already delivered is processed and stored before exit.
   std::size_t drained = 0;
   while (const std::size_t n = process_available()) {
