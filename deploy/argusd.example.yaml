@@ -21,6 +21,12 @@ log_level: info
 # DDS samples taken per pipeline step; one store transaction covers one step.
 max_batch: 256
 
+# Scale-out: instance `index` of `count` takes only the objects whose id hashes to it (FNV-1a
+# 64 of the id's bytes, modulo count) through a DDS content filter on its OD readers, and
+# resumes only their tracks. Run one instance per index against one PostgreSQL store.
+# Absent: this instance takes every object. (--shard K/N)
+# shard: {index: 0, count: 2}
+
 pipeline:
   # Dynamics of the prediction from the last OD to the new one: auto (the orbit regime's: leo =
   # EGM96 12x12 + Harris-Priester drag + Sun + Moon for LEO; geo = EGM96 8x8 + Sun + Moon + SRP

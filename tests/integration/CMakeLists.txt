@@ -27,11 +27,12 @@ add_dependencies(test_integration_replay argusd argus)
 add_dependencies(test_integration_daemon argusd argus)
 add_dependencies(test_integration_cli argusd argus)
 # Deployment: DDS Security (Cyclone's plugins with the test PKI of
-# deploy/security/make-test-pki.sh) and the systemd notification protocol. Each child process
+# deploy/security/make-test-pki.sh), the systemd notification protocol, and two sharded
+# instances on one PostgreSQL (ARGUS_TEST_POSTGRES_URL, from tests/run-all.sh). Each child process
 # gets its own profile in its environment, so no CYCLONEDDS_URI for the suite.
 argus_add_test_suite(integration_deploy
-  SOURCES dds_security_test.cpp service_notify_test.cpp
-  LIBS argus::store argus::io
+  SOURCES dds_security_test.cpp service_notify_test.cpp shard_test.cpp
+  LIBS argus::store argus::io argus::bus PkgConfig::PQXX
   LABELS integration
   TIMEOUT 240
   DEFINITIONS ${argus_integration_definitions} ARGUS_TEST_DOMAIN=79

@@ -43,10 +43,55 @@ void TypedWriter<TopicTraits>::write(const Record& record) const {
   writer_.write(&sample.get());
 }
 
+namespace {
+
+// The shard content filter (EndpointOptions::shard): Cyclone calls it for every sample that
+// arrives for a reader of the topic entity, before the sample enters the reader's history.
+template <class TopicTraits>
+bool in_shard(const void* sample, void* arg) {
+  const auto& shard = *static_cast<const Shard*>(arg);
+  const auto& wire = *static_cast<const typename TopicTraits::Wire*>(sample);
+  return shard_of(TopicTraits::shard_key(wire), shard.count) == shard.index;
+}
+
+template <class TopicTraits>
+std::unique_ptr<const Shard> checked_shard(const EndpointOptions& options) {
+  if (!options.shard) return nullptr;
+  validate(*options.shard);
+  if constexpr (requires(const typename TopicTraits::Wire& w) { TopicTraits::shard_key(w); }) {
+    return std::make_unique<const Shard>(*options.shard);
+  } else {
+    throw std::invalid_argument(std::string("a shard filter applies to the OD topics only, not ") +
+                                TopicTraits::kName);
+  }
+}
+
+// A topic entity of the reader's own, with the shard filter set before the reader exists
+// (Cyclone's filters belong to the topic entity: dds_set_topic_filter_extended).
+template <class TopicTraits>
+Topic reader_topic(const Participant& participant, const EndpointOptions& options,
+                   const Shard* shard) {
+  Topic topic(participant, TopicTraits::descriptor(), topic_name(options, TopicTraits::kName));
+  if constexpr (requires(const typename TopicTraits::Wire& w) { TopicTraits::shard_key(w); }) {
+    if (shard != nullptr) {
+      dds_topic_filter filter{};
+      filter.mode = DDS_TOPIC_FILTER_SAMPLE_ARG;
+      filter.f.sample_arg = &in_shard<TopicTraits>;
+      filter.arg = const_cast<Shard*>(shard);  // read only, by in_shard
+      check(dds_set_topic_filter_extended(topic.handle(), &filter),
+            "dds_set_topic_filter_extended");
+    }
+  }
+  return topic;
+}
+
+}  // namespace
+
 template <class TopicTraits>
 TypedReader<TopicTraits>::TypedReader(const Participant& participant,
                                       const EndpointOptions& options)
-    : topic_(participant, TopicTraits::descriptor(), topic_name(options, TopicTraits::kName)),
+    : shard_(checked_shard<TopicTraits>(options)),
+      topic_(reader_topic<TopicTraits>(participant, options, shard_.get())),
       reader_(participant, topic_, with_partitions(TopicTraits::reader_qos(), options)) {}
 
 template <class TopicTraits>

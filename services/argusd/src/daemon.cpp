@@ -17,6 +17,17 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// The OD readers' options: the shard's content filter, if any.
+bus::EndpointOptions od_reader_options(const DaemonConfig& config) {
+  bus::EndpointOptions options;
+  options.shard = config.shard;
+  return options;
+}
+
+bool in_shard(const DaemonConfig& config, const std::string& object_id) {
+  return !config.shard || bus::shard_of(object_id, config.shard->count) == config.shard->index;
+}
+
 }  // namespace
 
 Daemon::Daemon(DaemonConfig config, std::unique_ptr<store::Store> store)
@@ -24,12 +35,15 @@ Daemon::Daemon(DaemonConfig config, std::unique_ptr<store::Store> store)
       store_(std::move(store)),
       pipeline_(config_.pipeline),
       participant_(config_.domain_id),
-      states_(participant_),
-      element_sets_(participant_),
+      states_(participant_, od_reader_options(config_)),
+      element_sets_(participant_, od_reader_options(config_)),
       reports_(participant_),
       events_(participant_),
       stop_(participant_) {
   for (const auto& record : store_->tracks()) {
+    // A shared store holds every shard's tracks: resume only ours (another instance owns the
+    // rest, and would otherwise see its pending jumps reported twice).
+    if (!in_shard(config_, record.object_id)) continue;
     std::string unreadable;
     pipeline_.restore_track(catalog_store::to_pipeline_track(record, &unreadable));
     if (!unreadable.empty()) {
@@ -164,9 +178,12 @@ void Daemon::run() {
     commit_and_publish(batch);
   }
   ready_ = true;
+  const std::string shard_text =
+      config_.shard ? fmt::format(", shard {} of {}", config_.shard->index, config_.shard->count)
+                    : "";
   const std::string ready_status = fmt::format(
-      "domain {}, store {}, {} tracks resumed ({} with a pending jump)", config_.domain_id,
-      config_.store_url, pipeline_.track_count(), pipeline_.pending_count());
+      "domain {}, store {}{}, {} tracks resumed ({} with a pending jump)", config_.domain_id,
+      config_.store_url, shard_text, pipeline_.track_count(), pipeline_.pending_count());
   spdlog::info("argusd ready: {}", ready_status);
   ServiceNotifier service;
   service.ready(ready_status);

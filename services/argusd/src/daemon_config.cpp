@@ -31,6 +31,25 @@ HttpEndpoint parse_http_endpoint(const std::string& text) {
   return endpoint;
 }
 
+bus::Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  bus::Shard shard;
+  try {
+    std::size_t used = 0;
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    const std::string index = text.substr(0, slash);
+    const std::string count = text.substr(slash + 1);
+    shard.index = static_cast<std::uint32_t>(std::stoul(index, &used));
+    if (used != index.size()) throw std::invalid_argument("index");
+    shard.count = static_cast<std::uint32_t>(std::stoul(count, &used));
+    if (used != count.size()) throw std::invalid_argument("count");
+  } catch (const std::exception&) {
+    throw std::invalid_argument(fmt::format("shard: '{}' is not K/N (e.g. 0/2)", text));
+  }
+  bus::validate(shard);
+  return shard;
+}
+
 DaemonConfig load_daemon_config(const std::string& path) {
   DaemonConfig config;
   YAML::Node root;
@@ -42,8 +61,8 @@ DaemonConfig load_daemon_config(const std::string& path) {
   if (!root.IsMap()) {
     throw std::invalid_argument(fmt::format("config '{}': must be a YAML mapping", path));
   }
-  static const std::set<std::string> known = {"domain",    "store",     "http",
-                                              "log_level", "max_batch", "pipeline"};
+  static const std::set<std::string> known = {"domain",    "store",    "http", "log_level",
+                                              "max_batch", "pipeline", "shard"};
   try {
     for (const auto& entry : root) {
       const auto key = entry.first.as<std::string>();
@@ -65,6 +84,23 @@ DaemonConfig load_daemon_config(const std::string& path) {
     }
     if (root["max_batch"]) {
       config.max_batch = root["max_batch"].as<std::size_t>();
+    }
+    if (const auto shard = root["shard"]) {
+      if (!shard.IsMap()) {
+        throw std::invalid_argument("shard: must be a mapping {index: K, count: N}");
+      }
+      for (const auto& entry : shard) {
+        const auto key = entry.first.as<std::string>();
+        if (key != "index" && key != "count") {
+          throw std::invalid_argument(fmt::format("shard.{}: unknown setting", key));
+        }
+      }
+      if (!shard["index"] || !shard["count"]) {
+        throw std::invalid_argument("shard: needs both index and count");
+      }
+      config.shard =
+          bus::Shard{shard["index"].as<std::uint32_t>(), shard["count"].as<std::uint32_t>()};
+      bus::validate(*config.shard);
     }
     config.pipeline = pipeline::parse_pipeline_config(root["pipeline"]);
   } catch (const YAML::Exception& e) {

@@ -2,8 +2,10 @@
 // argusd's settings: a YAML file (deploy/argusd.example.yaml lists every key) overridden by
 // command-line flags.
 #include <cstdint>
+#include <optional>
 #include <string>
 
+#include "argus/bus/shard.hpp"
 #include "argus/pipeline/config.hpp"
 
 namespace argus::argusd {
@@ -21,6 +23,10 @@ struct DaemonConfig {
   std::string log_level = "info";
   // Samples taken from DDS per pipeline step; one store transaction covers a whole step.
   std::size_t max_batch = 256;
+  // Scale-out: this instance takes only the objects of one shard (bus/shard.hpp), through a
+  // content filter on its OD readers, and resumes only their tracks; N instances, one per
+  // index, share one PostgreSQL store. Empty: every object.
+  std::optional<bus::Shard> shard;
   pipeline::PipelineConfig pipeline;
 };
 
@@ -28,5 +34,7 @@ struct DaemonConfig {
 DaemonConfig load_daemon_config(const std::string& path);
 // "HOST:PORT", "HOST:0" or "off". Throws std::invalid_argument.
 HttpEndpoint parse_http_endpoint(const std::string& text);
+// "K/N" (instance K of N). Throws std::invalid_argument.
+bus::Shard parse_shard(const std::string& text);
 
 }  // namespace argus::argusd

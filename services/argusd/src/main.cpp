@@ -24,6 +24,8 @@ constexpr const char* kSettingsHelp = R"(Settings (YAML file given by --config; 
   http: off                       HOST:PORT, HOST:0 (free port, logged) or off (--http)
   log_level: info                 trace, debug, info, warn, error (--log-level)
   max_batch: 256                  DDS samples per pipeline step / store transaction
+  shard: {index: 0, count: 1}     take only the objects whose id hashes (FNV-1a 64 mod count)
+                                  to index (--shard K/N); N instances share one PostgreSQL
   pipeline:
     force_model: auto             auto (the orbit regime's: leo for LEO, geo for MEO/GEO/HEO),
                                   twobody, j2, leo, geo: dynamics of the prediction
@@ -65,11 +67,13 @@ int run_argusd(int argc, char** argv) {
   std::string store_url;
   std::string http;
   std::string log_level;
+  std::string shard;
   app.add_option("--config", config_path, "YAML config file")->check(CLI::ExistingFile);
   app.add_option("--domain", domain, "DDS domain id (overrides `domain`)");
   app.add_option("--store", store_url, "Store URL (overrides `store`)");
   app.add_option("--http", http, "HOST:PORT, HOST:0 or off (overrides `http`)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error");
+  app.add_option("--shard", shard, "K/N: instance K of N, by object-id hash (overrides `shard`)");
   CLI11_PARSE(app, argc, argv);
 
   argus::argusd::DaemonConfig config;
@@ -88,6 +92,9 @@ int run_argusd(int argc, char** argv) {
     }
     if (!log_level.empty()) {
       config.log_level = log_level;
+    }
+    if (!shard.empty()) {
+      config.shard = argus::argusd::parse_shard(shard);
     }
   } catch (const std::invalid_argument& e) {
     spdlog::error("{}", e.what());

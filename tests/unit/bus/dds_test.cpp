@@ -3,6 +3,7 @@
 // only guard against hangs; nothing asserts on how long anything took.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -490,6 +491,54 @@ TEST(BusPartitions, SeparateShards) {
   EXPECT_EQ(take_until(participant, reader_all, 1).size(), 1u);
   EXPECT_EQ(writer_a.matched_readers(), 1u);  // reader_b does not match
   EXPECT_TRUE(reader_b.take().empty());
+}
+
+TEST(BusShards, AContentFilterSplitsTheObjectsAndLosesNone) {
+  // EndpointOptions::shard (argusd's `shard:` setting): two readers, shards 0 and 1 of 2, and an
+  // unfiltered one, all fed by another process's 50 objects x 4 ODs. Each OD reaches exactly
+  // the shard its id hashes to (shard_of), and the two shards together get everything.
+  constexpr int kObjects = 50;
+  constexpr int kPerObject = 4;
+  const Participant participant(test_domain());
+  const EndpointOptions all = on_topic("content_shards");
+  const std::string& topic = all.topic_name;
+  std::vector<EndpointOptions> shards(2, all);
+  shards[0].shard = Shard{0, 2};
+  shards[1].shard = Shard{1, 2};
+  OrbitStateReader shard0(participant, shards[0]);
+  OrbitStateReader shard1(participant, shards[1]);
+  OrbitStateReader everything(participant, all);
+  std::array<std::size_t, 2> expected{};
+  for (int object = 0; object < kObjects; ++object) {
+    expected[shard_of(make_state(object, 0).object_id, 2)] += kPerObject;
+  }
+  ASSERT_GT(expected[0], 0u);
+  ASSERT_GT(expected[1], 0u);
+  testing::PeerProcess peer(
+      {"states", topic, std::to_string(kObjects), std::to_string(kPerObject)});
+  EXPECT_EQ(take_until(participant, everything, std::size_t{kObjects} * kPerObject).size(),
+            std::size_t{kObjects} * kPerObject);
+  EXPECT_EQ(peer.read_line(), "done");
+  EXPECT_EQ(peer.wait(), 0);
+  std::array<OrbitStateReader*, 2> readers{&shard0, &shard1};
+  for (std::uint32_t k = 0; k < 2; ++k) {
+    const auto results = take_until(participant, *readers[k], expected[k]);
+    EXPECT_EQ(results.size(), expected[k]) << "shard " << k;
+    for (const TakeResult& result : results) {
+      ASSERT_TRUE(std::holds_alternative<io::StateRecord>(result));
+      EXPECT_EQ(shard_of(std::get<io::StateRecord>(result).object_id, 2), k);
+    }
+    EXPECT_TRUE(readers[k]->take().empty()) << "shard " << k << " got more";
+  }
+}
+
+TEST(BusShards, AShardFilterOnReportsIsRefused) {
+  const Participant participant(test_domain());
+  EndpointOptions options = on_topic(unique_topic("report_shard"));
+  options.shard = Shard{0, 2};
+  EXPECT_THROW(ManeuverReportReader(participant, options), std::invalid_argument);
+  options.shard = Shard{2, 2};
+  EXPECT_THROW(OrbitStateReader(participant, options), std::invalid_argument);
 }
 
 }  // namespace

@@ -17,6 +17,8 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,7 @@
 #include "argus/bus/convert.hpp"
 #include "argus/bus/entity.hpp"
 #include "argus/bus/qos.hpp"
+#include "argus/bus/shard.hpp"
 
 namespace argus::bus {
 
@@ -43,6 +46,10 @@ struct EndpointOptions {
   // as long as the writer lives (about 4 kB in Cyclone 0.10, whose serializer allocates in 4 kB
   // blocks), so a producer of a whole catalog's history trades late-joiner depth for memory.
   std::int32_t durable_depth = 0;
+  // Readers of the OD topics (OrbitState, ElementSet) only: take only the objects of this
+  // shard (shard.hpp), through a content filter on the reader's own topic entity, so the other
+  // shards' samples never reach the reader's history. Empty: every object.
+  std::optional<Shard> shard;
 };
 
 // What a typed reader saw besides records, cumulative since its creation.
@@ -65,6 +72,7 @@ struct OrbitStateTopic {
   static constexpr const char* kName = kOrbitStateTopic;
   static Qos writer_qos() { return qos::orbit_states_writer(); }
   static Qos reader_qos() { return qos::orbit_states_reader(); }
+  static const char* shard_key(const Wire& sample) { return sample.object_id; }
 };
 
 struct ManeuverReportTopic {
@@ -96,6 +104,7 @@ struct ElementSetTopic {
   static constexpr const char* kName = kElementSetTopic;
   static Qos writer_qos() { return qos::orbit_states_writer(); }
   static Qos reader_qos() { return qos::orbit_states_reader(); }
+  static const char* shard_key(const Wire& sample) { return sample.object_id; }
 };
 
 }  // namespace detail
@@ -147,6 +156,8 @@ class TypedReader {
   const Reader& reader() const { return reader_; }
 
  private:
+  // On the heap: the content filter keeps a pointer to it, which must survive a move.
+  std::unique_ptr<const Shard> shard_;
   Topic topic_;
   Reader reader_;
   TakeCounters counters_;
