@@ -13,6 +13,7 @@
 
 #include "argus/store/store.hpp"
 #include "child_process.hpp"
+#include "dds_env.hpp"
 #include "test_env.hpp"
 
 namespace argus::testing {
@@ -21,8 +22,6 @@ namespace {
 using namespace std::chrono_literals;
 
 const std::string kDomain = std::to_string(ARGUS_TEST_DOMAIN);
-const std::string kLoopbackProfile =
-    std::string("file://") + ARGUS_SOURCE_DIR + "/deploy/cyclonedds-loopback.xml";
 
 class DdsSecurity : public ::testing::Test {
  protected:
@@ -46,11 +45,8 @@ class DdsSecurity : public ::testing::Test {
   // (no fragment for an empty identity: a participant without security).
   std::vector<std::string> as(const std::string& identity,
                               const std::vector<std::string>& argv) const {
-    std::string uri = kLoopbackProfile;
-    if (!identity.empty()) uri += ",file://" + (pki / (identity + ".xml")).string();
-    std::vector<std::string> full{"/usr/bin/env", "CYCLONEDDS_URI=" + uri};
-    full.insert(full.end(), argv.begin(), argv.end());
-    return full;
+    return with_loopback_dds(
+        argv, identity.empty() ? "" : "file://" + (pki / (identity + ".xml")).string());
   }
 
   // `argus replay` of the simulated catalog as `identity`; returns its exit code.

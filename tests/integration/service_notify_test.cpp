@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "child_process.hpp"
+#include "dds_env.hpp"
 #include "test_env.hpp"
 
 namespace argus::testing {
@@ -82,10 +83,9 @@ TEST(ArgusdUnderAServiceManager, SaysReadyKeepsTheWatchdogFedAndSaysStopping) {
   // This suite's second domain (the security test has the first).
   const std::string domain = std::to_string(ARGUS_TEST_DOMAIN + 2);
   ChildProcess daemon(
-      {"/usr/bin/env", "NOTIFY_SOCKET=" + socket_path, "WATCHDOG_USEC=400000",
-       std::string("CYCLONEDDS_URI=file://") + ARGUS_SOURCE_DIR + "/deploy/cyclonedds-loopback.xml",
-       argusd_binary(), "--domain", domain, "--store",
-       "sqlite://" + (dir.path() / "argus.db").string(), "--http", "off"},
+      with_loopback_dds({argusd_binary(), "--domain", domain, "--store",
+                         "sqlite://" + (dir.path() / "argus.db").string(), "--http", "off"},
+                        "", {"NOTIFY_SOCKET=" + socket_path, "WATCHDOG_USEC=400000"}),
       dir.path() / "argusd.out", dir.path() / "argusd.err");
 
   const auto until_ready = manager.receive_until("READY=1", 30s);

@@ -17,6 +17,7 @@
 #include "argus/io/state_jsonl.hpp"
 #include "argus/store/store.hpp"
 #include "child_process.hpp"
+#include "dds_env.hpp"
 #include "test_env.hpp"
 
 namespace argus::testing {
@@ -26,13 +27,6 @@ using namespace std::chrono_literals;
 
 // This suite's fourth domain (security: +0, service notify: +2).
 const std::string kDomain = std::to_string(ARGUS_TEST_DOMAIN + 3);
-
-std::vector<std::string> with_loopback(std::vector<std::string> argv) {
-  argv.insert(argv.begin(),
-              {"/usr/bin/env", std::string("CYCLONEDDS_URI=file://") + ARGUS_SOURCE_DIR +
-                                   "/deploy/cyclonedds-loopback.xml"});
-  return argv;
-}
 
 // "argusd stopped: N states in ..." -> N.
 long states_in(const std::string& log) {
@@ -64,16 +58,16 @@ TEST(TwoShards, EachObjectIsHandledByExactlyOneInstanceOnOneStore) {
   for (const char* shard : {"0/2", "1/2"}) {
     const std::string name = std::string("argusd-") + shard[0];
     daemons.push_back(std::make_unique<ChildProcess>(
-        with_loopback({argusd_binary(), "--domain", kDomain, "--store", schema.url(), "--http",
-                       "off", "--shard", shard}),
+        with_loopback_dds({argusd_binary(), "--domain", kDomain, "--store", schema.url(), "--http",
+                           "off", "--shard", shard}),
         dir.path() / (name + ".out"), dir.path() / (name + ".err")));
     ASSERT_TRUE(daemons.back()->wait_for_log("argusd ready", 30s)) << daemons.back()->stderr_text();
     EXPECT_NE(daemons.back()->stderr_text().find(std::string("shard ") + shard[0] + " of 2"),
               std::string::npos);
   }
   std::string replay_err;
-  ASSERT_EQ(run_command(with_loopback({argus_binary(), "replay", sim, "--domain", kDomain,
-                                       "--wait-for-readers", "2"}),
+  ASSERT_EQ(run_command(with_loopback_dds({argus_binary(), "replay", sim, "--domain", kDomain,
+                                           "--wait-for-readers", "2"}),
                         dir.path(), "replay", 120s, nullptr, &replay_err),
             0)
       << replay_err;
