@@ -38,11 +38,11 @@ argus_add_test_suite(integration_deploy
   DEFINITIONS ${argus_integration_definitions} ARGUS_TEST_DOMAIN=79
               ARGUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_integration_deploy argusd argus)
-# Fault tests: argusd killed mid-replay and restarted. Children get the loopback profile in
-# their environment.
+# Fault tests: argusd killed mid-replay and restarted; its PostgreSQL restarted mid-run (a
+# private server), on domains 84 and 85. Children get the loopback profile in their environment.
 argus_add_test_suite(integration_faults
   SOURCES durability_test.cpp
-  LIBS argus::store argus::io PkgConfig::HTTPLIB
+  LIBS argus::store argus::io PkgConfig::HTTPLIB PkgConfig::PQXX
   LABELS integration
   TIMEOUT 600
   DEFINITIONS ${argus_integration_definitions} ARGUS_TEST_DOMAIN=84

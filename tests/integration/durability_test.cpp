@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -16,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "../unit/store/postgres_test_database.hpp"
 #include "argus/io/report_jsonl.hpp"
 #include "argus/store/store.hpp"
 #include "child_process.hpp"
@@ -29,7 +31,12 @@ namespace {
 
 using namespace std::chrono_literals;
 
-const std::string kDomain = std::to_string(ARGUS_TEST_DOMAIN);
+// ctest runs the tests in parallel: each takes its own domain, so that one's daemon never hears
+// the other's replay.
+std::string test_domain() {
+  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  return std::to_string(ARGUS_TEST_DOMAIN + (name.rfind("Postgres", 0) == 0 ? 1 : 0));
+}
 
 // Equal JSON, floating-point numbers to `relative` (see the test for why not bit for bit): of
 // their own size for a scalar, of the array's largest element for an array of numbers (a
@@ -80,10 +87,14 @@ class Durability : public ::testing::Test {
     std::ofstream(config) << "pipeline:\n  force_model: j2\n";
   }
 
+  std::string sqlite_url(const std::string& file) const {
+    return "sqlite://" + (dir.path() / file).string();
+  }
+
   std::unique_ptr<ChildProcess> start_daemon(const std::string& name, const std::string& store) {
     auto daemon = std::make_unique<ChildProcess>(
         with_loopback_dds({argusd_binary(), "--config", config, "--domain", kDomain, "--store",
-                           "sqlite://" + (dir.path() / store).string(), "--http", "127.0.0.1:0"}),
+                           store, "--http", "127.0.0.1:0"}),
         dir.path() / (name + ".out"), dir.path() / (name + ".err"));
     EXPECT_TRUE(daemon->wait_for_log("argusd ready", 30s)) << daemon->stderr_text();
     return daemon;
@@ -104,17 +115,47 @@ class Durability : public ::testing::Test {
 
   std::map<std::string, nlohmann::json> reports_in(const std::string& store) const {
     std::map<std::string, nlohmann::json> by_id;
-    for (const auto& report :
-         store::open_store("sqlite://" + (dir.path() / store).string())->query_reports({})) {
+    for (const auto& report : store::open_store(store)->query_reports({})) {
       by_id[report.report_id] = io::report_to_json(report);
     }
     return by_id;
   }
 
+  // The reports of an uninterrupted run (SQLite).
+  std::map<std::string, nlohmann::json> uninterrupted_reports() {
+    auto daemon = start_daemon("argusd-reference", sqlite_url("reference.db"));
+    replay_all("replay-reference");
+    stop(*daemon);
+    auto reports = reports_in(sqlite_url("reference.db"));
+    EXPECT_GE(reports.size(), 15u);  // most of the 20 burns (the smallest may stay hidden)
+    return reports;
+  }
+
+  // A paced replay (3 days in 10 s at 25 920x), running in the background.
+  std::unique_ptr<ChildProcess> start_paced_replay(const std::string& name) const {
+    return std::make_unique<ChildProcess>(
+        with_loopback_dds({argus_binary(), "replay", sim, "--domain", kDomain, "--rate", "25920"}),
+        dir.path() / (name + ".out"), dir.path() / (name + ".err"));
+  }
+
   TempDir dir{"argus-durability"};
+  const std::string kDomain = test_domain();
   std::string sim;
   std::string config;
 };
+
+// Two uninterrupted argusd runs already differ in the last digits of the post-fit covariances
+// (~1e-11 relative: rounding that depends on how DDS batched the arrivals; `argus detect`,
+// which reads in one order, is bit-reproducible), so numbers are compared to 1e-9 relative and
+// everything else exactly.
+void expect_same_reports(const std::map<std::string, nlohmann::json>& expected,
+                         const std::map<std::string, nlohmann::json>& got) {
+  ASSERT_EQ(got.size(), expected.size());
+  for (const auto& [id, report] : expected) {
+    ASSERT_TRUE(got.contains(id)) << id << " is missing";
+    expect_same_json(report, got.at(id), id, 1e-9);
+  }
+}
 
 // argus_states_accepted_total from the daemon's /metrics, or -1.
 long states_accepted(const ChildProcess& daemon) {
@@ -132,55 +173,82 @@ long states_accepted(const ChildProcess& daemon) {
   return std::lround(std::stod(match[1]));
 }
 
-TEST_F(Durability, KilledMidReplayRestartedAndReplayedAgainEndsWithTheUninterruptedReports) {
-  // The uninterrupted run.
-  {
-    auto daemon = start_daemon("argusd-reference", "reference.db");
-    replay_all("replay-reference");
-    stop(*daemon);
+// Waits until the daemon's /metrics counts `count` accepted ODs; returns the last count read.
+long wait_for_accepted(const ChildProcess& daemon, long count) {
+  long accepted = 0;
+  const auto deadline = std::chrono::steady_clock::now() + 120s;
+  while ((accepted = states_accepted(daemon)) < count &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(20ms);
   }
-  const auto expected = reports_in("reference.db");
-  ASSERT_GE(expected.size(), 15u);  // most of the 20 burns (the smallest may stay hidden)
+  return accepted;
+}
 
-  // The interrupted run: the replay paced to 10 s (3 days at 25 920x), SIGKILL to the daemon
-  // once it has accepted 4 000 ODs, and to the replay with it: a whole node lost.
+TEST_F(Durability, KilledMidReplayRestartedAndReplayedAgainEndsWithTheUninterruptedReports) {
+  const auto expected = uninterrupted_reports();
+
+  // SIGKILL to the daemon once it has accepted 4 000 ODs, and to the replay with it: a whole
+  // node lost.
+  const std::string store = sqlite_url("interrupted.db");
   {
-    auto daemon = start_daemon("argusd-killed", "interrupted.db");
-    ChildProcess replay(
-        with_loopback_dds({argus_binary(), "replay", sim, "--domain", kDomain, "--rate", "25920"}),
-        dir.path() / "replay-killed.out", dir.path() / "replay-killed.err");
-    long accepted = 0;
-    const auto deadline = std::chrono::steady_clock::now() + 120s;
-    while ((accepted = states_accepted(*daemon)) < 4000 &&
-           std::chrono::steady_clock::now() < deadline) {
-      std::this_thread::sleep_for(20ms);
-    }
+    auto daemon = start_daemon("argusd-killed", store);
+    auto replay = start_paced_replay("replay-killed");
+    const long accepted = wait_for_accepted(*daemon, 4000);
     daemon->signal(SIGKILL);
-    replay.signal(SIGKILL);
+    replay->signal(SIGKILL);
     ASSERT_GE(accepted, 4000) << daemon->stderr_text();
     ASSERT_LT(accepted, 10010) << "the replay ended before the kill";
     EXPECT_EQ(daemon->wait(30s).value_or(-1), 128 + SIGKILL);
   }
-  EXPECT_LT(reports_in("interrupted.db").size(), expected.size());
+  EXPECT_LT(reports_in(store).size(), expected.size());
 
   // Restarted on the same store, the whole replay again.
   {
-    auto daemon = start_daemon("argusd-restarted", "interrupted.db");
+    auto daemon = start_daemon("argusd-restarted", store);
     EXPECT_NE(daemon->stderr_text().find("770 tracks resumed"), std::string::npos)
         << daemon->stderr_text();
     replay_all("replay-again");
     stop(*daemon);
   }
-  const auto recovered = reports_in("interrupted.db");
-  ASSERT_EQ(recovered.size(), expected.size());
-  for (const auto& [id, report] : expected) {
-    ASSERT_TRUE(recovered.contains(id)) << id << " is missing after the restart";
-    // Two uninterrupted argusd runs already differ in the last digits of the post-fit
-    // covariances (~1e-11 relative: rounding that depends on how DDS batched the arrivals;
-    // `argus detect`, which reads in one order, is bit-reproducible), so numbers are compared
-    // to 1e-9 relative and everything else exactly.
-    expect_same_json(report, recovered.at(id), id, 1e-9);
+  expect_same_reports(expected, reports_in(store));
+}
+
+TEST_F(Durability, PostgresRestartedMidRunLosesNothing) {
+  ARGUS_POSTGRES_OR_SKIP();
+  const auto expected = uninterrupted_reports();
+
+  // A private server (the shared one serves other tests in parallel), restarted while the
+  // daemon commits: its store reconnects and retries (exactly once, by commit token).
+  const std::string script =
+      std::string(ARGUS_SOURCE_DIR) + "/tests/support/postgres-test-server.sh";
+  const std::string server_dir = (dir.path() / "pg").string();
+  // As root the server runs as `postgres`, which must be able to reach its directory.
+  std::filesystem::permissions(dir.path(), std::filesystem::perms::owner_all |
+                                               std::filesystem::perms::group_exec |
+                                               std::filesystem::perms::others_exec);
+  const std::string port = "55434";
+  const auto server = [&](const std::string& command) {
+    return run_command({"/bin/bash", script, command, server_dir, port}, dir.path(),
+                       "pg-" + command, 120s);
+  };
+  ASSERT_EQ(server("start"), 0);
+  const std::string store = "postgresql://argus@127.0.0.1:" + port + "/argus_test";
+  {
+    auto daemon = start_daemon("argusd-postgres", store);
+    auto replay = start_paced_replay("replay-postgres");
+    ASSERT_GE(wait_for_accepted(*daemon, 3000), 3000) << daemon->stderr_text();
+    EXPECT_EQ(server("restart"), 0);
+    EXPECT_EQ(replay->wait(120s).value_or(-1), 0) << replay->stderr_text();
+    stop(*daemon);
+    EXPECT_NE(daemon->stderr_text().find("argusd stopped: 10010 states in"), std::string::npos)
+        << daemon->stderr_text();
+    EXPECT_NE(daemon->stderr_text().find("store: the connection was lost and re-established"),
+              std::string::npos)
+        << daemon->stderr_text();
   }
+  expect_same_reports(expected, reports_in(store));
+  EXPECT_EQ(store::open_store(store)->tracks().size(), 770u);
+  server("stop");
 }
 
 }  // namespace

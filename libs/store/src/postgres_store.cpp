@@ -428,6 +428,8 @@ class PostgresStore final : public Store {
     return result;
   }
 
+  std::uint64_t reconnections() const override { return reconnections_.load(); }
+
   int schema_version() override {
     const std::lock_guard lock(mutex_);
     int version = 0;
@@ -543,6 +545,7 @@ LIMIT $6::bigint
           connect();
         }
         operation(retrying);
+        if (retrying) ++reconnections_;
         return;
       } catch (const pqxx::broken_connection& e) {
         last_error = e.what();
@@ -716,6 +719,7 @@ LIMIT $6::bigint
   PostgresOptions options_;
   std::mutex mutex_;  // guards connection_: one connection, used by one thread at a time
   std::unique_ptr<pqxx::connection> connection_;
+  std::atomic<std::uint64_t> reconnections_{0};
   std::uint64_t commits_since_prune_ = 0;
 };
 

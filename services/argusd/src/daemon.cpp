@@ -137,6 +137,10 @@ void Daemon::commit_and_publish(const store::StoreBatch& batch) {
     throw;
   }
   metrics_.observe_stage(Stage::Commit, seconds_since(commit_start));
+  if (const std::uint64_t fresh = metrics_.update_store_reconnections(store_->reconnections())) {
+    spdlog::warn("store: the connection was lost and re-established ({} time{}); committed once",
+                 fresh, fresh == 1 ? "" : "s");
+  }
   const auto publish_start = std::chrono::steady_clock::now();
   for (const auto& event : batch.events) {
     counters_.events++;

@@ -2,6 +2,7 @@
 
 #include <prometheus/text_serializer.h>
 
+#include <algorithm>
 #include <sstream>
 
 namespace argus::argusd {
@@ -63,6 +64,11 @@ DaemonMetrics::DaemonMetrics()
                            .Help("Store commits that failed (the batch was not acknowledged)")
                            .Register(*registry_)
                            .Add({})),
+      store_reconnections_(prometheus::BuildCounter()
+                               .Name("argus_store_reconnections_total")
+                               .Help("Lost store connections re-established without losing work")
+                               .Register(*registry_)
+                               .Add({})),
       stage_seconds_(prometheus::BuildHistogram()
                          .Name("argus_stage_seconds")
                          .Help("Wall time per batch in each stage: pipeline, commit, publish")
@@ -95,6 +101,14 @@ void DaemonMetrics::observe_stage(Stage stage, double seconds) {
 
 void DaemonMetrics::set_queue_depth(const std::string& queue, double depth) {
   queue_depth_.Add({{"queue", queue}}).Set(depth);
+}
+
+std::uint64_t DaemonMetrics::update_store_reconnections(std::uint64_t total) {
+  const std::uint64_t fresh =
+      total > store_reconnections_seen_ ? total - store_reconnections_seen_ : 0;
+  store_reconnections_seen_ = std::max(store_reconnections_seen_, total);
+  store_reconnections_.Increment(static_cast<double>(fresh));
+  return fresh;
 }
 
 std::string DaemonMetrics::prometheus_text() const {

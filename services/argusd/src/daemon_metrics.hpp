@@ -35,6 +35,8 @@ class DaemonMetrics {
   void event_published(const std::string& kind);
   // A store commit that failed (the batch is not acknowledged and is retried or logged).
   void commit_failed() { commit_failures_.Increment(); }
+  // The store's cumulative reconnection count (Store::reconnections); returns how many are new.
+  std::uint64_t update_store_reconnections(std::uint64_t total);
   void observe_stage(Stage stage, double seconds);
   void set_queue_depth(const std::string& queue, double depth);
   void set_tracks(double count) { tracks_.Set(count); }
@@ -55,6 +57,8 @@ class DaemonMetrics {
   prometheus::Family<prometheus::Counter>& reports_;
   prometheus::Family<prometheus::Counter>& events_;
   prometheus::Counter& commit_failures_;
+  prometheus::Counter& store_reconnections_;
+  std::uint64_t store_reconnections_seen_ = 0;
   prometheus::Family<prometheus::Histogram>& stage_seconds_;
   prometheus::Family<prometheus::Gauge>& queue_depth_;
   prometheus::Gauge& tracks_;

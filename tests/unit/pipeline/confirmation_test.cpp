@@ -129,6 +129,9 @@ TEST_F(Confirmation, NextOdOnNeitherOrbitIsACrossTag) {
 
 TEST_F(Confirmation, PendingJumpsAreReportedUnconfirmedAtTimeoutAndAtEndOfInput) {
   config.pending_timeout_s = 24 * kHour;
+  // The subject is when a pending jump is reported, not its estimate: the first guess alone
+  // (the Ceres fits of every model take minutes in the sanitizer build).
+  config.refine_estimates = false;
   CatalogPipeline pipeline(config);
   for (const char* id : {"4", "5"}) {
     pipeline.ingest(od(id, at(0)), "f");
@@ -190,6 +193,7 @@ TEST_F(Confirmation, DuplicatesAreCountedAndOlderOdsCheckedAgainstTheHistory) {
 }
 
 TEST_F(Confirmation, PendingJumpSurvivesARestartThroughTheStoredState) {
+  config.refine_estimates = false;  // the stored state is the subject, not the estimate
   CatalogPipeline first(config);
   first.ingest(od("7", at(0)), "f:1");
   first.ingest(od("7", at(6 * kHour)), "f:2");

@@ -115,6 +115,9 @@ class Store {
   virtual std::vector<ObjectReportSummary> report_summaries() = 0;
   // Schema version after migrations (for diagnostics and tests).
   virtual int schema_version() = 0;
+  // How often the store has re-established a lost connection and carried on (PostgreSQL:
+  // server restarts, network cuts); SQLite has none to lose. For metrics and logs.
+  virtual std::uint64_t reconnections() const { return 0; }
 };
 
 // Opens (creating and migrating as needed) the store a URL names. Throws StoreError with the
