@@ -48,3 +48,10 @@ argus_add_test_suite(integration_faults
   DEFINITIONS ${argus_integration_definitions} ARGUS_TEST_DOMAIN=84
               ARGUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_integration_faults argusd argus)
+# The hostile producer of the fault tests: raw idlc samples no encoder would write.
+add_executable(hostile_od_producer hostile_od_producer.cpp)
+target_compile_options(hostile_od_producer PRIVATE ${ARGUS_WARNINGS})
+target_link_libraries(hostile_od_producer PRIVATE argus::bus)
+add_dependencies(test_integration_faults hostile_od_producer)
+target_compile_definitions(test_integration_faults
+                           PRIVATE HOSTILE_PRODUCER_BIN="$<TARGET_FILE:hostile_od_producer>")

@@ -78,6 +78,8 @@ class ChildProcess {
   }
 
   void signal(int signo) const { ::kill(pid_, signo); }
+  // The child's pid (the program itself when started through env(1), which execs it).
+  pid_t pid() const { return pid_; }
   bool running() { return !wait(std::chrono::milliseconds(0)).has_value(); }
 
   // Waits until `text` appears in the child's stderr (where argusd logs).

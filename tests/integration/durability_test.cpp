@@ -8,11 +8,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -35,7 +37,13 @@ using namespace std::chrono_literals;
 // the other's replay.
 std::string test_domain() {
   const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  return std::to_string(ARGUS_TEST_DOMAIN + (name.rfind("Postgres", 0) == 0 ? 1 : 0));
+  int offset = 0;
+  if (name.rfind("Postgres", 0) == 0) {
+    offset = 1;
+  } else if (name.rfind("Hostile", 0) == 0) {
+    offset = 2;
+  }
+  return std::to_string(ARGUS_TEST_DOMAIN + offset);
 }
 
 // Equal JSON, floating-point numbers to `relative` (see the test for why not bit for bit): of
@@ -249,6 +257,98 @@ TEST_F(Durability, PostgresRestartedMidRunLosesNothing) {
   expect_same_reports(expected, reports_in(store));
   EXPECT_EQ(store::open_store(store)->tracks().size(), 770u);
   server("stop");
+}
+
+// VmRSS of a running process [kB], or -1.
+long resident_kb(int pid) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  }
+  return -1;
+}
+
+// "KIND WRITTEN REFUSED" lines of hostile_od_producer -> kind -> {written, refused}.
+std::map<std::string, std::pair<long, long>> producer_counts(const std::string& out) {
+  std::map<std::string, std::pair<long, long>> counts;
+  std::istringstream in(out);
+  std::string kind;
+  long written = 0;
+  long refused = 0;
+  while (in >> kind >> written >> refused) counts[kind] = {written, refused};
+  return counts;
+}
+
+// argus_states_rejected_total{reason="R"} from /metrics text, 0 when absent.
+long rejected_with(const std::string& metrics, const std::string& reason) {
+  std::smatch match;
+  const std::regex line("argus_states_rejected_total\\{reason=\"" + reason + "\"\\} ([0-9.e+]+)");
+  return std::regex_search(metrics, match, line) ? std::lround(std::stod(match[1])) : 0;
+}
+
+TEST_F(Durability, HostileSamplesAreRejectedWithReasonsAndMemoryStaysBounded) {
+  // 11 000 samples to warm up (SQLite's cache, the DDS instances of the id pool), then 110 000
+  // more: NaN, infinities, 1e300 m, the Earth's centre, short and negative covariances, empty
+  // ids, epochs without a UTC date, ODs ever older than their track, and enum values outside
+  // the IDL (which Cyclone's own writer refuses to serialize).
+  auto daemon = start_daemon("argusd-hostile", sqlite_url("hostile.db"));
+  std::string out;
+  std::string err;
+  ASSERT_EQ(run_command(with_loopback_dds({HOSTILE_PRODUCER_BIN, kDomain, "11000"}), dir.path(),
+                        "hostile-1", 300s, &out, &err),
+            0)
+      << err;
+  auto counts = producer_counts(out);
+  std::this_thread::sleep_for(1s);
+  const long warm_kb = resident_kb(daemon->pid());
+  ASSERT_GT(warm_kb, 0);
+  ASSERT_EQ(run_command(with_loopback_dds({HOSTILE_PRODUCER_BIN, kDomain, "110000", "11000"}),
+                        dir.path(), "hostile-2", 600s, &out, &err),
+            0)
+      << err;
+  for (const auto& [kind, n] : producer_counts(out)) {
+    counts[kind].first += n.first;
+    counts[kind].second += n.second;
+  }
+  ASSERT_EQ(counts.size(), 11u) << out;
+  // Give the daemon time to take the tail the producer saw acknowledged.
+  std::this_thread::sleep_for(2s);
+  ASSERT_TRUE(daemon->running()) << daemon->stderr_text();
+  const long end_kb = resident_kb(daemon->pid());
+  std::printf("argusd resident: %ld kB after the warm-up, %ld kB after 110 000 more\n", warm_kb,
+              end_kb);
+  // Memory: what 110 000 more hostile samples add after the warm-up (measured ~4 MB).
+  EXPECT_LT(end_kb - warm_kb, 32 * 1024) << warm_kb << " kB -> " << end_kb << " kB";
+
+  std::smatch match;
+  const std::string log = daemon->stderr_text();
+  ASSERT_TRUE(std::regex_search(log, match, std::regex(R"(http: serving on [0-9.]+:([0-9]+))")));
+  httplib::Client client("127.0.0.1", std::stoi(match[1]));
+  const auto metrics = client.Get("/metrics");
+  ASSERT_TRUE(metrics);
+  const std::string& text = metrics->body;
+  const auto written = [&](const std::string& kind) { return counts.at(kind).first; };
+  EXPECT_EQ(rejected_with(text, "non-finite"),
+            written("nan-position") + written("infinite-velocity"));
+  EXPECT_EQ(rejected_with(text, "implausible-state"),
+            written("huge-position") + written("zero-position"));
+  EXPECT_EQ(rejected_with(text, "bad-covariance"),
+            written("short-covariance") + written("negative-variance"));
+  EXPECT_EQ(rejected_with(text, "bad-epoch"), written("absurd-epoch"));
+  // 100 victims: each one's first OD is accepted, every later one is older than its track.
+  EXPECT_EQ(rejected_with(text, "older-than-track"), written("older") - 100);
+  EXPECT_NE(text.find("argus_states_accepted_total 100\n"), std::string::npos) << text;
+  // Every empty id is one DDS instance, so a burst of them can overwrite each other in the
+  // reader's keep-last history before the daemon takes them: some arrive, none is accepted.
+  EXPECT_GT(rejected_with(text, "missing-field"), 0);
+  EXPECT_LE(rejected_with(text, "missing-field"), written("empty-id"));
+  for (const char* refused : {"unknown-frame", "unknown-time-scale"}) {
+    EXPECT_EQ(counts.at(refused).first, 0) << refused;
+    EXPECT_GT(counts.at(refused).second, 0) << refused;
+  }
+  stop(*daemon);
+  const auto store = store::open_store(sqlite_url("hostile.db"));
+  EXPECT_EQ(store->tracks().size(), 100u);
 }
 
 }  // namespace

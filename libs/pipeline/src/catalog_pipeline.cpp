@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "argus/entry/reentry_prediction.hpp"
+#include "argus/io/fnv1a.hpp"
 #include "argus/io/report_jsonl.hpp"
 #include "argus/io/state_jsonl.hpp"
 #include "argus/maneuver/first_guess.hpp"
@@ -32,7 +33,9 @@ io::TrackEvent make_event(const io::StateRecord& od, std::string kind, std::stri
                           std::string detail, const std::string& origin) {
   io::TrackEvent event;
   event.object_id = od.object_id;
-  event.epoch = od.state.epoch;
+  if (has_utc_date(od.state.epoch)) {
+    event.epoch = od.state.epoch;  // else the event could not be stored (a bad-epoch rejection)
+  }
   event.kind = std::move(kind);
   event.reason = std::move(reason);
   event.detail = std::move(detail);
@@ -170,16 +173,9 @@ io::TrackEvent make_rejection_event(std::string object_id, std::string reason, s
 }
 
 std::string make_report_id(const std::string& object_id, astro::Epoch before, astro::Epoch after) {
-  // FNV-1a, 64 bit: stable across platforms and releases, which std::hash is not.
-  std::uint64_t hash = 14695981039346656037ULL;
-  auto mix = [&hash](std::string_view bytes) {
-    for (const char c : bytes) {
-      hash ^= static_cast<unsigned char>(c);
-      hash *= 1099511628211ULL;
-    }
-  };
-  mix(object_id);
-  mix(fmt::format("|{}|{}", before.tai_ns(), after.tai_ns()));
+  // FNV-1a 64 (io/fnv1a.hpp): stable across platforms and releases, which std::hash is not.
+  const std::uint64_t hash =
+      io::fnv1a_64(fmt::format("|{}|{}", before.tai_ns(), after.tai_ns()), io::fnv1a_64(object_id));
   return fmt::format("{}-{:016x}", object_id, hash);
 }
 

@@ -17,6 +17,15 @@ bool all_finite(const Eigen::Vector3d& v) {
 
 }  // namespace
 
+bool has_utc_date(astro::Epoch epoch) {
+  try {
+    static_cast<void>(epoch.to_utc_iso());
+    return true;
+  } catch (const astro::TimeError&) {
+    return false;
+  }
+}
+
 std::optional<Rejection> validate_state(const io::StateRecord& record) {
   if (record.object_id.empty()) {
     return Rejection{"empty-object-id", "object_id is empty"};
@@ -27,6 +36,14 @@ std::optional<Rejection> validate_state(const io::StateRecord& record) {
                                  record.object_id.size(), io::kMaxObjectIdLength)};
   }
   const auto& s = record.state;
+  // Every record Argus stores or publishes states its OD's epoch in UTC, which exists from
+  // 1960 to the end of astro's date range: an epoch outside (a garbage or zeroed epoch_tai_ns
+  // from a producer) is refused here, not discovered when the store cannot write it.
+  if (!has_utc_date(s.epoch)) {
+    return Rejection{"bad-epoch", fmt::format("epoch {} ns TAI from J2000 has no UTC date "
+                                              "(before 1960 or beyond the supported years)",
+                                              s.epoch.tai_ns())};
+  }
   if (!all_finite(s.position_m)) {
     return Rejection{"non-finite", fmt::format("position_m = [{}, {}, {}]", s.position_m.x(),
                                                s.position_m.y(), s.position_m.z())};

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <limits>
+#include <string>
 
 namespace argus::pipeline {
 namespace {
@@ -16,6 +18,23 @@ io::StateRecord good_record() {
 
 TEST(ValidateState, AcceptsAPlausibleOd) {
   EXPECT_FALSE(validate_state(good_record()));
+}
+
+TEST(ValidateState, RejectsEpochsWithoutAUtcDate) {
+  // The hostile producer test (tests/integration/durability_test.cpp) found an argusd that died
+  // committing the event of such an OD: the store writes epochs as UTC, which starts in 1960.
+  for (const std::int64_t tai_ns :
+       {std::numeric_limits<std::int64_t>::max(), std::numeric_limits<std::int64_t>::min(),
+        std::int64_t{-1'400'000'000} * 1'000'000'000}) {  // ~1955
+    auto r = good_record();
+    r.state.epoch = astro::Epoch::from_tai_ns(tai_ns);
+    EXPECT_FALSE(has_utc_date(r.state.epoch)) << tai_ns;
+    const auto rejection = validate_state(r);
+    ASSERT_TRUE(rejection) << tai_ns;
+    EXPECT_EQ(rejection->reason, "bad-epoch");
+    EXPECT_NE(rejection->detail.find(std::to_string(tai_ns)), std::string::npos);
+  }
+  EXPECT_TRUE(has_utc_date(astro::Epoch::from_utc_iso("1960-01-01T00:00:00Z")));
 }
 
 TEST(ValidateState, RejectsNonFinitePositionAndVelocity) {

@@ -2,10 +2,13 @@
 // Scale-out by object (DESIGN.md, config `shard: {index: k, count: N}`): instance k of N takes
 // only the objects whose id hashes to k, so N daemons share a catalog and each object has one
 // owner. The hash is part of the contract (a producer may partition the same way): FNV-1a,
-// 64 bit, over the id's bytes, modulo N. FNV-1a because it is stable across platforms,
-// compilers and runs (std::hash promises none of that) and spreads catalog numbers evenly.
+// 64 bit (io/fnv1a.hpp), over the id's bytes, modulo N. FNV-1a because it is stable across
+// platforms, compilers and runs (std::hash promises none of that) and spreads catalog numbers
+// evenly.
 #include <cstdint>
 #include <string_view>
+
+#include "argus/io/fnv1a.hpp"
 
 namespace argus::bus {
 
@@ -14,8 +17,7 @@ struct Shard {
   std::uint32_t count = 1;  // 1: one instance takes everything
 };
 
-// FNV-1a 64 (Fowler, Noll, Vo; offset basis 14695981039346656037, prime 1099511628211).
-std::uint64_t fnv1a_64(std::string_view bytes);
+using io::fnv1a_64;
 
 // The shard (0..count-1) that owns `object_id`.
 inline std::uint32_t shard_of(std::string_view object_id, std::uint32_t count) {
