@@ -21,6 +21,10 @@ namespace {
 
 constexpr std::int64_t kNsPerSecond = 1'000'000'000;
 constexpr std::int64_t kNsPerDay = 86'400 * kNsPerSecond;
+// An Epoch is int64 ns from J2000: +-292 years. Dates are supported within 106 000 days of
+// J2000 (years 1710-2290), which leaves a margin of ~750 days for the scale offsets that the
+// conversions add, so that none of them can overflow.
+constexpr std::int64_t kMaxDaysFromJ2000 = 106'000;
 // TT - TAI = 32.184 s exactly (IAU 1991 Resolution A4; IERS Conventions 2010, sect. 10.1).
 constexpr std::int64_t kTtMinusTai_ns = 32'184'000'000;
 // TAI - GPS = 19 s exactly (GPS time was set equal to UTC at 1980-01-06, when TAI - UTC = 19 s;
@@ -122,6 +126,13 @@ std::int64_t tai_from_utc(std::int64_t mjd, std::int64_t ns_of_day) {
 }
 
 UtcDayTime utc_from_tai(std::int64_t tai_ns_since_j2000) {
+  // Refuse before computing: near the ends of int64 the offsets below would overflow (UBSan
+  // found it, converting an INT64_MAX epoch from a hostile producer).
+  if (tai_ns_since_j2000 > kMaxDaysFromJ2000 * kNsPerDay ||
+      tai_ns_since_j2000 < -kMaxDaysFromJ2000 * kNsPerDay) {
+    throw TimeError("epoch out of the representable range (years 1710-2290): " +
+                    std::to_string(tai_ns_since_j2000) + " ns from J2000");
+  }
   const std::int64_t t = tai_ns_since_2000_midnight(tai_ns_since_j2000);
   // First guess ignoring TAI - UTC, then step to the day whose [start, next start) holds t.
   std::int64_t mjd = kMjdOf20000101 + floor_div(t, kNsPerDay);
@@ -188,10 +199,8 @@ std::int64_t ns_of_day_checked(std::int64_t mjd, int hour, int minute, double se
 }
 
 Epoch epoch_from_day_time(std::int64_t mjd, std::int64_t ns_of_day, TimeScale scale) {
-  // An Epoch is int64 ns from J2000: +-292 years. A date beyond (a year "11" in a label file,
-  // found by fuzz_labels) must be refused, not overflow. 106 000 days keeps a margin for the
-  // scale offsets added below.
-  constexpr std::int64_t kMaxDaysFromJ2000 = 106'000;
+  // A date beyond kMaxDaysFromJ2000 (a year "11" in a label file, found by fuzz_labels) must
+  // be refused, not overflow.
   if (mjd - kMjdOf20000101 > kMaxDaysFromJ2000 || kMjdOf20000101 - mjd > kMaxDaysFromJ2000) {
     throw TimeError("date out of the representable range (years 1710-2290): MJD " +
                     std::to_string(mjd));

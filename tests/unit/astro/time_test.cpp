@@ -4,6 +4,8 @@
 #include <erfa.h>
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <limits>
 #include <string>
 
 namespace argus::astro {
@@ -221,6 +223,12 @@ TEST(Time, DatesBeyondTheInt64NanosecondRangeAreRefused) {
   // Inside the range, still fine.
   EXPECT_NO_THROW(Epoch::from_calendar(2250, 1, 1, 0, 0, 0.0, TimeScale::TAI));
   EXPECT_NO_THROW(Epoch::from_calendar(1750, 1, 1, 0, 0, 0.0, TimeScale::TT));
+  // And the other way: the ends of int64 (a hostile producer's epoch_tai_ns) have no date,
+  // refused before the UTC bookkeeping could overflow (UBSan found it).
+  for (const std::int64_t tai_ns :
+       {std::numeric_limits<std::int64_t>::max(), std::numeric_limits<std::int64_t>::min()}) {
+    EXPECT_THROW(static_cast<void>(Epoch::from_tai_ns(tai_ns).to_utc_iso()), TimeError);
+  }
 }
 
 }  // namespace
