@@ -51,7 +51,7 @@ template <class TopicTraits>
 bool in_shard(const void* sample, void* arg) {
   const auto& shard = *static_cast<const Shard*>(arg);
   const auto& wire = *static_cast<const typename TopicTraits::Wire*>(sample);
-  return shard_of(TopicTraits::shard_key(wire), shard.count) == shard.index;
+  return owns(shard, TopicTraits::shard_key(wire));
 }
 
 template <class TopicTraits>

@@ -25,7 +25,7 @@ bus::EndpointOptions od_reader_options(const DaemonConfig& config) {
 }
 
 bool in_shard(const DaemonConfig& config, const std::string& object_id) {
-  return !config.shard || bus::shard_of(object_id, config.shard->count) == config.shard->index;
+  return !config.shard || bus::owns(*config.shard, object_id);
 }
 
 }  // namespace

@@ -24,6 +24,12 @@ inline std::uint32_t shard_of(std::string_view object_id, std::uint32_t count) {
   return static_cast<std::uint32_t>(fnv1a_64(object_id) % count);
 }
 
+// Whether `shard` owns `object_id`: the one test both the reader's content filter and the
+// daemon's track resumption apply.
+inline bool owns(const Shard& shard, std::string_view object_id) {
+  return shard_of(object_id, shard.count) == shard.index;
+}
+
 // Throws std::invalid_argument unless count >= 1 and index < count.
 void validate(const Shard& shard);
 
