@@ -7,12 +7,16 @@
      security. The QoS of Argus's topics are not XML profiles (Cyclone 0.10 has none); they are
      fixed in code, libs/bus/include/argus/bus/qos.hpp, so that every Argus program agrees:
 
-       argus_OrbitState, argus_ElementSet   RELIABLE, KEEP_LAST 64 per object (a burst of ODs
-                                            of one object loses nothing), TRANSIENT_LOCAL on
-                                            producers with a durability-service depth (64;
-                                            `argus replay --durable-depth`, default 4) so a
-                                            restarted daemon gets what it missed; AUTOMATIC
-                                            liveliness, autodispose off
+       argus_OrbitState, argus_ElementSet   RELIABLE. Producers: KEEP_LAST 64 per object,
+                                            TRANSIENT_LOCAL with a durability-service depth
+                                            (64; `argus replay --durable-depth`, default 4) so
+                                            a restarted daemon gets what it missed; AUTOMATIC
+                                            liveliness, autodispose off. argusd's readers:
+                                            KEEP_ALL up to 16384 samples; at the bound they
+                                            refuse samples and the reliable producer sends them
+                                            again (back-pressure, nothing lost; a keep-last
+                                            reader would overwrite unread ODs uncounted).
+                                            /metrics counts refusals and real losses.
        argus_ManeuverReport                 RELIABLE, KEEP_LAST 1 per report id (a re-issued
                                             report replaces the earlier version),
                                             TRANSIENT_LOCAL: a late subscriber gets the reports

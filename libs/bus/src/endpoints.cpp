@@ -85,6 +85,23 @@ Topic reader_topic(const Participant& participant, const EndpointOptions& option
   return topic;
 }
 
+template <class TopicTraits>
+Qos with_reader_options(Qos qos, const EndpointOptions& options) {
+  if (options.max_samples < 0) {
+    throw std::invalid_argument("max_samples must be >= 0 (0: the topic's default)");
+  }
+  if (options.max_samples > 0) {
+    if constexpr (requires(const typename TopicTraits::Wire& w) { TopicTraits::shard_key(w); }) {
+      qos.max_samples(options.max_samples);
+    } else {
+      throw std::invalid_argument(
+          std::string("max_samples applies to the OD topics' readers only, not ") +
+          TopicTraits::kName);
+    }
+  }
+  return with_partitions(std::move(qos), options);
+}
+
 }  // namespace
 
 template <class TopicTraits>
@@ -92,7 +109,8 @@ TypedReader<TopicTraits>::TypedReader(const Participant& participant,
                                       const EndpointOptions& options)
     : shard_(checked_shard<TopicTraits>(options)),
       topic_(reader_topic<TopicTraits>(participant, options, shard_.get())),
-      reader_(participant, topic_, with_partitions(TopicTraits::reader_qos(), options)) {}
+      reader_(participant, topic_,
+              with_reader_options<TopicTraits>(TopicTraits::reader_qos(), options)) {}
 
 template <class TopicTraits>
 std::vector<typename TypedReader<TopicTraits>::Result> TypedReader<TopicTraits>::take(

@@ -75,6 +75,11 @@ Qos& Qos::keep_all() {
   return *this;
 }
 
+Qos& Qos::max_samples(std::int32_t max_samples) {
+  dds_qset_resource_limits(qos_, max_samples, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+  return *this;
+}
+
 Qos& Qos::is_volatile() {
   dds_qset_durability(qos_, DDS_DURABILITY_VOLATILE);
   return *this;
@@ -127,7 +132,8 @@ Qos orbit_states_writer() {
 Qos orbit_states_reader() {
   Qos q;
   q.reliable(kMaxBlocking)
-      .keep_last(kOrbitStateDepth)
+      .keep_all()
+      .max_samples(kOrbitStateReaderMaxSamples)
       .transient_local()
       .liveliness_automatic(std::chrono::nanoseconds::max());
   return q;

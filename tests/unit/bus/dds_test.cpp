@@ -541,5 +541,47 @@ TEST(BusShards, AShardFilterOnReportsIsRefused) {
   EXPECT_THROW(OrbitStateReader(participant, options), std::invalid_argument);
 }
 
+TEST(BusOrbitStates, AFullReaderHoldsTheWriterBackAndLosesNothing) {
+  // The daemon's OD readers are KEEP_ALL with a bound (qos::kOrbitStateReaderMaxSamples): a
+  // reader that falls behind refuses samples at the bound, and the reliable writer sends them
+  // again once it takes. A 100-sample reader that starts taking only after its producer has
+  // written 1 000 ODs of one object gets every one of them, in order (a keep-last reader
+  // would have kept the last 64 and counted no loss).
+  constexpr int kOds = 1000;
+  const std::string topic = unique_topic("full_reader");
+  const Participant participant(test_domain());
+  EndpointOptions options;
+  options.topic_name = topic;
+  options.max_samples = 100;
+  OrbitStateReader reader(participant, options);
+  testing::PeerProcess peer({"states", topic, "1", std::to_string(kOds)});
+  ASSERT_TRUE(reader.wait_for_writers(1, kPatience));
+  std::this_thread::sleep_for(std::chrono::seconds(2));  // the producer writes meanwhile
+  const auto results = take_until(participant, reader, kOds);
+  EXPECT_EQ(peer.read_line(), "done");
+  EXPECT_EQ(peer.wait(), 0);
+  ASSERT_EQ(results.size(), std::size_t{kOds});
+  std::uint64_t expected = 1;
+  for (const TakeResult& result : results) {
+    ASSERT_TRUE(std::holds_alternative<io::StateRecord>(result));
+    EXPECT_EQ(std::get<io::StateRecord>(result).od_sequence, expected++);
+  }
+  const auto status = reader.status();
+  EXPECT_EQ(status.samples_lost, 0u);
+  EXPECT_GT(status.samples_rejected, 0u) << "the bound was reached: the writer was held back";
+}
+
+TEST(BusEndpoints, ReaderMaxSamplesIsForTheOdTopicsOnly) {
+  const Participant participant(test_domain());
+  EndpointOptions options;
+  options.topic_name = unique_topic("max_samples");
+  options.max_samples = -1;
+  EXPECT_THROW(OrbitStateReader(participant, options), std::invalid_argument);
+  options.max_samples = 10;
+  EXPECT_NO_THROW(ElementSetReader(participant, options));
+  options.topic_name = unique_topic("max_samples_reports");
+  EXPECT_THROW(ManeuverReportReader(participant, options), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace argus::bus

@@ -50,6 +50,10 @@ struct EndpointOptions {
   // shard (shard.hpp), through a content filter on the reader's own topic entity, so the other
   // shards' samples never reach the reader's history. Empty: every object.
   std::optional<Shard> shard;
+  // Readers of the OD topics only: the KEEP_ALL history's bound in samples; 0 = the topic's
+  // (qos::kOrbitStateReaderMaxSamples). At the bound the reader refuses samples, and reliable
+  // writers hold them back until it takes (tests use a small bound to see that happen).
+  std::int32_t max_samples = 0;
 };
 
 // What a typed reader saw besides records, cumulative since its creation.

@@ -29,6 +29,8 @@ class Qos {
   Qos& best_effort();
   Qos& keep_last(std::int32_t depth);  // per instance
   Qos& keep_all();
+  // KEEP_ALL's bound: at most `max_samples` samples held in all (DDS_LENGTH_UNLIMITED: none).
+  Qos& max_samples(std::int32_t max_samples);
   Qos& is_volatile();
   Qos& transient_local();
   // The history a transient-local writer keeps for late joiners (default depth 1 per instance,
@@ -55,13 +57,20 @@ namespace qos {
 // RxO needs offered lease <= requested lease) and still observe the writers' own leases.
 inline constexpr std::chrono::seconds kLivelinessLease{5};
 
-// Per-instance depth of OrbitState histories (writer, durability service, reader). One instance
-// is one object; 64 ODs of one object between two takes of the daemon (or while a daemon
-// restarts) is far beyond any real tracking cadence, so keep-last never overwrites an unread OD
-// in practice, while memory stays bounded per object. A deeper burst overwrites the oldest ODs of
-// that object silently (keep-last is not "sample lost"): producers that replay archives of one
-// object at full speed should pace themselves with wait_for_acknowledgments().
+// Per-instance depth of OrbitState histories (writer and durability service). One instance is
+// one object; 64 ODs of one object while a daemon restarts is far beyond any real tracking
+// cadence, while memory stays bounded per object.
 inline constexpr std::int32_t kOrbitStateDepth = 64;
+// The daemon's OD readers keep ALL samples, up to this many in all (about 1 kB each). Why not
+// keep-last: a keep-last reader accepts and acknowledges every sample and overwrites an unread
+// one when an object's ODs arrive faster than the daemon takes them; nothing counts that loss
+// (tried: 1 000 ODs of one object to a keep-last-64 reader that waited 3 s gave 64 samples,
+// samples_lost 0). A KEEP_ALL reader at its limit refuses the sample instead (counted in
+// samples_rejected) and does not acknowledge it; the reliable writer keeps it and sends it again,
+// so the producer is held back and nothing is lost (same trial: all 1 000 arrived, 302
+// rejections). The daemon stops taking while its worker queues are full, which brings that
+// back-pressure to the producers.
+inline constexpr std::int32_t kOrbitStateReaderMaxSamples = 16384;
 // Per-instance depth of TrackEvent histories (one instance per object id).
 inline constexpr std::int32_t kTrackEventDepth = 64;
 // How long a reliable write may block when readers lag (then it throws DdsError TIMEOUT).
@@ -73,8 +82,8 @@ inline constexpr std::chrono::seconds kMaxBlocking{1};
 // otherwise loses what was written before discovery completed). Autodispose off: a producer
 // that exits has not made the objects cease to exist.
 Qos orbit_states_writer();
-// The daemon: reliable, keep-last kOrbitStateDepth, TRANSIENT_LOCAL (asks for the producers'
-// history on matching; a volatile reader would get only new ODs).
+// The daemon: reliable, KEEP_ALL up to kOrbitStateReaderMaxSamples, TRANSIENT_LOCAL (asks for
+// the producers' history on matching; a volatile reader would get only new ODs).
 Qos orbit_states_reader();
 // Maneuver reports: reliable, TRANSIENT_LOCAL so that a late subscriber gets the reports already
 // published. One instance per report_id, keep-last 1: a re-issued report (same id, e.g.
