@@ -18,8 +18,20 @@ http: off
 # trace, debug (logs every OD-pair decision), info, warn, error, off
 log_level: info
 
-# DDS samples taken per pipeline step; one store transaction covers one step.
+# Inputs a pipeline worker takes at once; one store transaction covers one such batch.
 max_batch: 256
+
+# Pipeline worker threads; 0 = one per CPU core (--workers). Objects are split between them by
+# the same id hash as shards, so each object's ODs are processed in order, by one worker, while
+# different objects run in parallel. The DDS reader thread that feeds them is light.
+workers: 0
+
+# ODs waiting per worker before the DDS reader stops taking. The OD readers then fill up to
+# their bound (16384 samples) and refuse further samples, which reliable producers hold back and
+# send again: a daemon that falls behind slows its producers down instead of dropping ODs.
+# /metrics: argus_queue_depth{queue="worker-K"}, argus_queue_full_waits_total,
+# argus_dds_samples_rejected_total (held back), argus_dds_samples_lost_total (lost upstream).
+queue_capacity: 4096
 
 # Scale-out: instance `index` of `count` takes only the objects whose id hashes to it (FNV-1a
 # 64 of the id's bytes, modulo count) through a DDS content filter on its OD readers, and

@@ -2,9 +2,11 @@
 // subscriber in this process, by the store, and by `argus query`.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <regex>
 #include <thread>
 
@@ -28,6 +30,9 @@ std::uint32_t test_domain() {
   const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
   const std::string name = test->name();
   std::uint32_t offset = 2;
+  if (name.rfind("Workers", 0) == 0) {
+    return 89;  // 72..86 are the other suites' (tests/integration/CMakeLists.txt)
+  }
   if (name.rfind("OneBurn", 0) == 0) {
     offset = 0;
   } else if (name.rfind("BadInput", 0) == 0) {
@@ -290,6 +295,98 @@ TEST_F(DaemonOverDds, RestartedDaemonResumesItsTracksFromTheStore) {
   ASSERT_EQ(reports.size(), 1u) << second->stderr_text();
   EXPECT_EQ(reports.front().object_id, "90001");
   EXPECT_EQ(reports.front().detected_before, astro::Epoch::from_utc_iso("2026-03-02T06:00:00Z"));
+}
+
+TEST_F(DaemonOverDds, WorkersBehindTinyQueuesConcludeWhatArgusDetectConcludes) {
+  // Three pipeline workers behind one-input queues: the DDS reader thread waits for room on
+  // almost every OD (back-pressure), objects are processed in parallel, and yet every object's
+  // ODs meet its track in order, so the daemon reports exactly what the sequential offline
+  // pipeline reports, and no OD goes missing.
+  const auto sim = (dir.path() / "sim.jsonl").string();
+  ASSERT_EQ(
+      run_command({argus_bin, "simulate", "--out", sim, "--quiet-objects", "5", "--burning-objects",
+                   "3", "--burn-min-mps", "0.5", "--burn-max-mps", "3", "--days", "2"},
+                  dir.path(), "simulate", 60s),
+      0);
+  std::size_t ods = 0;
+  {
+    std::ifstream in(sim);
+    for (std::string line; std::getline(in, line);) ods += line.empty() ? 0 : 1;
+  }
+  const auto offline = dir.path() / "offline.jsonl";
+  std::string err;
+  ASSERT_EQ(run_command({argus_bin, "detect", sim, "--out", offline.string()}, dir.path(), "detect",
+                        120s, nullptr, &err),
+            0)
+      << err;
+  std::map<std::string, io::ManeuverReport> expected;
+  {
+    std::ifstream in(offline);
+    for (std::string line; std::getline(in, line);) {
+      if (line.empty()) continue;
+      auto report = io::parse_report_line(line);
+      expected.emplace(report.report_id, std::move(report));
+    }
+  }
+  ASSERT_GE(expected.size(), 3u) << "one report per burning object at least";
+
+  const auto config = dir.path() / "argusd.yaml";
+  std::ofstream(config) << "workers: 3\nqueue_capacity: 1\nmax_batch: 1\n";
+  ChildProcess daemon(
+      {argusd_bin, "--config", config.string(), "--domain", std::to_string(test_domain()),
+       "--store", store_url, "--http", "127.0.0.1:0"},
+      dir.path() / "argusd.out", dir.path() / "argusd.err");
+  ASSERT_TRUE(daemon.wait_for_log("argusd ready", 30s)) << daemon.stderr_text();
+  EXPECT_NE(daemon.stderr_text().find("3 pipeline workers"), std::string::npos)
+      << daemon.stderr_text();
+  const int port = http_port(daemon);
+  ASSERT_GT(port, 0);
+  ASSERT_EQ(run_command({argus_bin, "replay", sim, "--domain", std::to_string(test_domain())},
+                        dir.path(), "replay", 120s, nullptr, &err),
+            0)
+      << err;
+  // Wait until every OD is through the pipeline (accepted or not, each is counted received).
+  httplib::Client http("127.0.0.1", port);
+  std::string metrics;
+  const std::string all_accepted = "argus_states_accepted_total " + std::to_string(ods);
+  const auto deadline = std::chrono::steady_clock::now() + 120s;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (const auto response = http.Get("/metrics")) metrics = response->body;
+    if (metrics.find(all_accepted) != std::string::npos) break;
+    std::this_thread::sleep_for(200ms);
+  }
+  EXPECT_NE(metrics.find(all_accepted), std::string::npos) << metrics;
+  EXPECT_NE(metrics.find(R"(argus_dds_samples_lost_total{topic="argus_OrbitState"} 0)"),
+            std::string::npos)
+      << metrics;
+  EXPECT_NE(metrics.find(R"(argus_queue_depth{queue="worker-2"})"), std::string::npos);
+  EXPECT_EQ(metrics.find("argus_queue_full_waits_total 0\n"), std::string::npos)
+      << "with one-input queues the reader thread must have waited: " << metrics;
+  stop_daemon(daemon);
+
+  // Offline, the end of the input reports what is still pending (unconfirmed); the daemon keeps
+  // waiting for the next OD. Everything else must be the same report.
+  const auto stored = store::open_store(store_url)->query_reports({});
+  std::size_t matched = 0;
+  for (const auto& report : stored) {
+    ASSERT_TRUE(expected.contains(report.report_id)) << "daemon only: " << report.report_id;
+    const auto& offline_report = expected.at(report.report_id);
+    EXPECT_EQ(report.object_id, offline_report.object_id);
+    EXPECT_EQ(report.model, offline_report.model) << report.report_id;
+    EXPECT_EQ(report.confirmed, offline_report.confirmed) << report.report_id;
+    EXPECT_NEAR(report.dv_total_mps, offline_report.dv_total_mps,
+                1e-6 * offline_report.dv_total_mps)
+        << report.report_id;
+    ++matched;
+  }
+  for (const auto& [id, report] : expected) {
+    if (std::none_of(stored.begin(), stored.end(),
+                     [&](const auto& r) { return r.report_id == id; })) {
+      EXPECT_FALSE(report.confirmed) << "missing over DDS: " << id;
+    }
+  }
+  EXPECT_GE(matched, 3u);
+  EXPECT_EQ(store::open_store(store_url)->tracks().size(), 8u);
 }
 
 }  // namespace

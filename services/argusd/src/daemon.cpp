@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "argus/catalog_store/step_batch.hpp"
 #include "service_notify.hpp"
@@ -28,24 +30,38 @@ bool in_shard(const DaemonConfig& config, const std::string& object_id) {
   return !config.shard || bus::owns(*config.shard, object_id);
 }
 
+// The worker settings of a config: `workers: 0` is one per core.
+pipeline::WorkerSettings worker_settings(const DaemonConfig& config) {
+  pipeline::WorkerSettings settings;
+  settings.workers = config.workers;
+  if (settings.workers == 0) {
+    settings.workers = std::max(1U, std::thread::hardware_concurrency());
+  }
+  settings.queue_capacity = config.queue_capacity;
+  settings.max_batch = config.max_batch;
+  return settings;
+}
+
 }  // namespace
 
 Daemon::Daemon(DaemonConfig config, std::unique_ptr<store::Store> store)
     : config_(std::move(config)),
       store_(std::move(store)),
-      pipeline_(config_.pipeline),
       participant_(config_.domain_id),
       states_(participant_, od_reader_options(config_)),
       element_sets_(participant_, od_reader_options(config_)),
       reports_(participant_),
       events_(participant_),
-      stop_(participant_) {
+      stop_(participant_),
+      workers_(config_.pipeline, worker_settings(config_), [this](pipeline::WorkerOutput&& output) {
+        store_worker_output(std::move(output));
+      }) {
   for (const auto& record : store_->tracks()) {
     // A shared store holds every shard's tracks: resume only ours (another instance owns the
     // rest, and would otherwise see its pending jumps reported twice).
     if (!in_shard(config_, record.object_id)) continue;
     std::string unreadable;
-    pipeline_.restore_track(catalog_store::to_pipeline_track(record, &unreadable));
+    workers_.restore_track(catalog_store::to_pipeline_track(record, &unreadable));
     if (!unreadable.empty()) {
       // One unreadable track must not keep the daemon from starting: resumed from its head.
       spdlog::error("{}; resuming the track from its last OD only", unreadable);
@@ -63,16 +79,56 @@ void Daemon::count_rejection(const std::string& reason) {
   ++counters_.rejected_by_reason[reason];
 }
 
-std::size_t Daemon::process_available() {
+void Daemon::submit(pipeline::PipelineInput input, const ServiceKeepAlive& keep_alive) {
+  counters_.states_in++;
+  metrics_.state_received();
+  bool waited = false;
+  // A sample taken from DDS is never dropped: wait for room as long as it takes (the workers
+  // always progress, or fail, which submit_for rethrows), telling systemd we are alive.
+  while (!workers_.submit_for(input, std::chrono::milliseconds(100))) {
+    if (!waited) {
+      metrics_.queue_full_wait();
+      waited = true;
+    }
+    update_queue_metrics();
+    keep_alive();
+  }
+}
+
+std::size_t Daemon::take_and_submit(const ServiceKeepAlive& keep_alive) {
   auto samples = states_.take(config_.max_batch);
   auto element_sets = element_sets_.take(config_.max_batch);
-  if (samples.empty() && element_sets.empty()) {
-    return 0;
+  for (auto& sample : samples) {
+    if (const auto* error = std::get_if<bus::ConversionError>(&sample)) {
+      submit({pipeline::make_rejection_event(error->object_id, error->reason, error->detail, "dds"),
+              "dds"},
+             keep_alive);
+      continue;
+    }
+    submit({std::move(std::get<io::StateRecord>(sample)), "dds"}, keep_alive);
   }
-  const auto pipeline_start = std::chrono::steady_clock::now();
-  metrics_.set_queue_depth("dds_batch", static_cast<double>(samples.size() + element_sets.size()));
+  for (auto& sample : element_sets) {
+    if (const auto* error = std::get_if<bus::ConversionError>(&sample)) {
+      submit({pipeline::make_rejection_event(error->object_id, error->reason, error->detail,
+                                             "dds element set"),
+              "dds element set"},
+             keep_alive);
+      continue;
+    }
+    // The producer's source names the element set's origin (`argus replay` sends "file:line"),
+    // so that events and reports say where it came from as `argus detect` does.
+    auto& element_set = std::get<bus::ElementSetRecord>(sample);
+    std::string origin = element_set.source.empty() ? "dds" : element_set.source;
+    submit({std::move(element_set.tle), std::move(origin)}, keep_alive);
+  }
+  update_queue_metrics();
+  return samples.size() + element_sets.size();
+}
+
+void Daemon::store_worker_output(pipeline::WorkerOutput&& output) {
+  metrics_.observe_stage(Stage::Pipeline, output.pipeline_seconds);
   store::StoreBatch batch;
-  auto run_step = [&](pipeline::StepResult step) {
+  for (auto& step : output.steps) {
     if (step.accepted) {
       counters_.states_accepted++;
       metrics_.state_accepted();
@@ -89,42 +145,32 @@ std::size_t Daemon::process_available() {
           std::sqrt(d.test.threshold_chi2), d.test.driver, d.verdict);
     }
     catalog_store::add_step(batch, step);
-  };
-  for (auto& sample : samples) {
-    counters_.states_in++;
-    metrics_.state_received();
-    if (const auto* error = std::get_if<bus::ConversionError>(&sample)) {
-      batch.events.push_back(
-          pipeline::make_rejection_event(error->object_id, error->reason, error->detail, "dds"));
-      continue;
-    }
-    run_step(pipeline_.ingest(std::get<io::StateRecord>(sample), "dds"));
   }
-  for (auto& sample : element_sets) {
-    counters_.states_in++;
-    metrics_.state_received();
-    if (const auto* error = std::get_if<bus::ConversionError>(&sample)) {
-      batch.events.push_back(pipeline::make_rejection_event(error->object_id, error->reason,
-                                                            error->detail, "dds element set"));
-      continue;
-    }
-    // The producer's source names the element set's origin (`argus replay` sends "file:line"),
-    // so that events and reports say where it came from as `argus detect` does.
-    const auto& element_set = std::get<bus::ElementSetRecord>(sample);
-    run_step(pipeline_.ingest_tle(element_set.tle,
-                                  element_set.source.empty() ? "dds" : element_set.source));
-  }
-  // Pending jumps the catalog's clock has passed by more than the timeout: unconfirmed reports.
-  if (const auto now = pipeline_.latest_epoch()) {
-    for (auto& step : pipeline_.flush_expired(*now)) {
-      catalog_store::add_step(batch, step);
-    }
-  }
-  metrics_.observe_stage(Stage::Pipeline, seconds_since(pipeline_start));
-  metrics_.set_tracks(static_cast<double>(pipeline_.track_count()));
+  metrics_.set_tracks(static_cast<double>(workers_.track_count()));
   commit_and_publish(batch);
-  metrics_.set_queue_depth("dds_batch", 0.0);
-  return samples.size() + element_sets.size();
+  metrics_.set_queue_depth(fmt::format("worker-{}", output.worker),
+                           static_cast<double>(workers_.queue_depth(output.worker)));
+}
+
+void Daemon::update_queue_metrics() {
+  for (std::size_t k = 0; k < workers_.workers(); ++k) {
+    metrics_.set_queue_depth(fmt::format("worker-{}", k),
+                             static_cast<double>(workers_.queue_depth(k)));
+  }
+}
+
+void Daemon::update_reader_metrics() {
+  const auto note = [this](const char* topic, const bus::ReaderStatus& status) {
+    if (const std::uint64_t lost =
+            metrics_.update_dds_reader(topic, status.samples_lost, status.samples_rejected)) {
+      spdlog::warn(
+          "dds: {} {} sample{} lost before reaching argusd (a producer dropped them, "
+          "or a best-effort gap)",
+          lost, topic, lost == 1 ? "" : "s");
+    }
+  };
+  note(bus::kOrbitStateTopic, states_.status());
+  note(bus::kElementSetTopic, element_sets_.status());
 }
 
 void Daemon::commit_and_publish(const store::StoreBatch& batch) {
@@ -174,42 +220,51 @@ void Daemon::run() {
   waitset.attach(element_sets_.read_condition());
   waitset.attach(stop_);
   // Tracks resumed with a pending jump the catalog's clock already passed: report them now.
-  if (const auto now = pipeline_.latest_epoch()) {
+  {
     store::StoreBatch batch;
-    for (auto& step : pipeline_.flush_expired(*now)) {
+    for (auto& step : workers_.flush_expired_before_start()) {
       catalog_store::add_step(batch, step);
     }
     commit_and_publish(batch);
   }
+  workers_.start();
   ready_ = true;
   const std::string shard_text =
       config_.shard ? fmt::format(", shard {} of {}", config_.shard->index, config_.shard->count)
                     : "";
   const std::string ready_status = fmt::format(
-      "domain {}, store {}{}, {} tracks resumed ({} with a pending jump)", config_.domain_id,
-      config_.store_url, shard_text, pipeline_.track_count(), pipeline_.pending_count());
+      "domain {}, store {}{}, {} pipeline worker{}, {} tracks resumed ({} with a pending jump)",
+      config_.domain_id, config_.store_url, shard_text, workers_.workers(),
+      workers_.workers() == 1 ? "" : "s", workers_.track_count(), workers_.pending_count());
   spdlog::info("argusd ready: {}", ready_status);
   ServiceNotifier service;
   service.ready(ready_status);
+  const ServiceKeepAlive keep_alive = [&service] { service.keep_alive(); };
   // Wake at least every second (the stop check), and often enough for a short watchdog.
   const auto wake_every =
       service.watchdog_enabled() ? std::chrono::milliseconds(100) : std::chrono::milliseconds(1000);
   while (!stop_requested_) {
     service.keep_alive();
+    update_reader_metrics();
+    if (const auto failure = workers_.failure()) {
+      std::rethrow_exception(failure);  // a worker could not store its batch: stop, unacked
+    }
     const auto triggered = waitset.wait(wake_every);
     if (triggered.contains(stop_)) {
       break;
     }
-    while (process_available() > 0) {
+    while (take_and_submit(keep_alive) > 0) {
       service.keep_alive();  // a long backlog is work, not a hang
     }
   }
   service.stopping("draining what DDS delivered");
   // Drain: everything DDS already delivered is processed and stored before exit.
   std::size_t drained = 0;
-  while (const std::size_t n = process_available()) {
+  while (const std::size_t n = take_and_submit(keep_alive)) {
     drained += n;
   }
+  workers_.join();  // the workers finish their queues (rethrows a failure)
+  update_reader_metrics();
   waitset.detach(stop_);
   waitset.detach(states_.read_condition());
   waitset.detach(element_sets_.read_condition());

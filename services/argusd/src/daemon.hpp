@@ -1,9 +1,14 @@
 #pragma once
-// The argusd main loop: one waitset thread takes OrbitState and ElementSet samples, runs them
-// through the catalog pipeline, commits the step's reports, tracks and events to the store in one
-// transaction, and only then publishes reports and events (what is published is durable).
+// The argusd main loop: one waitset thread (the caller of run()) takes OrbitState and ElementSet
+// samples from DDS and hands each to the pipeline worker that owns its object
+// (pipeline::PipelineWorkers: per-object order, objects in parallel, bounded queues). Each
+// worker runs its batch through its pipeline, commits the batch's reports, tracks, residuals and
+// events to the store in one transaction, and only then publishes reports and events (what is
+// published is durable). When the queues are full the reader thread waits, DDS holds the samples
+// (KEEP_ALL readers) and reliable producers are held back: nothing is dropped.
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -11,12 +16,15 @@
 
 #include "argus/bus/endpoints.hpp"
 #include "argus/bus/waitset.hpp"
-#include "argus/pipeline/catalog_pipeline.hpp"
+#include "argus/pipeline/pipeline_workers.hpp"
 #include "argus/store/store.hpp"
 #include "daemon_config.hpp"
 #include "daemon_metrics.hpp"
 
 namespace argus::argusd {
+
+// Called while the reader thread waits (for DDS or for room in a queue): systemd's watchdog.
+using ServiceKeepAlive = std::function<void()>;
 
 // Totals for the daemon's stop log line; /metrics has the same and more (DaemonMetrics).
 struct DaemonCounters {
@@ -40,14 +48,21 @@ class Daemon {
   const DaemonMetrics& metrics() const { return metrics_; }
 
  private:
-  std::size_t process_available();
-  // Commits one batch, then logs and publishes its events and reports.
+  // Takes what DDS holds (up to max_batch per reader) and hands it to the workers, waiting
+  // while their queues are full. Returns the number of samples taken.
+  std::size_t take_and_submit(const ServiceKeepAlive& keep_alive);
+  void submit(pipeline::PipelineInput input, const ServiceKeepAlive& keep_alive);
+  // A worker's batch (on that worker's thread): into one store batch, committed and published.
+  void store_worker_output(pipeline::WorkerOutput&& output);
+  // Commits one batch, then logs and publishes its events and reports. Any thread.
   void commit_and_publish(const store::StoreBatch& batch);
   void count_rejection(const std::string& reason);
+  // DDS loss and hold-back counts of the OD readers into the metrics; warns of new losses.
+  void update_reader_metrics();
+  void update_queue_metrics();
 
   DaemonConfig config_;
   std::unique_ptr<store::Store> store_;
-  pipeline::CatalogPipeline pipeline_;
   bus::Participant participant_;
   bus::OrbitStateReader states_;
   bus::ElementSetReader element_sets_;  // TLEs / SGP4 OMMs: the pipeline's TLE path
@@ -58,6 +73,8 @@ class Daemon {
   std::atomic<bool> ready_{false};
   DaemonCounters counters_;
   DaemonMetrics metrics_;
+  // Last: its threads call back into the members above, so it stops (is destroyed) first.
+  pipeline::PipelineWorkers workers_;
 };
 
 }  // namespace argus::argusd

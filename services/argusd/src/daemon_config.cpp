@@ -61,8 +61,9 @@ DaemonConfig load_daemon_config(const std::string& path) {
   if (!root.IsMap()) {
     throw std::invalid_argument(fmt::format("config '{}': must be a YAML mapping", path));
   }
-  static const std::set<std::string> known = {"domain",    "store",    "http", "log_level",
-                                              "max_batch", "pipeline", "shard"};
+  static const std::set<std::string> known = {"domain",         "store",     "http",
+                                              "log_level",      "max_batch", "workers",
+                                              "queue_capacity", "pipeline",  "shard"};
   try {
     for (const auto& entry : root) {
       const auto key = entry.first.as<std::string>();
@@ -84,6 +85,12 @@ DaemonConfig load_daemon_config(const std::string& path) {
     }
     if (root["max_batch"]) {
       config.max_batch = root["max_batch"].as<std::size_t>();
+    }
+    if (root["workers"]) {
+      config.workers = root["workers"].as<std::size_t>();
+    }
+    if (root["queue_capacity"]) {
+      config.queue_capacity = root["queue_capacity"].as<std::size_t>();
     }
     if (const auto shard = root["shard"]) {
       if (!shard.IsMap()) {
@@ -110,6 +117,9 @@ DaemonConfig load_daemon_config(const std::string& path) {
   }
   if (config.max_batch == 0) {
     throw std::invalid_argument(fmt::format("config '{}': max_batch must be >= 1", path));
+  }
+  if (config.queue_capacity == 0) {
+    throw std::invalid_argument(fmt::format("config '{}': queue_capacity must be >= 1", path));
   }
   return config;
 }

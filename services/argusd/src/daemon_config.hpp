@@ -21,8 +21,13 @@ struct DaemonConfig {
   std::string store_url = "sqlite://argus.db";
   HttpEndpoint http;  // default off; `http: 127.0.0.1:8089` in the file or --http to serve
   std::string log_level = "info";
-  // Samples taken from DDS per pipeline step; one store transaction covers a whole step.
+  // Inputs per pipeline batch; one store transaction covers a worker's whole batch.
   std::size_t max_batch = 256;
+  // Pipeline worker threads (pipeline_workers.hpp: objects split by id hash, each object's ODs
+  // in order); 0 = one per CPU core. The DDS reader thread is light beside them.
+  std::size_t workers = 0;
+  // Inputs waiting per worker before the DDS reader thread stops taking (back-pressure).
+  std::size_t queue_capacity = 4096;
   // Scale-out: this instance takes only the objects of one shard (bus/shard.hpp), through a
   // content filter on its OD readers, and resumes only their tracks; N instances, one per
   // index, share one PostgreSQL store. Empty: every object.

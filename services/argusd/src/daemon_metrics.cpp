@@ -73,6 +73,22 @@ DaemonMetrics::DaemonMetrics()
                          .Name("argus_stage_seconds")
                          .Help("Wall time per batch in each stage: pipeline, commit, publish")
                          .Register(*registry_)),
+      dds_samples_lost_(prometheus::BuildCounter()
+                            .Name("argus_dds_samples_lost_total")
+                            .Help("OD samples a DDS reader never received (lost upstream: a "
+                                  "writer dropped them or a best-effort gap), by topic")
+                            .Register(*registry_)),
+      dds_samples_rejected_(prometheus::BuildCounter()
+                                .Name("argus_dds_samples_rejected_total")
+                                .Help("OD samples refused at a reader's KEEP_ALL bound and held "
+                                      "back by the reliable writer (not lost), by topic")
+                                .Register(*registry_)),
+      queue_full_waits_(prometheus::BuildCounter()
+                            .Name("argus_queue_full_waits_total")
+                            .Help("Times the DDS reader thread waited for room in a pipeline "
+                                  "worker's queue (back-pressure)")
+                            .Register(*registry_)
+                            .Add({})),
       queue_depth_(prometheus::BuildGauge()
                        .Name("argus_queue_depth")
                        .Help("Samples waiting in each internal queue")
@@ -104,11 +120,27 @@ void DaemonMetrics::set_queue_depth(const std::string& queue, double depth) {
 }
 
 std::uint64_t DaemonMetrics::update_store_reconnections(std::uint64_t total) {
+  const std::lock_guard lock(store_reconnections_mutex_);
   const std::uint64_t fresh =
       total > store_reconnections_seen_ ? total - store_reconnections_seen_ : 0;
   store_reconnections_seen_ = std::max(store_reconnections_seen_, total);
   store_reconnections_.Increment(static_cast<double>(fresh));
   return fresh;
+}
+
+std::uint64_t DaemonMetrics::update_dds_reader(const std::string& topic, std::uint64_t lost_total,
+                                               std::uint64_t rejected_total) {
+  // Counters only go up: add the difference to what was already counted.
+  auto& lost = dds_samples_lost_.Add({{"topic", topic}});
+  auto& rejected = dds_samples_rejected_.Add({{"topic", topic}});
+  const auto counted_lost = static_cast<std::uint64_t>(lost.Value());
+  const std::uint64_t fresh_lost = lost_total > counted_lost ? lost_total - counted_lost : 0;
+  lost.Increment(static_cast<double>(fresh_lost));
+  const auto counted_rejected = static_cast<std::uint64_t>(rejected.Value());
+  if (rejected_total > counted_rejected) {
+    rejected.Increment(static_cast<double>(rejected_total - counted_rejected));
+  }
+  return fresh_lost;
 }
 
 std::string DaemonMetrics::prometheus_text() const {

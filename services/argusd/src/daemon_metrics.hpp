@@ -12,7 +12,9 @@
 #include <prometheus/histogram.h>
 #include <prometheus/registry.h>
 
+#include <cstdint>
 #include <memory>
+#include <mutex>
 #include <string>
 
 namespace argus::argusd {
@@ -36,7 +38,16 @@ class DaemonMetrics {
   // A store commit that failed (the batch is not acknowledged and is retried or logged).
   void commit_failed() { commit_failures_.Increment(); }
   // The store's cumulative reconnection count (Store::reconnections); returns how many are new.
+  // Any thread (the pipeline workers commit in parallel).
   std::uint64_t update_store_reconnections(std::uint64_t total);
+  // A DDS reader's cumulative status counts (bus::ReaderStatus) for `topic`: samples lost
+  // upstream (never received: a writer dropped them, or a best-effort gap) and samples refused
+  // at the reader's KEEP_ALL bound (held back: the writer sends them again). Returns how many
+  // losses are new. Reader thread only.
+  std::uint64_t update_dds_reader(const std::string& topic, std::uint64_t lost_total,
+                                  std::uint64_t rejected_total);
+  // The DDS reader thread found a worker queue full and waited (back-pressure).
+  void queue_full_wait() { queue_full_waits_.Increment(); }
   void observe_stage(Stage stage, double seconds);
   void set_queue_depth(const std::string& queue, double depth);
   void set_tracks(double count) { tracks_.Set(count); }
@@ -58,8 +69,12 @@ class DaemonMetrics {
   prometheus::Family<prometheus::Counter>& events_;
   prometheus::Counter& commit_failures_;
   prometheus::Counter& store_reconnections_;
+  std::mutex store_reconnections_mutex_;
   std::uint64_t store_reconnections_seen_ = 0;
   prometheus::Family<prometheus::Histogram>& stage_seconds_;
+  prometheus::Family<prometheus::Counter>& dds_samples_lost_;
+  prometheus::Family<prometheus::Counter>& dds_samples_rejected_;
+  prometheus::Counter& queue_full_waits_;
   prometheus::Family<prometheus::Gauge>& queue_depth_;
   prometheus::Gauge& tracks_;
 };

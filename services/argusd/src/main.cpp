@@ -23,7 +23,10 @@ constexpr const char* kSettingsHelp = R"(Settings (YAML file given by --config; 
                                   sqlite://relative.db or a path
   http: off                       HOST:PORT, HOST:0 (free port, logged) or off (--http)
   log_level: info                 trace, debug, info, warn, error (--log-level)
-  max_batch: 256                  DDS samples per pipeline step / store transaction
+  max_batch: 256                  inputs per pipeline batch / store transaction
+  workers: 0                      pipeline worker threads, objects split by id hash;
+                                  0 = one per CPU core (--workers)
+  queue_capacity: 4096            inputs waiting per worker before DDS is held back
   shard: {index: 0, count: 1}     take only the objects whose id hashes (FNV-1a 64 mod count)
                                   to index (--shard K/N); N instances share one PostgreSQL
   pipeline:
@@ -68,12 +71,15 @@ int run_argusd(int argc, char** argv) {
   std::string http;
   std::string log_level;
   std::string shard;
+  std::optional<std::size_t> workers;
   app.add_option("--config", config_path, "YAML config file")->check(CLI::ExistingFile);
   app.add_option("--domain", domain, "DDS domain id (overrides `domain`)");
   app.add_option("--store", store_url, "Store URL (overrides `store`)");
   app.add_option("--http", http, "HOST:PORT, HOST:0 or off (overrides `http`)");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error");
   app.add_option("--shard", shard, "K/N: instance K of N, by object-id hash (overrides `shard`)");
+  app.add_option("--workers", workers,
+                 "Pipeline worker threads; 0 = one per CPU core (overrides `workers`)");
   CLI11_PARSE(app, argc, argv);
 
   argus::argusd::DaemonConfig config;
@@ -95,6 +101,9 @@ int run_argusd(int argc, char** argv) {
     }
     if (!shard.empty()) {
       config.shard = argus::argusd::parse_shard(shard);
+    }
+    if (workers) {
+      config.workers = *workers;
     }
   } catch (const std::invalid_argument& e) {
     spdlog::error("{}", e.what());
