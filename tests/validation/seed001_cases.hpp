@@ -26,8 +26,11 @@
 //   with dphi = 90 deg; we keep the printed dV, w and psi, and take the arc they imply:
 //   dphi = dV n / w = 45 deg for both (the arc is the derived quantity: ignition to cut-off);
 // * post-burn ODs at t0 + 5 h, 5.5 h and 6 h.
+#include <fmt/format.h>
+
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -198,6 +201,41 @@ inline std::vector<Seed001Case> seed001_cases(
       long_case("long 4", 50.0, 90.0, 45.0, 6.998e-2, {50.24, 95.41, 45.12, 6.333e-2},
                 {"0.5 %", "6.0 %", "0.3 %", "10.7 %"}, preset),
   };
+}
+
+// The paper's quantities read off a hypothesis (angles as defined in seed001_cases.hpp).
+inline double quantity(const std::string& name, const maneuver::ManeuverHypothesis& h,
+                       const astro::Epoch t0) {
+  const maneuver::BurnHypothesis& b = h.burns.front();
+  const Eigen::Vector3d& dv = b.dv_rtn_mps;
+  if (name == "dV") {
+    return dv.norm();
+  }
+  if (name == "theta") {
+    return std::atan2(dv.y(), dv.x()) / kSeed001Deg;
+  }
+  if (name == "psi") {
+    return std::asin(dv.z() / dv.norm()) / kSeed001Deg;
+  }
+  if (name == "time") {
+    return b.start.seconds_since(t0);
+  }
+  if (name == "dphi") {
+    return kSeed001MeanMotion_radps * b.duration_s / kSeed001Deg;
+  }
+  if (name == "w") {
+    return dv.norm() / b.duration_s;
+  }
+  throw std::invalid_argument("seed 001: unknown quantity " + name);
+}
+
+inline double our_error(const Seed001Quantity& q, double ours) {
+  const double diff = std::abs(ours - q.truth);
+  return q.name == "time" ? diff : diff / std::abs(q.truth);
+}
+
+inline std::string format_error(const Seed001Quantity& q, double value) {
+  return q.name == "time" ? fmt::format("{:.2f} s", value) : fmt::format("{:.3f} %", 100.0 * value);
 }
 
 }  // namespace argus::validation

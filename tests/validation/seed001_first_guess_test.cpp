@@ -12,42 +12,6 @@
 namespace argus::validation {
 namespace {
 
-// The paper's quantities read off a hypothesis (angles as defined in seed001_cases.hpp).
-double quantity(const std::string& name, const maneuver::ManeuverHypothesis& h,
-                const astro::Epoch t0) {
-  const maneuver::BurnHypothesis& b = h.burns.front();
-  const Eigen::Vector3d& dv = b.dv_rtn_mps;
-  if (name == "dV") {
-    return dv.norm();
-  }
-  if (name == "theta") {
-    return std::atan2(dv.y(), dv.x()) / kSeed001Deg;
-  }
-  if (name == "psi") {
-    return std::asin(dv.z() / dv.norm()) / kSeed001Deg;
-  }
-  if (name == "time") {
-    return b.start.seconds_since(t0);
-  }
-  if (name == "dphi") {
-    return kSeed001MeanMotion_radps * b.duration_s / kSeed001Deg;
-  }
-  if (name == "w") {
-    return dv.norm() / b.duration_s;
-  }
-  ADD_FAILURE() << "unknown quantity " << name;
-  return 0.0;
-}
-
-double our_error(const Seed001Quantity& q, double ours) {
-  const double diff = std::abs(ours - q.truth);
-  return q.name == "time" ? diff : diff / std::abs(q.truth);
-}
-
-std::string format_error(const Seed001Quantity& q, double value) {
-  return q.name == "time" ? fmt::format("{:.2f} s", value) : fmt::format("{:.3f} %", 100.0 * value);
-}
-
 // The bar is the paper's own error, with one exception we do not reach: long 3's yaw, where the
 // paper prints 14.98 deg for 15 (0.02 deg) and ours is 15.06 deg (0.4 %, 0.06 deg; our other 23
 // figures match or beat the paper's). Its bar is 0.5 %, stated here rather than hidden.
