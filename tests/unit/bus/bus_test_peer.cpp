@@ -43,7 +43,7 @@ int run(int argc, char** argv) {
   bus::Participant participant(
       static_cast<dds_domainid_t>(domain_text == nullptr ? 71 : std::atoi(domain_text)));
 
-  if (role == "states" || role == "late-states") {
+  if (role == "states" || role == "paced-states" || role == "late-states") {
     if (argc < 5) {
       return 2;
     }
@@ -53,15 +53,21 @@ int run(int argc, char** argv) {
       options.durable_depth = std::atoi(argv[5]);
     }
     bus::OrbitStateWriter writer(participant, options);
-    if (role == "states" && !writer.wait_for_readers(1, kPatience)) {
+    if (role != "late-states" && !writer.wait_for_readers(1, kPatience)) {
       return 3;
     }
     for (int sequence = 0; sequence < per_object; ++sequence) {
       for (int object = 0; object < objects; ++object) {
         writer.write(bus::testing::make_state(object, sequence));
       }
+      // "paced-states": as argus replay does, wait for acknowledgments every half history
+      // depth, so that the writer's keep-last history never overwrites an unacknowledged OD.
+      if (role == "paced-states" && (sequence + 1) % (bus::qos::kOrbitStateDepth / 2) == 0 &&
+          !writer.wait_for_acknowledgments(kPatience)) {
+        return 4;
+      }
     }
-    if (role == "states") {
+    if (role != "late-states") {
       if (!writer.wait_for_acknowledgments(kPatience)) {
         return 4;
       }

@@ -541,12 +541,15 @@ TEST(BusShards, AShardFilterOnReportsIsRefused) {
   EXPECT_THROW(OrbitStateReader(participant, options), std::invalid_argument);
 }
 
-TEST(BusOrbitStates, AFullReaderHoldsTheWriterBackAndLosesNothing) {
+TEST(BusOrbitStates, AFullReaderHoldsAPacedWriterBackAndLosesNothing) {
   // The daemon's OD readers are KEEP_ALL with a bound (qos::kOrbitStateReaderMaxSamples): a
-  // reader that falls behind refuses samples at the bound, and the reliable writer sends them
-  // again once it takes. A 100-sample reader that starts taking only after its producer has
-  // written 1 000 ODs of one object gets every one of them, in order (a keep-last reader
-  // would have kept the last 64 and counted no loss).
+  // reader that falls behind refuses samples at the bound, without acknowledging them, and the
+  // reliable writer sends them again once it takes. A producer that paces itself on
+  // acknowledgments (as argus replay does every half history depth of an object) then waits
+  // instead of overwriting. A 100-sample reader that starts taking only 2 s after its producer
+  // began writing 1 000 ODs of one object gets every one of them, in order. (A keep-last-64
+  // reader acknowledges what it then overwrites: it kept 64 of the 1 000 in the same trial, and
+  // counted no loss.)
   constexpr int kOds = 1000;
   const std::string topic = unique_topic("full_reader");
   const Participant participant(test_domain());
@@ -554,7 +557,7 @@ TEST(BusOrbitStates, AFullReaderHoldsTheWriterBackAndLosesNothing) {
   options.topic_name = topic;
   options.max_samples = 100;
   OrbitStateReader reader(participant, options);
-  testing::PeerProcess peer({"states", topic, "1", std::to_string(kOds)});
+  testing::PeerProcess peer({"paced-states", topic, "1", std::to_string(kOds)});
   ASSERT_TRUE(reader.wait_for_writers(1, kPatience));
   std::this_thread::sleep_for(std::chrono::seconds(2));  // the producer writes meanwhile
   const auto results = take_until(participant, reader, kOds);

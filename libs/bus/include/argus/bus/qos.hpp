@@ -64,12 +64,15 @@ inline constexpr std::int32_t kOrbitStateDepth = 64;
 // The daemon's OD readers keep ALL samples, up to this many in all (about 1 kB each). Why not
 // keep-last: a keep-last reader accepts and acknowledges every sample and overwrites an unread
 // one when an object's ODs arrive faster than the daemon takes them; nothing counts that loss
-// (tried: 1 000 ODs of one object to a keep-last-64 reader that waited 3 s gave 64 samples,
-// samples_lost 0). A KEEP_ALL reader at its limit refuses the sample instead (counted in
-// samples_rejected) and does not acknowledge it; the reliable writer keeps it and sends it again,
-// so the producer is held back and nothing is lost (same trial: all 1 000 arrived, 302
-// rejections). The daemon stops taking while its worker queues are full, which brings that
-// back-pressure to the producers.
+// (tried: 1 000 ODs of one object to a keep-last-64 reader that waited 2 s gave 64 samples,
+// samples_lost 0). A KEEP_ALL reader at its bound refuses the sample instead (counted in
+// samples_rejected) and does not acknowledge it; the reliable writer keeps it and sends it
+// again. A producer that paces on acknowledgments (argus replay: every half history depth of an
+// object) is thereby held back and loses nothing (same trial, paced: all 1 000 arrived, about
+// 200 refusals). One that does not pace can still overwrite unacknowledged ODs in its own
+// keep-last history (unpaced, the same trial lost 2 to 222 of 1 000, uncounted: the writer
+// declares them irrelevant). The daemon stops taking while its worker queues are full, which
+// brings the back-pressure to the producers.
 inline constexpr std::int32_t kOrbitStateReaderMaxSamples = 16384;
 // Per-instance depth of TrackEvent histories (one instance per object id).
 inline constexpr std::int32_t kTrackEventDepth = 64;
