@@ -7,6 +7,8 @@
 // sample). Each benchmark runs under the J2 force model and under the Leo preset (EGM96 12x12,
 // Harris-Priester drag, Sun, Moon), named in the benchmark. Every sample is timed on its own
 // (manual time = wall), and p50/p95 of wall and thread CPU time are reported as counters [ms].
+// The refinement runs with its default Jacobians (point mass + J2) and, under the Leo preset,
+// also with the full model's, to show what RefineOptions::approximate_partials saves.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -178,10 +180,13 @@ void BM_FirstGuesses(benchmark::State& state) {
   });
 }
 
+// Args: leo_preset (0: J2, 1: Leo), exact_partials (0: the default point-mass + J2 Jacobians,
+// 1: the full model's, for comparison; RefineOptions::approximate_partials).
 void BM_Refine(benchmark::State& state, ManeuverModel truth_model) {
   const auto model = force_model(static_cast<int>(state.range(0)));
   const auto cases = make_cases(model, truth_model, 8);
   argus::maneuver::RefineOptions options;
+  options.approximate_partials = state.range(1) == 0;
   timed_loop(state, [&](std::size_t i) {
     const Case& k = cases[i % cases.size()];
     const auto r =
@@ -211,16 +216,18 @@ BENCHMARK(BM_FirstGuesses)
     ->Iterations(20)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Refine, impulsive1, ManeuverModel::Impulsive1)
-    ->Arg(0)
-    ->Arg(1)
-    ->ArgName("leo_preset")
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->ArgNames({"leo_preset", "exact_partials"})
     ->UseManualTime()
     ->Iterations(20)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Refine, lowthrust1, ManeuverModel::LowThrust1)
-    ->Arg(0)
-    ->Arg(1)
-    ->ArgName("leo_preset")
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->ArgNames({"leo_preset", "exact_partials"})
     ->UseManualTime()
     ->Iterations(20)
     ->Unit(benchmark::kMillisecond);

@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "argus/astro/forces/drag.hpp"
 #include "argus/astro/forces/gravity.hpp"
@@ -104,6 +105,58 @@ void CompositeForceModel::acceleration_and_partials(Epoch t, const Eigen::Vector
 
 void CompositeForceModel::discontinuities(Epoch from, Epoch to, std::vector<Epoch>& out) const {
   for (const auto& term : terms_) term->discontinuities(from, to, out);
+}
+
+namespace {
+
+class ApproximatePartialsModel final : public ForceModel {
+ public:
+  ApproximatePartialsModel(std::shared_ptr<const ForceModel> exact,
+                           std::shared_ptr<const ForceModel> approximate)
+      : exact_(std::move(exact)),
+        approximate_(std::move(approximate)),
+        name_(std::string(exact_->name()) + " (partials: " + std::string(approximate_->name()) +
+              ")") {}
+  std::string_view name() const override { return name_; }
+  Eigen::Vector3d acceleration(Epoch t, const Eigen::Vector3d& position_m,
+                               const Eigen::Vector3d& velocity_mps) const override {
+    return exact_->acceleration(t, position_m, velocity_mps);
+  }
+  void partials(Epoch t, const Eigen::Vector3d& position_m, const Eigen::Vector3d& velocity_mps,
+                Eigen::Matrix3d& da_dr, Eigen::Matrix3d& da_dv) const override {
+    approximate_->partials(t, position_m, velocity_mps, da_dr, da_dv);
+  }
+  void acceleration_and_partials(Epoch t, const Eigen::Vector3d& position_m,
+                                 const Eigen::Vector3d& velocity_mps,
+                                 Eigen::Vector3d& acceleration_mps2, Eigen::Matrix3d& da_dr,
+                                 Eigen::Matrix3d& da_dv) const override {
+    acceleration_mps2 = exact_->acceleration(t, position_m, velocity_mps);
+    approximate_->partials(t, position_m, velocity_mps, da_dr, da_dv);
+  }
+  void discontinuities(Epoch from, Epoch to, std::vector<Epoch>& out) const override {
+    exact_->discontinuities(from, to, out);
+  }
+  int switching_function_count() const override { return exact_->switching_function_count(); }
+  void switching_functions(Epoch t, const Eigen::Vector3d& position_m,
+                           const Eigen::Vector3d& velocity_mps,
+                           std::vector<double>& values) const override {
+    exact_->switching_functions(t, position_m, velocity_mps, values);
+  }
+
+ private:
+  std::shared_ptr<const ForceModel> exact_;
+  std::shared_ptr<const ForceModel> approximate_;
+  std::string name_;
+};
+
+}  // namespace
+
+std::shared_ptr<const ForceModel> with_approximate_partials(
+    std::shared_ptr<const ForceModel> exact, std::shared_ptr<const ForceModel> approximate) {
+  if (!exact || !approximate) {
+    throw std::invalid_argument("with_approximate_partials: both models are needed");
+  }
+  return std::make_shared<const ApproximatePartialsModel>(std::move(exact), std::move(approximate));
 }
 
 std::optional<ForceModelPreset> parse_force_model_preset(std::string_view text) {

@@ -275,7 +275,10 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
   const int per_burn = is_impulsive(model) ? 4 : 5;
 
   FitContext context;
-  context.base_model = base_model;
+  context.base_model = options.approximate_partials
+                           ? astro::with_approximate_partials(
+                                 base_model, astro::make_force_model(astro::ForceModelPreset::J2))
+                           : base_model;
   context.settings = options.integrator;
   context.quadrature = options.quadrature;
   context.model = model;
@@ -412,8 +415,8 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
 
   // Final evaluation: chi-square of the data blocks, the post state and its sensitivities.
   const PredictionWithPartials final_prediction =
-      predict_with_partials(base_model, options.integrator, options.quadrature, x0, model, p_sorted,
-                            context.epochs, true);
+      predict_with_partials(context.base_model, options.integrator, options.quadrature, x0, model,
+                            p_sorted, context.epochs, true);
   const Eigen::Map<const astro::Vector6d> z(blocks[0]);
   result.chi2 = z.squaredNorm();
   std::size_t last_index = 0;

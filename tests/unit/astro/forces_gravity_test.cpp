@@ -144,6 +144,26 @@ TEST(CompositeForceModel, SumsTermsAndPartials) {
             Eigen::Vector3d::Zero());
 }
 
+TEST(ApproximatePartials, AccelerationFromOneModelPartialsFromTheOther) {
+  const auto leo = make_force_model(ForceModelPreset::Leo);
+  const auto j2 = make_force_model(ForceModelPreset::J2);
+  const auto mixed = with_approximate_partials(leo, j2);
+  EXPECT_EQ(mixed->acceleration(kTestEpoch, kSamplePosition, kSampleVelocity),
+            leo->acceleration(kTestEpoch, kSamplePosition, kSampleVelocity));
+  Eigen::Vector3d a;
+  Eigen::Matrix3d dr, dv, dr_j2, dv_j2, dr_leo, dv_leo;
+  mixed->acceleration_and_partials(kTestEpoch, kSamplePosition, kSampleVelocity, a, dr, dv);
+  j2->partials(kTestEpoch, kSamplePosition, kSampleVelocity, dr_j2, dv_j2);
+  leo->partials(kTestEpoch, kSamplePosition, kSampleVelocity, dr_leo, dv_leo);
+  EXPECT_EQ(a, leo->acceleration(kTestEpoch, kSamplePosition, kSampleVelocity));
+  EXPECT_EQ(dr, dr_j2);
+  EXPECT_EQ(dv, dv_j2);
+  // What the approximation leaves out: well below 1e-3 of the gradient at 500 km.
+  EXPECT_LT((dr_leo - dr_j2).norm(), 1e-3 * dr_leo.norm());
+  EXPECT_NE(mixed->name().find("partials: point-mass+j2"), std::string_view::npos) << mixed->name();
+  EXPECT_THROW(with_approximate_partials(nullptr, j2), std::invalid_argument);
+}
+
 TEST(ForceModelPreset, ParsesAndPrints) {
   for (const auto preset : {ForceModelPreset::TwoBody, ForceModelPreset::J2, ForceModelPreset::Leo,
                             ForceModelPreset::Geo}) {

@@ -220,6 +220,46 @@ TEST(Refine, ImpulsiveLeoRecoversTheBurnFromSeveralPostOds) {
   EXPECT_GT(r.post_covariance->trace(), 0.0);
 }
 
+TEST(Refine, ApproximatePartialsReachTheExactPartialsResultUnderTheLeoModel) {
+  // RefineOptions::approximate_partials (the default): point-mass + J2 Jacobians, full-model
+  // residuals. Under the Leo preset (12x12 field, drag, Sun, Moon) the fit must reach the
+  // minimum the exact Jacobians reach, with sigmas that differ by a small fraction of
+  // themselves, for an impulse and for a finite burn. (Measured: estimates 1e-4 sigma apart,
+  // sigmas within 1e-4 of each other; the bars leave a margin of 10 and 50.)
+  std::mt19937_64 rng(77);
+  const std::vector<ManeuverHypothesis> truths = {
+      impulses({{2100.0, {0.3, 1.2, -0.4}}}),
+      finite_burns({{1200.0, 1800.0, {0.5e-4, 4.6e-4, 1.8e-4}}})};
+  for (const ManeuverHypothesis& truth : truths) {
+    const Scenario s = make_scenario(orbit_state(6878e3, 0.9), truth, {6000.0, 9000.0},
+                                     od_covariance(10.0, 0.01), &rng, astro::ForceModelPreset::Leo);
+    RefineOptions exact = options_for(s);
+    exact.approximate_partials = false;
+    RefineOptions approximate = options_for(s);
+    approximate.approximate_partials = true;
+    const RefinementResult e = refine_maneuver(s.force_model, s.before, s.after, truth, exact);
+    const RefinementResult a =
+        refine_maneuver(s.force_model, s.before, s.after, truth, approximate);
+    ASSERT_EQ(e.status, RefineStatus::Converged) << e.termination;
+    ASSERT_EQ(a.status, RefineStatus::Converged) << a.termination;
+    const auto& be = e.hypothesis.burns[0];
+    const auto& ba = a.hypothesis.burns[0];
+    const auto& se = e.sigmas[0];
+    const auto& sa = a.sigmas[0];
+    ASSERT_TRUE(se.dv_mps && sa.dv_mps && se.start_s && sa.start_s);
+    const std::string name(to_string(truth.model));
+    EXPECT_LT((ba.dv_rtn_mps - be.dv_rtn_mps).norm(), 1e-3 * *se.dv_mps) << name;
+    EXPECT_LT(std::abs(ba.start.seconds_since(be.start)), 1e-3 * *se.start_s) << name;
+    EXPECT_NEAR(a.chi2, e.chi2, 1e-6 * e.chi2 + 1e-9) << name;
+    EXPECT_NEAR(*sa.dv_mps, *se.dv_mps, 5e-3 * *se.dv_mps) << name;
+    EXPECT_NEAR(*sa.start_s, *se.start_s, 5e-3 * *se.start_s) << name;
+    if (!truth.burns[0].is_impulsive()) {
+      ASSERT_TRUE(se.duration_s && sa.duration_s);
+      EXPECT_NEAR(*sa.duration_s, *se.duration_s, 5e-3 * *se.duration_s) << name;
+    }
+  }
+}
+
 TEST(Refine, ImpulsiveGeoRecoversANorthSouthBurn) {
   const ManeuverHypothesis truth = impulses({{20000.0, {0.0, 0.05, 2.5}}});
   const Scenario s = make_scenario(orbit_state(42164e3, 0.001), truth, {60000.0, 90000.0},

@@ -85,6 +85,15 @@ class CompositeForceModel final : public ForceModel {
   int switching_count_ = 0;
 };
 
+// A model whose acceleration is `exact`'s and whose partials (the variational equations' matrix)
+// are `approximate`'s. For estimators that iterate: a least-squares fit converges to the minimum
+// of its exact residuals whatever Jacobian leads it there, and the Jacobian of a full LEO model
+// is dominated by point-mass + J2 (the rest is below 1e-3 of it) while costing most of the
+// time of the variational equations (the 12x12 field's partials, numerically differentiated
+// drag, Sun and Moon). Discontinuities and switching functions are `exact`'s.
+std::shared_ptr<const ForceModel> with_approximate_partials(
+    std::shared_ptr<const ForceModel> exact, std::shared_ptr<const ForceModel> approximate);
+
 // Point-mass Earth gravity, mu = constants::kEarthMu_m3s2.
 std::shared_ptr<const ForceModel> make_point_mass_gravity();
 // The J2 zonal term alone (add it to point-mass gravity).

@@ -71,6 +71,12 @@ struct RefineOptions {
   double function_tolerance = 1e-10;
   double parameter_tolerance = 1e-10;
   double gradient_tolerance = 1e-14;
+  // Jacobians (and so the parameter covariance) from the variational equations of point mass +
+  // J2 instead of the full force model (astro::with_approximate_partials); residuals always use
+  // the full model, so the fit converges to the same minimum. Saves most of the variational
+  // equations' cost under the LEO preset (12x12 field, numerical drag, Sun and Moon partials),
+  // which dominates a refinement; what it changes in the results is measured in refine_test.cpp.
+  bool approximate_partials = true;
   // A burn epoch (or ignition) whose 1-sigma exceeds this is reported as ambiguous: the data fix
   // the burn's effect but not when it happened (e.g. an along-track impulse from one post OD).
   double ambiguous_epoch_sigma_s = 60.0;
