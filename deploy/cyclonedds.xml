@@ -9,7 +9,7 @@
 
        argus_OrbitState, argus_ElementSet   RELIABLE. Producers: KEEP_LAST 64 per object,
                                             TRANSIENT_LOCAL with a durability-service depth
-                                            (64; `argus replay --durable-depth`, default 4) so
+                                            (64; argus replay's durable-depth option, 4) so
                                             a restarted daemon gets what it missed; AUTOMATIC
                                             liveliness, autodispose off. argusd's readers:
                                             KEEP_ALL up to 16384 samples; at the bound they
@@ -24,7 +24,7 @@
                                             visible to its subscribers
        argus_TrackEvent                     RELIABLE, KEEP_LAST 64 per object, VOLATILE
      Types are @final and travel as XCDR1, so Fast DDS 2.9 can read and write them
-     (../shared/docs/DDS-NOTES.md). -->
+     (../shared/docs/DDS-NOTES.md; tests/interop runs argusd against a Fast DDS 2.9.1 peer). -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain Id="any">
     <General>
