@@ -17,6 +17,11 @@ build_packages=(
   # DDS Security: Cyclone's plugins (libdds_security_*.so) and openssl for the test PKI
   # (deploy/security/make-test-pki.sh)
   libddsc0debian openssl
+  # a foreign DDS for the interop test (tests/interop): CMake finds Fast DDS at configure time,
+  # and fastddsgen, a Java program (hence the JRE, which it calls without depending on it),
+  # generates its types from proto/argus.idl at build time. About 40 packages, 40 MB to fetch,
+  # 60 MB installed, 20 s (measured on Debian 12 with a JRE present; OpenJDK 17's is 190 MB more)
+  libfastrtps-dev libfastcdr-dev fastddsgen default-jre-headless
   # storage (the PostgreSQL server for tests is in test_packages)
   libsqlite3-dev sqlite3 libpqxx-dev
   # service plumbing
