@@ -264,8 +264,13 @@ const astro::Propagator& JumpDetector::propagator_for(const OdSample& from) cons
   const std::lock_guard lock(mutex_);
   auto it = propagators_.find(key);
   if (it == propagators_.end()) {
-    auto propagator = std::make_unique<astro::Propagator>(
-        astro::make_force_model(preset, astro::ObjectParameters{drag, srp}), integrator_);
+    auto model = astro::make_force_model(preset, astro::ObjectParameters{drag, srp});
+    if (settings_.approximate_stm && preset != astro::ForceModelPreset::TwoBody &&
+        preset != astro::ForceModelPreset::J2) {
+      model = astro::with_approximate_partials(
+          std::move(model), astro::make_force_model(astro::ForceModelPreset::J2));
+    }
+    auto propagator = std::make_unique<astro::Propagator>(std::move(model), integrator_);
     it = propagators_.emplace(key, std::move(propagator)).first;
   }
   return *it->second;  // map nodes are stable; entries are never erased

@@ -153,6 +153,39 @@ TEST(JumpDetector, QuietPairIsConsistentAndABurnIsAnInPlaneJump) {
   EXPECT_NEAR(-jump.position_residual_rtn_m.y(), 3.0 * 0.1 * 4 * 3600.0, 800.0);
 }
 
+TEST(JumpDetector, ApproximateStmChangesTheLeoPredictionNegligibly) {
+  // StatisticalTestSettings::approximate_stm (the default): under the Leo preset the predicted
+  // state is the full model's, bit for bit; the covariance carried by the point-mass + J2 STM
+  // differs from the full STM's by about 1 % after 6 h (measured: STM 1.2e-3, covariance 0.7 %),
+  // which moves a Mahalanobis distance by about half that.
+  StatisticalTestSettings approximate;
+  approximate.force_model = astro::ForceModelPreset::Leo;
+  StatisticalTestSettings exact = approximate;
+  exact.approximate_stm = false;
+  const auto start = circular(6878e3, 51.6);
+  astro::Matrix6d covariance = astro::Matrix6d::Zero();
+  covariance.diagonal() << 100.0, 100.0, 100.0, 1e-4, 1e-4, 1e-4;
+  const OdSample from{start, covariance, {}, {}};
+  const auto to = start.epoch.plus_seconds(6 * 3600.0);
+  const JumpDetector approximate_detector(approximate);
+  const JumpDetector exact_detector(exact);
+  const Prediction a = approximate_detector.predict(from, to);
+  const Prediction e = exact_detector.predict(from, to);
+  EXPECT_EQ(a.state.position_m, e.state.position_m);
+  EXPECT_EQ(a.state.velocity_mps, e.state.velocity_mps);
+  EXPECT_LT((a.stm - e.stm).norm() / e.stm.norm(), 3e-3);
+  EXPECT_LT((a.covariance - e.covariance).norm() / e.covariance.norm(), 0.02);
+  // A new OD 3 sigma off along-track: the two tests' distances agree to 1 %.
+  auto observed = e.state;
+  const Eigen::Matrix3d from_rtn =
+      astro::rtn_frame(observed.position_m, observed.velocity_mps).transpose();
+  observed.position_m += from_rtn * Eigen::Vector3d(0.0, 3.0 * std::sqrt(e.covariance(1, 1)), 0.0);
+  const OdSample new_od{observed, covariance, {}, {}};
+  const double da = approximate_detector.test(a, new_od).distance;
+  const double de = exact_detector.test(e, new_od).distance;
+  EXPECT_NEAR(da, de, 0.01 * de);
+}
+
 TEST(JumpDetector, OdWithoutCovarianceGetsTheRegimeSigmasInRtn) {
   const JumpDetector detector(StatisticalTestSettings{});
   const auto state = circular(7000e3, 51.6, 33.0);

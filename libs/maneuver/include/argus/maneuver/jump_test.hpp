@@ -132,6 +132,13 @@ struct StatisticalTestSettings {
   double false_alarm_probability = 1e-4;
   // The dynamics of the prediction; nullopt: the regime's (regime_force_model).
   std::optional<astro::ForceModelPreset> force_model;
+  // The STM that carries the covariance from the variational equations of point mass + J2
+  // (astro::with_approximate_partials); the predicted state always uses the full model. The
+  // full model's partials cost most of a LEO prediction (the 12x12 field's, numerically
+  // differentiated drag, Sun and Moon), while what they add is about 1e-3 of the STM and 1 % of
+  // the predicted covariance after 6 h in LEO, moving a Mahalanobis distance by about half a
+  // percent (jump_test_statistical_test.cpp measures it).
+  bool approximate_stm = true;
   std::array<RegimeNoise, 4> regimes = {
       default_regime_noise(OrbitRegime::Leo), default_regime_noise(OrbitRegime::Meo),
       default_regime_noise(OrbitRegime::Geo), default_regime_noise(OrbitRegime::Heo)};
