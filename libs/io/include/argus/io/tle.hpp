@@ -92,7 +92,7 @@ Tle parse_tle(std::string_view name, std::string_view line1, std::string_view li
 class TleReader {
  public:
   struct Rejected {
-    std::size_t line_number;  // 1-based
+    std::size_t line_number = 0;  // 1-based
     TleError error;
   };
   using Item = std::variant<Tle, Rejected>;
