@@ -34,3 +34,8 @@ argus_add_benchmark(tle_score_bench LIBS argus::pipeline argus::maneuver argus::
 if(TARGET tle_score_bench)
   target_compile_definitions(tle_score_bench PRIVATE ARGUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+# End to end (issue 6, tools/bench/e2e_bench.sh): the DDS layer alone, OrbitState samples through
+# argus::bus with Argus's QoS beside ddsperf (own main), and the latency from a maneuver's
+# confirming OD to its report on DDS from a running argusd (own main).
+argus_add_benchmark(dds_layer_bench LIBS argus::bus argus::io CLI11::CLI11)
+argus_add_benchmark(report_latency_bench LIBS argus::bus argus::io CLI11::CLI11)
