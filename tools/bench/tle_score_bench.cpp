@@ -9,6 +9,11 @@
 // (k times the satellite's own 1.4826 MAD of |da|, one k for all four satellites, chosen as the
 // smallest k whose pooled false alarms are <= 1 per satellite-year).
 //
+// Then (issue 5) the estimated dv against the operators' for the three IDS satellites: labels and
+// reports that the matching rule connects form windows; per window of operator dv >= 0.1 m/s,
+// the relative error of the reports' summed dv, and its distribution per satellite and pooled
+// (--list also prints every window).
+//
 // Columns: ODs = element sets in the scored period, years = its length, labels = maneuvers
 // recall counts, detect = detections scored, found = counted labels some detection matches,
 // det-ok = detections near some label (any size), FA = the others.
@@ -23,6 +28,7 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -49,7 +55,9 @@ struct Satellite {
   enum class Labels { Ids, FengyunYaml } labels;
 };
 
-std::vector<LabelledManeuver> read_labels(const std::string& dir, const Satellite& satellite) {
+// The labels, and per label the number of burns its record lists (0 when the list gives none).
+std::vector<LabelledManeuver> read_labels(const std::string& dir, const Satellite& satellite,
+                                          std::vector<std::size_t>& burns_per_label) {
   const std::string path = dir + "/" + satellite.label_file;
   std::ifstream in(path);
   if (!in) {
@@ -57,12 +65,18 @@ std::vector<LabelledManeuver> read_labels(const std::string& dir, const Satellit
   }
   if (satellite.labels == Satellite::Labels::Ids) {
     // Day 0 = January 1: what the element sets say (detection_score.hpp, IdsDayCount).
-    return argus::maneuver::to_labels(
-        argus::maneuver::read_ids_maneuver_file(in, path, argus::maneuver::IdsDayCount::ZeroBased),
-        path);
+    const auto records =
+        argus::maneuver::read_ids_maneuver_file(in, path, argus::maneuver::IdsDayCount::ZeroBased);
+    burns_per_label.clear();
+    for (const auto& record : records) {
+      burns_per_label.push_back(record.burns.size());
+    }
+    return argus::maneuver::to_labels(records, path);
   }
-  return argus::maneuver::read_maneuver_timestamps_yaml(
+  auto labels = argus::maneuver::read_maneuver_timestamps_yaml(
       in, argus::maneuver::LabelTimeScale::ChinaStandardTimeAsUtc, path);
+  burns_per_label.assign(labels.size(), 0);
+  return labels;
 }
 
 std::vector<argus::io::Tle> read_tles(const std::string& path) {
@@ -79,6 +93,8 @@ std::vector<argus::io::Tle> read_tles(const std::string& path) {
 struct Run {
   std::vector<ScoredDetection> detections;
   std::vector<std::string> drivers;  // per detection, what flagged it
+  std::vector<double> dv_mps;        // per detection, the report's dv_total_mps
+  std::vector<std::size_t> burns;    // per detection, the report's burn count
   std::size_t accepted = 0;
   std::size_t outliers = 0;
   std::size_t unconfirmed = 0;
@@ -91,6 +107,8 @@ Run run_pipeline(const std::vector<argus::io::Tle>& tles,
   auto take = [&run](const argus::pipeline::StepResult& step) {
     for (const auto& report : step.reports) {
       run.detections.push_back({report.detected_before, report.detected_after});
+      run.dv_mps.push_back(report.dv_total_mps);
+      run.burns.push_back(report.burns.size());
       const auto detection = report.extensions.find("detection");
       run.drivers.push_back(detection == report.extensions.end()
                                 ? std::string("?")
@@ -147,6 +165,7 @@ struct SatelliteData {
   std::vector<argus::io::Tle> tles;
   std::vector<argus::astro::Epoch> epochs;
   std::vector<LabelledManeuver> labels;
+  std::vector<std::size_t> burns_per_label;
   std::vector<SemiMajorAxisStep> steps;
   double robust_scale_m = 0.0;  // 1.4826 MAD of |da| about its median
   double median_m = 0.0;
@@ -167,6 +186,94 @@ void print_row(const std::string& name, const std::string& method, std::size_t o
   fmt::print("{:<11} {:<9} {:>5} {:>5.2f} {:>6} {:>6} {:>6} {:>7} {:>6.3f} {:>5} {:>7.2f}\n", name,
              method, ods, s.satellite_years, s.labels_counted, s.detections, s.labels_matched,
              s.detections_matched, s.recall, s.false_alarms, s.false_alarms_per_year);
+}
+
+// Issue 5: the estimated dv against the operator's. Labels and detections that the matching
+// rule connects (directly or through each other: four burns in one TLE gap, one burn seen by
+// two pairs) form one window; its operator dv is the sum of its labels' and its estimate the sum
+// of its reports'. Windows whose operator dv is at least kMinCompareDv_mps are compared.
+constexpr double kMinCompareDv_mps = 0.1;
+
+struct DvWindow {
+  argus::astro::Epoch first_label;
+  double operator_dv_mps = 0.0;
+  double estimated_dv_mps = 0.0;
+  std::size_t labels = 0;
+  std::size_t operator_burns = 0;   // burns the operator's records list
+  std::size_t estimated_burns = 0;  // burns the reports give
+  double relative_error() const { return (estimated_dv_mps - operator_dv_mps) / operator_dv_mps; }
+};
+
+std::vector<DvWindow> dv_windows(const SatelliteData& data, const Run& run,
+                                 const DetectionScore& score) {
+  const std::size_t n_labels = data.labels.size();
+  std::vector<std::size_t> parent(n_labels + run.detections.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  auto find = [&parent](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (std::size_t d = 0; d < run.detections.size(); ++d) {
+    for (const std::size_t l : score.labels_of_detection[d]) parent[find(n_labels + d)] = find(l);
+  }
+  std::map<std::size_t, DvWindow> windows;
+  for (std::size_t l = 0; l < n_labels; ++l) {
+    const auto& label = data.labels[l];
+    if (!label.dv_mps || label.start < score.period_start || label.start > score.period_end) {
+      continue;
+    }
+    auto [it, fresh] = windows.try_emplace(find(l));
+    if (fresh || label.start < it->second.first_label) it->second.first_label = label.start;
+    it->second.operator_dv_mps += *label.dv_mps;
+    it->second.labels += 1;
+    it->second.operator_burns += data.burns_per_label[l];
+  }
+  for (std::size_t d = 0; d < run.detections.size(); ++d) {
+    const auto it = windows.find(find(n_labels + d));
+    if (it == windows.end()) continue;
+    it->second.estimated_dv_mps += run.dv_mps[d];
+    it->second.estimated_burns += run.burns[d];
+  }
+  std::vector<DvWindow> out;
+  for (const auto& [root, window] : windows) {
+    if (window.operator_dv_mps >= kMinCompareDv_mps) out.push_back(window);
+  }
+  std::sort(out.begin(), out.end(),
+            [](const auto& a, const auto& b) { return a.first_label < b.first_label; });
+  return out;
+}
+
+double quantile(std::vector<double> values, double q) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const auto i = static_cast<std::size_t>(q * static_cast<double>(values.size() - 1) + 0.5);
+  return values[std::min(i, values.size() - 1)];
+}
+
+// One line per satellite (or pooled): windows compared, how many had no report, and the
+// distribution of the relative error of those that had one.
+void print_dv_row(const std::string& name, const std::vector<DvWindow>& windows) {
+  std::vector<double> errors;
+  std::size_t missed = 0;
+  std::size_t multi_burn = 0;
+  std::size_t multi_burn_given = 0;
+  for (const auto& w : windows) {
+    if (w.estimated_burns == 0) {
+      ++missed;
+      continue;
+    }
+    errors.push_back(w.relative_error());
+    if (w.operator_burns >= 2 && w.labels == 1) {
+      ++multi_burn;
+      multi_burn_given += w.estimated_burns >= 2 ? 1 : 0;
+    }
+  }
+  std::vector<double> magnitudes;
+  for (const double e : errors) magnitudes.push_back(std::abs(e));
+  fmt::print("{:<11} {:>7} {:>6} {:>9.1f} % {:>9.1f} % {:>8.1f} % {:>8.1f} % {:>6}/{:<4}\n", name,
+             windows.size(), missed, 100.0 * quantile(magnitudes, 0.5),
+             100.0 * quantile(errors, 0.5), 100.0 * quantile(errors, 0.25),
+             100.0 * quantile(errors, 0.75), multi_burn_given, multi_burn);
 }
 
 }  // namespace
@@ -207,7 +314,7 @@ int main(int argc, char** argv) {
       for (const auto& tle : data.tles) {
         data.epochs.push_back(tle.epoch());
       }
-      data.labels = read_labels(dir, satellite);
+      data.labels = read_labels(dir, satellite, data.burns_per_label);
       if (satellite.labels == Satellite::Labels::Ids) {
         for (auto& label : data.labels) {
           label.start = label.start.plus_seconds(label_shift_days * 86400.0);
@@ -250,6 +357,7 @@ int main(int argc, char** argv) {
     fmt::print("{:<11} {:<9} {:>5} {:>5} {:>6} {:>6} {:>6} {:>7} {:>6} {:>5} {:>7}\n", "satellite",
                "method", "ODs", "years", "labels", "detect", "found", "det-ok", "recall", "FA",
                "FA/yr");
+    std::vector<std::pair<std::string, std::vector<DvWindow>>> dv_by_satellite;
     for (const auto& data : all) {
       const Run run = run_pipeline(data.tles, config);
       const auto score =
@@ -257,6 +365,9 @@ int main(int argc, char** argv) {
       const auto baseline = argus::maneuver::score_detections(
           data.epochs, data.labels, baseline_detections(data, baseline_k));
       print_row(data.satellite.name, "argus", score.element_sets, score);
+      if (data.satellite.labels == Satellite::Labels::Ids) {
+        dv_by_satellite.emplace_back(data.satellite.name, dv_windows(data, run, score));
+      }
       print_row("", fmt::format("da>{:.1f}s", baseline_k), baseline.element_sets, baseline);
       fmt::print(
           "{:<11} period {} .. {}, {} TLEs read, {} accepted, {} outlier events, {} "
@@ -270,12 +381,36 @@ int main(int argc, char** argv) {
                      score.label_matched[l] ? "found" : "missed");
         }
         for (std::size_t d = 0; d < run.detections.size(); ++d) {
-          fmt::print("  detection {} -> {} {} {}\n", run.detections[d].before.to_utc_iso(0),
-                     run.detections[d].after.to_utc_iso(0), run.drivers[d],
+          fmt::print("  detection {} -> {} {} dv {:.4f} {}\n",
+                     run.detections[d].before.to_utc_iso(0), run.detections[d].after.to_utc_iso(0),
+                     run.drivers[d], run.dv_mps[d],
                      score.detection_is_false_alarm[d] ? "FALSE-ALARM" : "ok");
+        }
+        if (data.satellite.labels == Satellite::Labels::Ids) {
+          for (const auto& w : dv_by_satellite.back().second) {
+            fmt::print(
+                "  dv window {} labels {} ({} burns) operator {:.4f} m/s, estimated {:.4f} "
+                "m/s ({} burns)\n",
+                w.first_label.to_utc_iso(0), w.labels, w.operator_burns, w.operator_dv_mps,
+                w.estimated_dv_mps, w.estimated_burns);
+          }
         }
       }
     }
+    fmt::print(
+        "\nEstimated dv against the operator's (issue 5), windows of operator dv >= {} m/s\n"
+        "(labels and reports the matching rule connects; relative error = estimated / operator "
+        "- 1;\n target: median |error| <= 10 %; multi-burn: one-record windows with >= 2 operator "
+        "burns, given >= 2)\n",
+        kMinCompareDv_mps);
+    fmt::print("{:<11} {:>7} {:>6} {:>11} {:>11} {:>10} {:>10} {:>11}\n", "satellite", "windows",
+               "no rep", "median|e|", "median e", "p25 e", "p75 e", "multi-burn");
+    std::vector<DvWindow> pooled;
+    for (const auto& [name, windows] : dv_by_satellite) {
+      print_dv_row(name, windows);
+      pooled.insert(pooled.end(), windows.begin(), windows.end());
+    }
+    print_dv_row("all three", pooled);
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "tle_score_bench: " << e.what() << "\n";

@@ -294,6 +294,7 @@ DetectionScore score_detections(std::vector<astro::Epoch> element_set_epochs,
   DetectionScore score;
   score.label_matched.assign(labels.size(), false);
   score.detection_is_false_alarm.assign(detections.size(), false);
+  score.labels_of_detection.assign(detections.size(), {});
   score.period_start = epochs.front();
   score.period_end = epochs.back();
   if (!labels.empty()) {
@@ -329,6 +330,7 @@ DetectionScore score_detections(std::vector<astro::Epoch> element_set_epochs,
           last_gap >= label_gap[l] - settings.gap_margin) {
         detection_matched[d] = true;
         score.label_matched[l] = true;
+        score.labels_of_detection[d].push_back(l);
       }
     }
     // A detection is scored when its pair reaches into the period.

@@ -146,6 +146,9 @@ TEST(DetectionScore, MatchesTheLabelledGapPlusOrMinusOne) {
     const auto score = score_detections(daily_sets(), labels, detections);
     const bool within_one_gap = first >= 9 && first <= 11;
     EXPECT_EQ(score.label_matched[1], within_one_gap) << "detection on gap " << first;
+    EXPECT_EQ(score.labels_of_detection[0],
+              within_one_gap ? std::vector<std::size_t>{1} : std::vector<std::size_t>{})
+        << "detection on gap " << first;
     EXPECT_EQ(score.false_alarms, within_one_gap ? 0u : 1u) << "detection on gap " << first;
     EXPECT_EQ(score.labels_counted, 3u);
     EXPECT_NEAR(score.recall, within_one_gap ? 1.0 / 3.0 : 0.0, 1e-12);

@@ -118,6 +118,9 @@ struct DetectionScore {
   double false_alarms_per_year = 0.0;
   std::vector<bool> label_matched;             // per input label (false outside the period)
   std::vector<bool> detection_is_false_alarm;  // per input detection
+  // Per input detection, the input labels it matches (any dv, in or out of the period), in
+  // label order: what a detection's estimate is compared with.
+  std::vector<std::vector<std::size_t>> labels_of_detection;
 };
 
 // `element_set_epochs`: the epochs of the history the detector saw (any order, duplicates
