@@ -11,6 +11,7 @@
 #include <stop_token>
 #include <thread>
 
+#include "argus/maneuver/solver_logging.hpp"
 #include "daemon.hpp"
 #include "http_api.hpp"
 
@@ -59,6 +60,11 @@ int run_argusd(int argc, char** argv) {
 
   spdlog::set_default_logger(spdlog::stderr_color_mt("argusd"));
   spdlog::set_pattern("%Y-%m-%dT%H:%M:%S.%e %^%l%$ argusd: %v");
+  // Ceres's glog lines (a rank-deficient fit's covariance, which the report already flags as
+  // underdetermined) as debug lines of ours, not as stderr lines in glog's format.
+  argus::maneuver::route_solver_logs([](argus::maneuver::SolverLogLevel, std::string_view line) {
+    spdlog::debug("ceres: {}", line);
+  });
 
   CLI::App app{
       "argusd: the Argus daemon. Subscribes to orbit-determination states over DDS, "

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include "argus/maneuver/solver_logging.hpp"
 #include "commands.hpp"
 
 namespace {
@@ -12,6 +13,11 @@ int run_argus(int argc, char** argv) {
   // Diagnostics go to stderr; stdout carries only the command's output (CSV, JSON, tables).
   spdlog::set_default_logger(spdlog::stderr_color_mt("argus"));
   spdlog::set_pattern("argus: %^%l%$: %v");
+  // Ceres's glog lines (a rank-deficient fit's covariance, which the report already flags as
+  // underdetermined) as debug lines of ours, not as stderr lines in glog's format.
+  argus::maneuver::route_solver_logs([](argus::maneuver::SolverLogLevel, std::string_view line) {
+    spdlog::debug("ceres: {}", line);
+  });
 
   CLI::App app{
       "argus: the command-line tool of the Argus space-catalog maintenance service.\n"
