@@ -27,6 +27,7 @@
 #include "argus/bus/endpoints.hpp"
 #include "argus/bus/waitset.hpp"
 #include "argus/io/state_jsonl.hpp"
+#include "state_files.hpp"
 
 namespace {
 
@@ -37,17 +38,7 @@ double seconds_between(Clock::time_point from, Clock::time_point to) {
 }
 
 std::vector<argus::io::StateRecord> load_records(const std::vector<std::string>& paths) {
-  std::vector<argus::io::StateRecord> records;
-  for (const auto& path : paths) {
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error("cannot open " + path);
-    argus::io::StateJsonlReader reader(in);
-    while (auto item = reader.next()) {
-      if (auto* record = std::get_if<argus::io::StateRecord>(&item->value)) {
-        records.push_back(std::move(*record));
-      }
-    }
-  }
+  auto records = argus::bench::read_state_files(paths);
   if (records.empty()) throw std::runtime_error("no state records in the input files");
   return records;
 }

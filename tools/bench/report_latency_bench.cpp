@@ -30,6 +30,7 @@
 #include "argus/bus/endpoints.hpp"
 #include "argus/bus/waitset.hpp"
 #include "argus/io/state_jsonl.hpp"
+#include "state_files.hpp"
 
 namespace {
 
@@ -48,21 +49,6 @@ struct Outgoing {
   argus::io::StateRecord record;
   bool burner = false;
 };
-
-std::vector<argus::io::StateRecord> load_records(const std::vector<std::string>& paths) {
-  std::vector<argus::io::StateRecord> records;
-  for (const auto& path : paths) {
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error("cannot open " + path);
-    argus::io::StateJsonlReader reader(in);
-    while (auto item = reader.next()) {
-      if (auto* record = std::get_if<argus::io::StateRecord>(&item->value)) {
-        records.push_back(std::move(*record));
-      }
-    }
-  }
-  return records;
-}
 
 // Epoch order; inside an epoch, the burners' records at evenly spaced positions among the quiet
 // ones (the i-th of B at (i + 1/2) Q / B).
@@ -135,10 +121,11 @@ double percentile(const std::vector<double>& sorted, double p) {
 }
 
 int run(const Options& o) {
-  const auto burner_records = load_records(o.burner_paths);
+  const auto burner_records = argus::bench::read_state_files(o.burner_paths);
   std::set<std::string> burner_ids;
   for (const auto& record : burner_records) burner_ids.insert(record.object_id);
-  const auto order = publication_order(load_records(o.quiet_paths), burner_records);
+  const auto order =
+      publication_order(argus::bench::read_state_files(o.quiet_paths), burner_records);
 
   const argus::bus::Participant participant(o.domain);
   argus::bus::EndpointOptions writer_options;
