@@ -39,7 +39,7 @@ step "PostgreSQL test server on loopback"
 pg_dir=$(mktemp -d /tmp/argus-ci-postgres-XXXXXX)
 chmod 755 "$pg_dir"
 trap 'bash tests/support/postgres-test-server.sh stop "$pg_dir/server" >/dev/null 2>&1; rm -rf "$pg_dir"' EXIT
-ARGUS_TEST_POSTGRES_URL=$(bash tests/support/postgres-test-server.sh start "$pg_dir/server" "${ARGUS_TEST_POSTGRES_PORT:-55432}")
+ARGUS_TEST_POSTGRES_URL=$(bash tests/support/postgres-test-server.sh start "$pg_dir/server" "${ARGUS_TEST_POSTGRES_PORT:-25432}")
 export ARGUS_TEST_POSTGRES_URL ARGUS_REQUIRE_POSTGRES=1
 echo "$ARGUS_TEST_POSTGRES_URL"
 

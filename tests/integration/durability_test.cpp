@@ -234,7 +234,7 @@ TEST_F(Durability, PostgresRestartedMidRunLosesNothing) {
   std::filesystem::permissions(dir.path(), std::filesystem::perms::owner_all |
                                                std::filesystem::perms::group_exec |
                                                std::filesystem::perms::others_exec);
-  const std::string port = "55434";
+  const std::string port = "25434";  // below the ephemeral range: postgres-test-server.sh
   const auto server = [&](const std::string& command) {
     return run_command({"/bin/bash", script, command, server_dir, port}, dir.path(),
                        "pg-" + command, 120s);

@@ -14,7 +14,11 @@ set -euo pipefail
 bindir=/usr/lib/postgresql/15/bin
 command=${1:?usage: postgres-test-server.sh start|stop|restart DIR [PORT]}
 dir=${2:?usage: postgres-test-server.sh start|stop|restart DIR [PORT]}
-port=${3:-55432}
+# Ports: 25432 by default, and tests that need a private server of their own take 25433 and
+# 25434. They are below Linux's ephemeral range (32768-60999), so no outgoing loopback connection
+# can hold the port as its local one while a server binds it or binds it again after a restart.
+# That happened once at 55434: "could not bind IPv4 address: Address already in use".
+port=${3:-25432}
 
 as_owner() {
   if [ "$(id -u)" = 0 ]; then

@@ -24,7 +24,7 @@
 #   (the two bench programs), ARGUSD_EXTRA_ARGS (added to every argusd command line, e.g.
 #   "--workers 2"), ARGUS_BENCH_POSTGRES_URL (a server whose user may create databases: a
 #   throw-away database is created and dropped; "auto" starts a throw-away PostgreSQL 15 on
-#   127.0.0.1:55493 with tests/support/postgres-test-server.sh), BENCH_CACHE (scenario cache,
+#   127.0.0.1:25493 with tests/support/postgres-test-server.sh), BENCH_CACHE (scenario cache,
 #   /tmp/argus-e2e-bench-cache), GEN_JOBS (2 parallel argus simulate).
 # c) takes most of the time, at argusd's rate: measured 2026-12-13 on 2 cores shared with other
 # builds (load 2 to 8), the whole run took 12 min with a one-worker argusd, 7 min with
@@ -296,7 +296,7 @@ if [ -n "${ARGUS_BENCH_POSTGRES_URL:-}" ]; then
   if [ "$ARGUS_BENCH_POSTGRES_URL" = auto ]; then
     pg_dir=$work/postgres
     chmod 755 "$work"  # the server runs as the postgres user
-    server=$(bash "$repo/tests/support/postgres-test-server.sh" start "$pg_dir" 55493)
+    server=$(bash "$repo/tests/support/postgres-test-server.sh" start "$pg_dir" 25493)
   else
     server=$ARGUS_BENCH_POSTGRES_URL
   fi

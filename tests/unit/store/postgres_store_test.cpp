@@ -144,7 +144,7 @@ TEST(PostgresStoreReconnect, ServerRestartMidRunLosesAndDuplicatesNothing) {
   std::filesystem::permissions(dir.path(), std::filesystem::perms::owner_all |
                                                std::filesystem::perms::group_exec |
                                                std::filesystem::perms::others_exec);
-  const std::string port = "55433";
+  const std::string port = "25433";  // below the ephemeral range: postgres-test-server.sh
   const auto run = [&](const std::string& command) {
     const std::string line = "bash " + script + " " + command + " " + server_dir + " " + port +
                              " > " + dir.file("script.log").string() + " 2>&1";
