@@ -58,6 +58,31 @@ Eigen::Vector3d at_altitude(Epoch t, const Eigen::Vector3d& direction, double h)
   return r * direction;
 }
 
+// d(ln rho)/dh is continuous at the table's heights: the exponential layers' own slopes differ
+// by 2-3 % across 400 km (M&G Table 3.8: ln(2.249/3.274)/20 against ln(1.558/2.249)/20 per km),
+// which left a kink a fixed-step multistep integrator cannot step over. (The slopes are secants
+// 30 m apart across the node: the interpolant's curvature moves them by a few 1e-4.)
+TEST(HarrisPriester, LogDensitySlopeIsContinuousAtTableHeights) {
+  const auto atmosphere = make_harris_priester_atmosphere(4);
+  const Epoch t = test::kTestEpoch;
+  const Eigen::Vector3d sun = sun_position_gcrf(t).normalized();
+  const Eigen::Vector3d night = -sun;
+  auto log_slope_per_m = [&](double h_lo, double h_hi) {
+    return std::log(atmosphere->density_kgm3(t, at_altitude(t, night, h_hi)) /
+                    atmosphere->density_kgm3(t, at_altitude(t, night, h_lo))) /
+           (h_hi - h_lo);
+  };
+  for (const double node_m : {300e3, 400e3, 420e3, 800e3}) {
+    const double below = log_slope_per_m(node_m - 20.0, node_m - 10.0);
+    const double above = log_slope_per_m(node_m + 10.0, node_m + 20.0);
+    EXPECT_NEAR(above / below, 1.0, 1e-3) << node_m;
+  }
+  // ...while across a layer it still changes as the table says.
+  const double low = log_slope_per_m(380e3 + 9000.0, 380e3 + 11000.0);
+  const double high = log_slope_per_m(420e3 + 9000.0, 420e3 + 11000.0);
+  EXPECT_GT(std::abs(low / high - 1.0), 0.02);
+}
+
 TEST(HarrisPriester, ReachesItsMinimumAndMaximumProfiles) {
   const auto atmosphere = make_harris_priester_atmosphere(2);
   const Epoch t = test::kTestEpoch;
@@ -70,10 +95,11 @@ TEST(HarrisPriester, ReachesItsMinimumAndMaximumProfiles) {
   // atmosphere's altitude is within 3 m of the geodetic one: 1e-4 relative covers that.)
   EXPECT_NEAR(atmosphere->density_kgm3(t, at_altitude(t, apex, 400e3)) / 7.492e-12, 1.0, 1e-4);
   EXPECT_NEAR(atmosphere->density_kgm3(t, at_altitude(t, -apex, 400e3)) / 2.249e-12, 1.0, 1e-4);
-  // Halfway between nodes the exponential interpolation gives the geometric mean.
+  // Halfway between nodes M&G's exponential interpolation gives the geometric mean; the C1
+  // interpolation of ln rho stays within 0.12 % of it here (drag.cpp, LogDensityProfile).
   EXPECT_NEAR(
       atmosphere->density_kgm3(t, at_altitude(t, -apex, 410e3)) / std::sqrt(2.249e-12 * 1.558e-12),
-      1.0, 1e-4);
+      1.0, 1.5e-3);
   EXPECT_EQ(atmosphere->density_kgm3(t, at_altitude(t, apex, 1200e3)), 0.0);
   EXPECT_THROW(make_harris_priester_atmosphere(7), std::invalid_argument);
 }

@@ -159,12 +159,8 @@ class HarrisPriesterAtmosphere final : public Atmosphere {
       throw std::invalid_argument("Harris-Priester: cos exponent must be in [2, 6], got " +
                                   std::to_string(cos_exponent));
     }
-    for (std::size_t i = 0; i + 1 < kHarrisPriester.size(); ++i) {
-      const HarrisPriesterRow& lo = kHarrisPriester[i];
-      const HarrisPriesterRow& hi = kHarrisPriester[i + 1];
-      inverse_scale_min_[i] = std::log(hi.rho_min / lo.rho_min) / (lo.altitude_km - hi.altitude_km);
-      inverse_scale_max_[i] = std::log(hi.rho_max / lo.rho_max) / (lo.altitude_km - hi.altitude_km);
-    }
+    profile_min_ = LogDensityProfile([](const HarrisPriesterRow& row) { return row.rho_min; });
+    profile_max_ = LogDensityProfile([](const HarrisPriesterRow& row) { return row.rho_max; });
   }
   std::string_view name() const override { return "harris-priester"; }
 
@@ -177,8 +173,79 @@ class HarrisPriesterAtmosphere final : public Atmosphere {
   }
 
  private:
+  // ln rho against altitude through the table's nodes, continuous with its first derivative.
+  //
+  // Montenbruck & Gill interpolate each layer exponentially (eq. 3.103: ln rho linear in h, with
+  // the layer's own scale height), which leaves a jump in d(ln rho)/dh at every table height.
+  // That kink is harmless to an adaptive Runge-Kutta step (its error control shortens the step
+  // across it) but not to the fixed-step multistep integrator the propagator uses on
+  // near-circular orbits: one LEO day crosses ~60 table heights (the altitude above the
+  // ellipsoid swings by ~20 km per orbit), and each crossing left a random error of up to a
+  // millimetre (measured: the 400 km day's error stalled at 0.3-3.5 mm whatever the step).
+  // A cubic Hermite interpolant of ln rho, with node slopes from the adjacent layers (the
+  // three-point formula, limited as Fritsch & Carlson, SIAM J. Numer. Anal. 17, 1980, so that
+  // the profile stays monotone), keeps every tabulated value and removes the kink. It differs
+  // from the exponential interpolation by at most 0.12 % at 400 km and 0.6 % anywhere above
+  // 200 km; by up to 9 % in the 100-130 km layers, where the scale height changes by a third
+  // from one layer to the next; all below the model's own error (tens of percent).
+  class LogDensityProfile {
+   public:
+    LogDensityProfile() = default;
+    template <typename Column>
+    explicit LogDensityProfile(Column column) {
+      constexpr std::size_t n = kHarrisPriester.size();
+      for (std::size_t i = 0; i < n; ++i) log_rho_[i] = std::log(column(kHarrisPriester[i]));
+      std::array<double, n - 1> secant{};
+      for (std::size_t i = 0; i + 1 < n; ++i) {
+        secant[i] = (log_rho_[i + 1] - log_rho_[i]) /
+                    (kHarrisPriester[i + 1].altitude_km - kHarrisPriester[i].altitude_km);
+      }
+      slope_[0] = secant[0];
+      slope_[n - 1] = secant[n - 2];
+      for (std::size_t i = 1; i + 1 < n; ++i) {
+        const double below = kHarrisPriester[i].altitude_km - kHarrisPriester[i - 1].altitude_km;
+        const double above = kHarrisPriester[i + 1].altitude_km - kHarrisPriester[i].altitude_km;
+        double m = (above * secant[i - 1] + below * secant[i]) / (below + above);
+        // Fritsch-Carlson: a slope of the secants' sign, at most 3 times either of them.
+        if (secant[i - 1] * secant[i] <= 0.0) {
+          m = 0.0;
+        } else {
+          const double limit = 3.0 * std::min(std::abs(secant[i - 1]), std::abs(secant[i]));
+          m = std::copysign(std::min(std::abs(m), limit), secant[i]);
+        }
+        slope_[i] = m;
+      }
+    }
+    // ln rho at `altitude_km` in layer i, and d(ln rho)/dh [1/km]. Below the table the first
+    // layer's exponential is extended (as before the table's first node).
+    double log_density(std::size_t i, double altitude_km, double& dlog_dh) const {
+      const double h0 = kHarrisPriester[i].altitude_km;
+      if (altitude_km < kHarrisPriester.front().altitude_km) {
+        dlog_dh = slope_[0];
+        return log_rho_[0] + slope_[0] * (altitude_km - h0);
+      }
+      const double width = kHarrisPriester[i + 1].altitude_km - h0;
+      const double t = (altitude_km - h0) / width;
+      const double t2 = t * t;
+      const double t3 = t2 * t;
+      const double y0 = log_rho_[i];
+      const double y1 = log_rho_[i + 1];
+      const double m0 = slope_[i] * width;
+      const double m1 = slope_[i + 1] * width;
+      dlog_dh = ((6.0 * t2 - 6.0 * t) * (y0 - y1) + (3.0 * t2 - 4.0 * t + 1.0) * m0 +
+                 (3.0 * t2 - 2.0 * t) * m1) /
+                width;
+      return (2.0 * t3 - 3.0 * t2 + 1.0) * y0 + (t3 - 2.0 * t2 + t) * m0 +
+             (-2.0 * t3 + 3.0 * t2) * y1 + (t3 - t2) * m1;
+    }
+
+   private:
+    std::array<double, kHarrisPriester.size()> log_rho_{};
+    std::array<double, kHarrisPriester.size()> slope_{};  // d(ln rho)/dh at the nodes [1/km]
+  };
+
   // The density, and with `gradient` its exact gradient: with rho = rho_m + (rho_M - rho_m) w,
-  // d(rho_m)/dh = -rho_m / H_m per layer (likewise rho_M), w = c^(n/2), c = (1 + cos psi) / 2,
+  // d(rho_m)/dh = rho_m d(ln rho_m)/dh (likewise rho_M), w = c^(n/2), c = (1 + cos psi) / 2,
   // dw/dr = (n/2) (w / c) dc/dr and d(cos psi)/dr = (u - cos psi r/|r|) / |r|, u the apex.
   double evaluate(Epoch t, const Eigen::Vector3d& r, Eigen::Vector3d* gradient) const {
     Eigen::Vector3d dh_dr;
@@ -191,12 +258,10 @@ class HarrisPriesterAtmosphere final : public Atmosphere {
       return 0.0;
     }
     const std::size_t i = layer_index(altitude_km);
-    const HarrisPriesterRow& lo = kHarrisPriester[i];
-    // Exponential interpolation with the layer's own scale heights (M&G eq. 3.103):
-    // rho(h) = rho_i exp((h_i - h)/H_i), H_i = (h_i - h_(i+1)) / ln(rho_(i+1)/rho_i).
-    const double dh = lo.altitude_km - altitude_km;
-    const double rho_min = lo.rho_min * std::exp(dh * inverse_scale_min_[i]);
-    const double rho_max = lo.rho_max * std::exp(dh * inverse_scale_max_[i]);
+    double dlog_min_dh = 0.0;  // per km
+    double dlog_max_dh = 0.0;
+    const double rho_min = std::exp(profile_min_.log_density(i, altitude_km, dlog_min_dh));
+    const double rho_max = std::exp(profile_max_.log_density(i, altitude_km, dlog_max_dh));
     // Bulge apex: the Sun's direction turned 30 deg east in right ascension (M&G eq. 3.104),
     // i.e. (cos d cos(a + lag), cos d sin(a + lag), sin d) from the Sun's unit vector.
     const Eigen::Vector3d sun = detail::sun_position_fast(t).normalized();
@@ -211,8 +276,8 @@ class HarrisPriesterAtmosphere final : public Atmosphere {
     if (cos_exponent_ % 2 == 1) weight *= std::sqrt(half);
     if (gradient != nullptr) {
       // inverse_scale_* are per km; h in m below.
-      const double drho_dh = -1e-3 * (inverse_scale_min_[i] * rho_min * (1.0 - weight) +
-                                      inverse_scale_max_[i] * rho_max * weight);
+      const double drho_dh =
+          1e-3 * (dlog_min_dh * rho_min * (1.0 - weight) + dlog_max_dh * rho_max * weight);
       Eigen::Vector3d dweight_dr = Eigen::Vector3d::Zero();
       if (half > 0.0) {
         const Eigen::Vector3d dcos_dr = (apex - cos_psi * inv_r * r) * inv_r;
@@ -254,8 +319,8 @@ class HarrisPriesterAtmosphere final : public Atmosphere {
   static inline const double kCosLag = std::cos(kLag_rad);
   static inline const double kSinLag = std::sin(kLag_rad);
   int cos_exponent_;
-  std::array<double, kHarrisPriester.size()> inverse_scale_min_{};
-  std::array<double, kHarrisPriester.size()> inverse_scale_max_{};
+  LogDensityProfile profile_min_;
+  LogDensityProfile profile_max_;
 };
 
 class Drag final : public ForceModel {
