@@ -116,6 +116,10 @@ pipeline:
       position_threshold_scale: 3  # the SGP4-space position test flags at this x its threshold
   # ODs farther apart than this are not compared; the track restarts ("lost" event).
   max_prediction_gap_days: 10
+  # Integrator: automatic (the fixed-step Stormer-Cowell multistep method on near-circular arcs
+  # of more than ~40 steps without shadow or table switching: 2.5x fewer force evaluations than
+  # DOP853 for a LEO day at the same accuracy; DOP853 elsewhere) or dop853 (DOP853 everywhere).
+  integrator: automatic
   # Integrator tolerances (relative; absolute in m and m/s).
   relative_tolerance: 1.0e-12
   absolute_tolerance: 1.0e-6

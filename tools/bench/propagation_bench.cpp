@@ -6,11 +6,15 @@
 // propagations over the same days; the "cold" variant clears that benefit by moving the epoch
 // by 30 days each iteration, so that it pays for them every time.
 //
-// One day of the LEO orbit takes ~9300 right-hand-side evaluations at the default tolerances
-// (rel 1e-12, abs 1e-6; two-body needs the same number: the count is set by the orbit and the
-// tolerance, not by the force model), so the figures divided by 9300 are the cost of one
-// evaluation. The spherical-harmonic terms run the AVX2/FMA kernel where the CPU has it; the
-// *_portable variants measure the portable recursion on the same CPU.
+// Issue 3's target: the Leo preset over one day in under 2 ms without the STM. The default
+// method (IntegrationMethod::Automatic) integrates this near-circular arc with the fixed-step
+// Stormer-Cowell / Adams predictor-corrector: 2 evaluations per step, ~40 s steps for the 12x12
+// field, ~4400 evaluations for the day. The *_dop853 variants run DOP853 on the same arc (the
+// method before it, and still the one for eccentric orbits and shadowed arcs): ~9300
+// evaluations at the default tolerances (rel 1e-12, abs 1e-6), the count set by the orbit and
+// the tolerance. Divide by those counts for the cost of one evaluation. The *_simd variants
+// force the AVX2/FMA kernel for the harmonics' acceleration too (HarmonicKernel::Fastest uses
+// it for the Jacobian only, having measured the portable recursion faster for the acceleration).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -46,8 +50,10 @@ CartesianState leo_state(Epoch epoch) {
 }
 
 void BM_PropagateLeoOneDay(benchmark::State& state, ForceModelPreset preset, bool with_stm,
-                           bool cold) {
-  const Propagator propagator(make_force_model(preset));
+                           bool cold, IntegrationMethod method = IntegrationMethod::Automatic) {
+  IntegratorSettings settings;
+  settings.method = method;
+  const Propagator propagator(make_force_model(preset), settings);
   int iteration = 0;
   for (auto _ : state) {
     const Epoch epoch = cold ? after(kEpoch, 30.0 * 86400.0 * ++iteration) : kEpoch;
@@ -59,7 +65,8 @@ void BM_PropagateLeoOneDay(benchmark::State& state, ForceModelPreset preset, boo
     }
   }
   state.SetLabel(std::string(to_string(preset)) + (with_stm ? " +STM" : "") +
-                 (cold ? " cold rotation cache" : ""));
+                 (cold ? " cold rotation cache" : "") +
+                 (method == IntegrationMethod::Dop853 ? " DOP853" : ""));
 }
 
 BENCHMARK_CAPTURE(BM_PropagateLeoOneDay, twobody, ForceModelPreset::TwoBody, false, false)
@@ -74,14 +81,20 @@ BENCHMARK_CAPTURE(BM_PropagateLeoOneDay, leo_stm, ForceModelPreset::Leo, true, f
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PropagateLeoOneDay, j2_stm, ForceModelPreset::J2, true, false)
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PropagateLeoOneDay, leo_dop853, ForceModelPreset::Leo, false, false,
+                  IntegrationMethod::Dop853)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PropagateLeoOneDay, leo_stm_dop853, ForceModelPreset::Leo, true, false,
+                  IntegrationMethod::Dop853)
+    ->Unit(benchmark::kMillisecond);
 
-// The Leo preset's terms with the portable spherical-harmonic kernel, for comparison.
-void BM_PropagateLeoPortableOneDay(benchmark::State& state, bool with_stm) {
+// The Leo preset's terms with the AVX2/FMA spherical-harmonic kernel forced, for comparison.
+void BM_PropagateLeoSimdOneDay(benchmark::State& state, bool with_stm) {
   const Propagator propagator(
       std::make_shared<const CompositeForceModel>(std::vector<std::shared_ptr<const ForceModel>>{
           make_point_mass_gravity(),
           make_spherical_harmonic_gravity(kLeoGravityDegree, kLeoGravityDegree,
-                                          GravityField::egm96(), HarmonicKernel::Portable),
+                                          GravityField::egm96(), HarmonicKernel::Simd),
           make_drag(make_harris_priester_atmosphere(4), ObjectParameters{}.drag_m2kg),
           make_sun_gravity(), make_moon_gravity()}));
   const CartesianState start = leo_state(kEpoch);
@@ -92,12 +105,10 @@ void BM_PropagateLeoPortableOneDay(benchmark::State& state, bool with_stm) {
       benchmark::DoNotOptimize(propagator.propagate_to(start, after(kEpoch, 86400.0)));
     }
   }
-  state.SetLabel(std::string("leo, portable harmonics kernel") + (with_stm ? " +STM" : ""));
+  state.SetLabel(std::string("leo, SIMD harmonics kernel") + (with_stm ? " +STM" : ""));
 }
-BENCHMARK_CAPTURE(BM_PropagateLeoPortableOneDay, leo_portable, false)
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_PropagateLeoPortableOneDay, leo_portable_stm, true)
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PropagateLeoSimdOneDay, leo_simd, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PropagateLeoSimdOneDay, leo_simd_stm, true)->Unit(benchmark::kMillisecond);
 
 void BM_ForceTerm(benchmark::State& state, std::shared_ptr<const ForceModel> term) {
   const CartesianState s = leo_state(kEpoch);
@@ -156,9 +167,9 @@ BENCHMARK_CAPTURE(BM_ForceTerm, point_mass, make_point_mass_gravity());
 BENCHMARK_CAPTURE(BM_ForceTerm, j2, make_j2_gravity());
 BENCHMARK_CAPTURE(BM_ForceTerm, egm96_8x8, make_spherical_harmonic_gravity(8, 8));
 BENCHMARK_CAPTURE(BM_ForceTerm, egm96_12x12, make_spherical_harmonic_gravity(12, 12));
-BENCHMARK_CAPTURE(BM_ForceTerm, egm96_12x12_portable,
+BENCHMARK_CAPTURE(BM_ForceTerm, egm96_12x12_simd,
                   make_spherical_harmonic_gravity(12, 12, GravityField::egm96(),
-                                                  HarmonicKernel::Portable));
+                                                  HarmonicKernel::Simd));
 BENCHMARK_CAPTURE(BM_ForceTerm, egm96_20x20, make_spherical_harmonic_gravity(20, 20));
 BENCHMARK_CAPTURE(BM_ForceTerm, drag_exponential, make_drag(make_exponential_atmosphere(), 0.01));
 BENCHMARK_CAPTURE(BM_ForceTerm, drag_harris_priester,

@@ -50,7 +50,10 @@ CompositeForceModel::CompositeForceModel(std::vector<std::shared_ptr<const Force
     name_ += term->name();
   }
   if (name_.empty()) name_ = "none";
-  for (const auto& term : terms_) switching_count_ += term->switching_function_count();
+  for (const auto& term : terms_) {
+    switching_count_ += term->switching_function_count();
+    harmonic_degree_ = std::max(harmonic_degree_, term->harmonic_degree());
+  }
 }
 
 void CompositeForceModel::switching_functions(Epoch t, const Eigen::Vector3d& position_m,
@@ -137,6 +140,7 @@ class ApproximatePartialsModel final : public ForceModel {
     exact_->discontinuities(from, to, out);
   }
   int switching_function_count() const override { return exact_->switching_function_count(); }
+  int harmonic_degree() const override { return exact_->harmonic_degree(); }
   void switching_functions(Epoch t, const Eigen::Vector3d& position_m,
                            const Eigen::Vector3d& velocity_mps,
                            std::vector<double>& values) const override {

@@ -1,4 +1,5 @@
-// The numerical propagator: DOP853 over a ForceModel, with the variational equations for the STM.
+// The numerical propagator: DOP853, or the Stormer-Cowell multistep method on long near-circular
+// arcs, over a ForceModel, with the variational equations for the STM.
 #include "argus/astro/propagator.hpp"
 
 #include <algorithm>
@@ -6,8 +7,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "argus/astro/constants.hpp"
 #include "argus/astro/forces/drag.hpp"
+#include "argus/astro/multistep.hpp"
 #include "integrators/dop853.hpp"
+#include "integrators/stormer_cowell.hpp"
 #include "propagation_detail.hpp"
 
 namespace argus::astro {
@@ -108,6 +112,119 @@ double find_root(G&& g, double a, double ga, double b, double gb, double toleran
   return 0.5 * (a + b);
 }
 
+// The formulas of each order, computed once.
+const MultistepFormulas& formulas_of_order(int order) {
+  static const std::array<MultistepFormulas, kMaxMultistepOrder + 1> table = [] {
+    std::array<MultistepFormulas, kMaxMultistepOrder + 1> t{};
+    for (int k = 2; k <= kMaxMultistepOrder; ++k)
+      t[static_cast<std::size_t>(k)] = multistep_formulas(k);
+    return t;
+  }();
+  return table[static_cast<std::size_t>(order)];
+}
+
+// Orbits whose perigee angular rate exceeds the mean motion by more than (1.1)^2 / 0.99^1.5
+// ~ 1.23 (e > 0.1) get DOP853: a fixed step sized for the perigee wastes evaluations elsewhere,
+// and the adaptive step is what such orbits need.
+constexpr double kMaxMultistepEccentricity = 0.1;
+// The step as an angle of the orbit at perigee [rad], at the default relative tolerance 1e-12:
+// kMultistepStepAngle / max(n, 8) for a field of degree n, which varies at up to ~n times the
+// orbital frequency. Measured with k = 14 on one day of a 400 km orbit against a DOP853 run at
+// rel 1e-14: point mass at 90 s 2e-6 m; the Leo preset (12x12) at 45 s 3e-4 m, 50 s 4e-4 m,
+// 55 s 2e-3 m; the 20x20 field at 30 s 3e-4 m, 45 s 6e-2 m. The step is set by the field and
+// not by a local error estimate because the predictor-corrector difference under-estimates
+// the global effect of an under-resolved field by orders of magnitude (the same runs: its
+// estimates stayed below 1e-4 of the tolerance while the error grew to centimetres). Other
+// tolerances scale the step as tolerance^(1/(k+1)), the order of the local error.
+constexpr double kMultistepStepAngle = 0.68;
+// Multistep only where its start-up (k - 1 short DOP853 legs) is a small part of the arc.
+constexpr int kMinMultistepStepsPerOrder = 3;
+
+// The Stormer-Cowell step for the osculating orbit of y (first block = r, v); 0 when the orbit
+// is not one for a fixed-step method (unbound, or e > kMaxMultistepEccentricity).
+template <int N>
+double multistep_step_for(const Eigen::Matrix<double, N, 1>& y, const IntegratorSettings& settings,
+                          int harmonic_degree) {
+  const Eigen::Vector3d r = y.template segment<3>(0);
+  const Eigen::Vector3d v = y.template segment<3>(3);
+  const double mu = constants::kEarthMu_m3s2;
+  const double radius = r.norm();
+  const double energy = 0.5 * v.squaredNorm() - mu / radius;
+  if (!(energy < 0.0)) return 0.0;
+  const double a = -mu / (2.0 * energy);
+  const double p = r.cross(v).squaredNorm() / mu;  // semi-latus rectum
+  const double e = std::sqrt(std::max(0.0, 1.0 - p / a));
+  if (!(e <= kMaxMultistepEccentricity)) return 0.0;
+  const double mean_motion = std::sqrt(mu / (a * a * a));
+  const double perigee_rate = mean_motion * (1.0 + e) * (1.0 + e) / std::pow(1.0 - e * e, 1.5);
+  const double scale =
+      std::pow(settings.relative_tolerance / 1e-12, 1.0 / (settings.multistep_order + 1.0));
+  const double angle = kMultistepStepAngle / std::max(harmonic_degree, 8);
+  return std::min(settings.max_step_s, angle * scale / perigee_rate);
+}
+
+// Carries (t, y) toward `end` with the Stormer-Cowell stepper. Returns true when it got there;
+// false when the arc is not one for it or it gave up, with (t, y) the last point it reached, from
+// which the caller goes on with DOP853.
+template <int N, typename Rhs>
+bool integrate_multistep(Rhs& rhs, double& t, Eigen::Matrix<double, N, 1>& y, double end,
+                         const IntegratorSettings& settings, detail::StepControl& control,
+                         const CartesianState& initial) {
+  using Blocks = detail::MultistepBlocks<N>;
+  using Half = typename Blocks::Half;
+  const MultistepFormulas& formulas = formulas_of_order(settings.multistep_order);
+  const int k = formulas.order;
+  double h_target = multistep_step_for<N>(y, settings, rhs.force_model.harmonic_degree());
+  if (!(h_target > 0.0)) return false;
+  for (int restarts = 0; restarts <= 8; ++restarts) {
+    const double remaining = end - t;
+    const double steps = std::ceil(std::abs(remaining) / h_target);
+    if (steps < kMinMultistepStepsPerOrder * k) return false;
+    const double h = remaining / steps;
+    // Start-up: the k points t + i h, i < k, from DOP853 (ending each leg on the grid).
+    detail::StepControl start_control = control;
+    start_control.max_step = std::min(control.max_step, std::abs(h));
+    detail::Dop853Stepper<N, Rhs> starter(rhs, t, y, std::abs(h), start_control);
+    std::array<Half, kMaxMultistepOrder> accelerations;
+    accelerations[0] = Blocks::velocity_part(starter.derivative());
+    Half position_before_last = Blocks::position_part(y);
+    for (int i = 1; i < k; ++i) {
+      if (i == k - 1) position_before_last = Blocks::position_part(starter.y());
+      const double t_grid = t + i * h;
+      while (starter.t() != t_grid) {
+        if (starter.step_toward(t_grid) != detail::StepFailure::None) return false;
+      }
+      accelerations[static_cast<std::size_t>(i)] = Blocks::velocity_part(starter.derivative());
+    }
+    control.max_steps -= starter.accepted_steps() + starter.rejected_steps();
+    detail::StormerCowellStepper<N, Rhs> stepper(rhs, formulas, h, starter.t(), accelerations,
+                                                 position_before_last, starter.y(), control);
+    const auto total = static_cast<long>(steps);
+    long done = k - 1;
+    detail::MultistepOutcome outcome = detail::MultistepOutcome::Stepped;
+    while (done < total) {
+      if (--control.max_steps < 0) {
+        detail::throw_on_failure(detail::StepFailure::TooManySteps, initial, stepper.t(), end);
+      }
+      outcome = stepper.step();
+      if (outcome != detail::MultistepOutcome::Stepped) break;
+      ++done;
+    }
+    if (outcome == detail::MultistepOutcome::Stepped) {
+      t = end;
+      y = stepper.y();
+      return true;
+    }
+    t = stepper.t();
+    y = stepper.y();
+    if (outcome == detail::MultistepOutcome::NotFinite) return false;
+    // A step whose local error alone exceeds the tolerance (a safety net: the step rule keeps
+    // the estimates far below it): restart from the last good point with the step it asks for.
+    h_target = std::abs(h) * std::max(0.2, 0.9 * std::pow(stepper.last_error(), -1.0 / (k + 1.0)));
+  }
+  return false;
+}
+
 bool crossed(double before, double after) {
   return (before < 0.0 && after >= 0.0) || (before > 0.0 && after <= 0.0);
 }
@@ -117,11 +234,14 @@ bool crossed(double before, double after) {
 // shadow edge: the step that crossed it is re-integrated up to the zero). on_step(stepper) is
 // called after every step that is kept; it returns false to stop early. Returns the state at
 // the last point reached.
+// Segments without switching functions may go by the Stormer-Cowell stepper instead (when
+// `allow_multistep`: the callers that watch each step need DOP853's dense output).
 template <int N, typename Rhs, typename OnStep>
 Eigen::Matrix<double, N, 1> integrate_segments(Rhs& rhs, const Eigen::Matrix<double, N, 1>& y0,
                                                const std::vector<double>& ends,
                                                const IntegratorSettings& settings,
-                                               const CartesianState& initial, OnStep&& on_step) {
+                                               const CartesianState& initial, OnStep&& on_step,
+                                               bool allow_multistep = false) {
   using Vec = Eigen::Matrix<double, N, 1>;
   const ForceModel& model = rhs.force_model;
   const int switch_count = model.switching_function_count();
@@ -141,6 +261,11 @@ Eigen::Matrix<double, N, 1> integrate_segments(Rhs& rhs, const Eigen::Matrix<dou
     const double end = ends[segment];
     const double segment_start = t;
     rhs.clock.set_segment(detail::epoch_at(initial.epoch, t), detail::epoch_at(initial.epoch, end));
+    if (allow_multistep && switch_count == 0 && settings.method == IntegrationMethod::Automatic &&
+        integrate_multistep<N>(rhs, t, y, end, settings, control, initial)) {
+      ++segment;
+      continue;
+    }
     detail::Dop853Stepper<N, Rhs> stepper(rhs, t, y, h, control);
     if (switch_count > 0) switching(t, y, g_before);
     bool restarted = false;
@@ -218,6 +343,10 @@ Propagator::Propagator(std::shared_ptr<const ForceModel> force_model, Integrator
       !(settings_.max_step_s > 0.0) || !(settings_.initial_step_s > 0.0)) {
     throw std::invalid_argument("IntegratorSettings: tolerances and steps must be positive");
   }
+  if (settings_.multistep_order < 2 || settings_.multistep_order > kMaxMultistepOrder) {
+    throw std::invalid_argument("IntegratorSettings: multistep_order must be in [2, " +
+                                std::to_string(kMaxMultistepOrder) + "]");
+  }
 }
 
 CartesianState Propagator::propagate_to(const CartesianState& initial, Epoch target) const {
@@ -227,7 +356,7 @@ CartesianState Propagator::propagate_to(const CartesianState& initial, Epoch tar
   detail::StateRhs rhs(*force_model_, initial.epoch);
   const Vector6d y = integrate_segments<6>(rhs, initial.as_vector(),
                                            segment_ends(*force_model_, initial.epoch, target),
-                                           settings_, initial, NoObserver{});
+                                           settings_, initial, NoObserver{}, true);
   return CartesianState::from_vector(target, y);
 }
 
@@ -238,7 +367,7 @@ StateWithStm Propagator::propagate_with_stm(const CartesianState& initial, Epoch
   detail::StateStmRhs rhs(*force_model_, initial.epoch);
   const detail::Vector42d y = integrate_segments<42>(
       rhs, detail::pack_state_stm(initial.as_vector(), Matrix6d::Identity()),
-      segment_ends(*force_model_, initial.epoch, target), settings_, initial, NoObserver{});
+      segment_ends(*force_model_, initial.epoch, target), settings_, initial, NoObserver{}, true);
   StateWithStm out;
   out.state = CartesianState::from_vector(target, y.head<6>());
   out.stm = detail::unpack_stm(y);

@@ -217,7 +217,7 @@ PipelineConfig parse_pipeline_config(const YAML::Node& node) {
   }
   check_keys(node,
              {"force_model", "false_alarm_probability", "confirm", "pending_timeout_days",
-              "history_length", "max_prediction_gap_days", "relative_tolerance",
+              "history_length", "max_prediction_gap_days", "integrator", "relative_tolerance",
               "absolute_tolerance", "regimes", "tle", "refine_estimates"},
              "");
   if (node["force_model"]) {
@@ -265,6 +265,17 @@ PipelineConfig parse_pipeline_config(const YAML::Node& node) {
   if (node["max_prediction_gap_days"]) {
     config.max_prediction_gap_s =
         positive_number(node["max_prediction_gap_days"], "max_prediction_gap_days") * 86400.0;
+  }
+  if (node["integrator"]) {
+    const auto text = node["integrator"].as<std::string>();
+    if (text == "automatic") {
+      config.integrator.method = astro::IntegrationMethod::Automatic;
+    } else if (text == "dop853") {
+      config.integrator.method = astro::IntegrationMethod::Dop853;
+    } else {
+      throw std::invalid_argument("pipeline.integrator: expected automatic or dop853, got '" +
+                                  text + "'");
+    }
   }
   if (node["relative_tolerance"]) {
     config.integrator.relative_tolerance =

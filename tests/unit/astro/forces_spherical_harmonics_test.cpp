@@ -291,13 +291,13 @@ TEST(SphericalHarmonicGravity, SimdKernelsAgreeWithThePortableOne) {
   for (const auto& [degree, order] : shapes) {
     for (const Eigen::Vector3d& r : kPositions) {
       const Eigen::Vector3d fast =
-          spherical_harmonic_acceleration(field, degree, order, r, HarmonicKernel::Fastest);
+          spherical_harmonic_acceleration(field, degree, order, r, HarmonicKernel::Simd);
       const Eigen::Vector3d portable =
           spherical_harmonic_acceleration(field, degree, order, r, HarmonicKernel::Portable);
       EXPECT_LT((fast - portable).norm(), 1e-14 * portable.norm())
           << degree << "x" << order << " at " << r.transpose();
-      const Eigen::Matrix3d fast_jacobian = spherical_harmonic_acceleration_jacobian(
-          field, degree, order, r, HarmonicKernel::Fastest);
+      const Eigen::Matrix3d fast_jacobian =
+          spherical_harmonic_acceleration_jacobian(field, degree, order, r, HarmonicKernel::Simd);
       const Eigen::Matrix3d portable_jacobian = spherical_harmonic_acceleration_jacobian(
           field, degree, order, r, HarmonicKernel::Portable);
       EXPECT_LT((fast_jacobian - portable_jacobian).norm(), 1e-14 * portable_jacobian.norm())
@@ -306,22 +306,27 @@ TEST(SphericalHarmonicGravity, SimdKernelsAgreeWithThePortableOne) {
   }
 }
 
-// The STM path takes acceleration and partials from one recursion: they must be those of the
-// separate calls.
+// The STM path asks for acceleration and partials at once: they must be those of the separate
+// calls, the acceleration bit for bit (a propagation must not move when the STM is asked for),
+// with each kernel.
 TEST(SphericalHarmonicGravity, AccelerationAndPartialsTogetherMatchTheSeparateCalls) {
   const Epoch t = test::after(43200.0 * 3 + 1234.5);
-  for (const int degree : {4, 12, 20}) {
-    const auto term = make_spherical_harmonic_gravity(degree, degree);
-    for (const Eigen::Vector3d& r : kPositions) {
-      Eigen::Vector3d a;
-      Eigen::Matrix3d da_dr, da_dv;
-      term->acceleration_and_partials(t, r, Eigen::Vector3d(1e3, 7e3, 0.0), a, da_dr, da_dv);
-      const Eigen::Vector3d expected = term->acceleration(t, r, {});
-      Eigen::Matrix3d expected_dr, expected_dv;
-      term->partials(t, r, {}, expected_dr, expected_dv);
-      EXPECT_LT((a - expected).norm(), 1e-14 * expected.norm()) << degree << " " << r.transpose();
-      EXPECT_LT((da_dr - expected_dr).norm(), 1e-14 * expected_dr.norm()) << degree;
-      EXPECT_EQ(da_dv, Eigen::Matrix3d::Zero());
+  for (const HarmonicKernel kernel :
+       {HarmonicKernel::Fastest, HarmonicKernel::Portable, HarmonicKernel::Simd}) {
+    for (const int degree : {4, 12, 20}) {
+      const auto term =
+          make_spherical_harmonic_gravity(degree, degree, GravityField::egm96(), kernel);
+      for (const Eigen::Vector3d& r : kPositions) {
+        Eigen::Vector3d a;
+        Eigen::Matrix3d da_dr, da_dv;
+        term->acceleration_and_partials(t, r, Eigen::Vector3d(1e3, 7e3, 0.0), a, da_dr, da_dv);
+        const Eigen::Vector3d expected = term->acceleration(t, r, {});
+        Eigen::Matrix3d expected_dr, expected_dv;
+        term->partials(t, r, {}, expected_dr, expected_dv);
+        EXPECT_EQ(a, expected) << degree << " " << r.transpose();
+        EXPECT_LT((da_dr - expected_dr).norm(), 1e-14 * expected_dr.norm()) << degree;
+        EXPECT_EQ(da_dv, Eigen::Matrix3d::Zero());
+      }
     }
   }
 }

@@ -5,13 +5,16 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <memory>
 
 #include "argus/astro/constants.hpp"
 #include "argus/astro/forces/drag.hpp"
 #include "argus/astro/forces/gravity.hpp"
 #include "argus/astro/forces/srp.hpp"
 #include "argus/astro/forces/third_body.hpp"
+#include "argus/astro/forces/thrust.hpp"
 #include "orbit_test_util.hpp"
 
 namespace argus::astro {
@@ -45,35 +48,48 @@ TEST(Propagator, TwoBodyConservesEnergyAndAngularMomentumOver10Days) {
 }
 
 // Position error after 2 days + 20 min against Kepler's equation, at the default tolerances and
-// at 10x tighter ones (the global error must shrink with the tolerance).
+// at 10x tighter ones, with each method: the global error must shrink with the tolerance, unless
+// it is already at the floor set by round-off and the DOP853 start-up legs (here 1e-11 of the
+// orbit's size: on the near-circular cases the multistep method ends at ~1e-12 of it, where
+// tightening cannot help).
 TEST(Propagator, TwoBodyMatchesClosedFormKepler) {
   struct Case {
     Elements elements;
     double max_error_default_m;
   };
-  for (const Case& c : {Case{Elements{7000e3, 0.01, 0.9, 0.3, 0.5, 0.2}, 1e-3},
-                        Case{Elements{26560e3, 0.7, 1.1, 2.0, 4.0, 3.0}, 5e-2},  // Molniya-like
-                        Case{Elements{42164e3, 0.0005, 0.001, 0.0, 1.0, 5.0}, 1e-3}}) {
-    const Elements& el = c.elements;
-    const CartesianState start = test::state_from_elements(kTestEpoch, el);
-    const double dt_s = 2.0 * constants::kSecondsPerDay + 1234.5;
-    Elements later = el;
-    const double n = std::sqrt(constants::kEarthMu_m3s2 / (el.a_m * el.a_m * el.a_m));
-    later.mean_anomaly_rad = el.mean_anomaly_rad + n * dt_s;
-    const Epoch target = test::after(dt_s);
-    const CartesianState expected = test::state_from_elements(target, later);
-    const CartesianState got = two_body_propagator().propagate_to(start, target);
-    const double error_m = (got.position_m - expected.position_m).norm();
-    EXPECT_LT(error_m, c.max_error_default_m) << "a = " << el.a_m;
-    EXPECT_LT((got.velocity_mps - expected.velocity_mps).norm(), c.max_error_default_m * n * 10.0)
-        << "a = " << el.a_m;
-    EXPECT_EQ(got.epoch, target);
+  for (const IntegrationMethod method : {IntegrationMethod::Automatic, IntegrationMethod::Dop853}) {
+    for (const Case& c : {Case{Elements{7000e3, 0.01, 0.9, 0.3, 0.5, 0.2}, 1e-3},
+                          Case{Elements{26560e3, 0.7, 1.1, 2.0, 4.0, 3.0}, 5e-2},  // Molniya-like
+                          Case{Elements{42164e3, 0.0005, 0.001, 0.0, 1.0, 5.0}, 1e-3}}) {
+      const Elements& el = c.elements;
+      const CartesianState start = test::state_from_elements(kTestEpoch, el);
+      const double dt_s = 2.0 * constants::kSecondsPerDay + 1234.5;
+      Elements later = el;
+      const double n = std::sqrt(constants::kEarthMu_m3s2 / (el.a_m * el.a_m * el.a_m));
+      later.mean_anomaly_rad = el.mean_anomaly_rad + n * dt_s;
+      const Epoch target = test::after(dt_s);
+      const CartesianState expected = test::state_from_elements(target, later);
+      IntegratorSettings settings;
+      settings.method = method;
+      const CartesianState got = two_body_propagator(settings).propagate_to(start, target);
+      const double error_m = (got.position_m - expected.position_m).norm();
+      const int label = static_cast<int>(method);
+      EXPECT_LT(error_m, c.max_error_default_m) << "a = " << el.a_m << ", method " << label;
+      EXPECT_LT((got.velocity_mps - expected.velocity_mps).norm(), c.max_error_default_m * n * 10.0)
+          << "a = " << el.a_m << ", method " << label;
+      EXPECT_EQ(got.epoch, target);
 
-    IntegratorSettings tighter;
-    tighter.relative_tolerance = IntegratorSettings{}.relative_tolerance / 10.0;
-    const CartesianState better = two_body_propagator(tighter).propagate_to(start, target);
-    const double better_error_m = (better.position_m - expected.position_m).norm();
-    EXPECT_LT(better_error_m, 0.3 * error_m) << "a = " << el.a_m;
+      IntegratorSettings tighter = settings;
+      tighter.relative_tolerance = settings.relative_tolerance / 10.0;
+      const CartesianState better = two_body_propagator(tighter).propagate_to(start, target);
+      const double better_error_m = (better.position_m - expected.position_m).norm();
+      const double round_off_floor_m = 1e-11 * el.a_m;
+      if (error_m > round_off_floor_m) {
+        EXPECT_LT(better_error_m, 0.3 * error_m) << "a = " << el.a_m << ", method " << label;
+      } else {
+        EXPECT_LT(better_error_m, round_off_floor_m) << "a = " << el.a_m << ", method " << label;
+      }
+    }
   }
 }
 
@@ -435,6 +451,119 @@ TEST(ForceModelPreset, AccelerationAndPartialsTogetherMatchTheSeparateCalls) {
     EXPECT_LT((da_dv - expected_dv).norm(), 1e-13 * expected_dv.norm() + 1e-30)
         << to_string(preset);
   }
+}
+
+}  // namespace
+}  // namespace argus::astro
+
+namespace argus::astro {
+namespace {
+
+// Counts the evaluations of the model it wraps (acceleration, or acceleration and partials).
+class CountingModel final : public ForceModel {
+ public:
+  explicit CountingModel(std::shared_ptr<const ForceModel> inner) : inner_(std::move(inner)) {}
+  std::string_view name() const override { return inner_->name(); }
+  Eigen::Vector3d acceleration(Epoch t, const Eigen::Vector3d& r,
+                               const Eigen::Vector3d& v) const override {
+    ++count_;
+    return inner_->acceleration(t, r, v);
+  }
+  void acceleration_and_partials(Epoch t, const Eigen::Vector3d& r, const Eigen::Vector3d& v,
+                                 Eigen::Vector3d& a, Eigen::Matrix3d& da_dr,
+                                 Eigen::Matrix3d& da_dv) const override {
+    ++count_;
+    inner_->acceleration_and_partials(t, r, v, a, da_dr, da_dv);
+  }
+  void discontinuities(Epoch from, Epoch to, std::vector<Epoch>& out) const override {
+    inner_->discontinuities(from, to, out);
+  }
+  int harmonic_degree() const override { return inner_->harmonic_degree(); }
+  long count() const { return count_.load(); }
+
+ private:
+  std::shared_ptr<const ForceModel> inner_;
+  mutable std::atomic<long> count_{0};
+};
+
+IntegratorSettings with_method(IntegrationMethod method) {
+  IntegratorSettings settings;
+  settings.method = method;
+  return settings;
+}
+
+// The two methods on the same arcs: one day of LEO with the full model (12x12, drag, Sun, Moon),
+// with and without the STM, agree within the 1 cm the propagator promises for that arc; the
+// multistep method gets there with well under half of DOP853's force evaluations.
+TEST(Multistep, LeoDayAgreesWithDop853AtLessThanHalfTheEvaluations) {
+  const CartesianState leo =
+      test::state_from_elements(kTestEpoch, Elements{6778e3, 0.001, 0.9, 0.3, 0.5, 0.2});
+  const Epoch end = test::after(86400.0);
+  const auto multistep_model =
+      std::make_shared<CountingModel>(make_force_model(ForceModelPreset::Leo));
+  const auto dop853_model =
+      std::make_shared<CountingModel>(make_force_model(ForceModelPreset::Leo));
+  const Propagator multistep(multistep_model, with_method(IntegrationMethod::Automatic));
+  const Propagator dop853(dop853_model, with_method(IntegrationMethod::Dop853));
+  const CartesianState a = multistep.propagate_to(leo, end);
+  const CartesianState b = dop853.propagate_to(leo, end);
+  EXPECT_LT((a.position_m - b.position_m).norm(), 1e-2);
+  EXPECT_LT((a.velocity_mps - b.velocity_mps).norm(), 1e-5);
+  EXPECT_LT(multistep_model->count(), dop853_model->count() / 2)
+      << multistep_model->count() << " vs " << dop853_model->count();
+
+  const StateWithStm a_stm = multistep.propagate_with_stm(leo, end);
+  const StateWithStm b_stm = dop853.propagate_with_stm(leo, end);
+  EXPECT_EQ(a_stm.state.position_m, a.position_m);  // the same steps, the same accelerations
+  EXPECT_LT((a_stm.stm - b_stm.stm).norm(), 1e-6 * b_stm.stm.norm());
+}
+
+// Orbits a fixed step does not suit (here e = 0.3) and arcs too short for the start-up to pay
+// go by DOP853: the same evaluations, the same result.
+TEST(Multistep, EccentricOrbitsAndShortArcsUseDop853) {
+  for (const auto& [elements, span_s] :
+       {std::pair{Elements{9000e3, 0.3, 0.9, 0.3, 0.5, 0.2}, 86400.0},
+        std::pair{Elements{6778e3, 0.001, 0.9, 0.3, 0.5, 0.2}, 300.0}}) {
+    const CartesianState start = test::state_from_elements(kTestEpoch, elements);
+    const auto automatic_model =
+        std::make_shared<CountingModel>(make_force_model(ForceModelPreset::J2));
+    const auto dop853_model =
+        std::make_shared<CountingModel>(make_force_model(ForceModelPreset::J2));
+    const CartesianState a = Propagator(automatic_model, with_method(IntegrationMethod::Automatic))
+                                 .propagate_to(start, test::after(span_s));
+    const CartesianState b = Propagator(dop853_model, with_method(IntegrationMethod::Dop853))
+                                 .propagate_to(start, test::after(span_s));
+    EXPECT_EQ(automatic_model->count(), dop853_model->count()) << "e = " << elements.e;
+    EXPECT_EQ(a.position_m, b.position_m) << "e = " << elements.e;
+  }
+}
+
+// A finite burn splits the arc into three segments (ForceModel::discontinuities); each goes by
+// the multistep method when long enough, restarting at the burn's ends. Both methods agree.
+TEST(Multistep, ArcWithAFiniteBurnAgreesWithDop853) {
+  const CartesianState leo =
+      test::state_from_elements(kTestEpoch, Elements{6778e3, 0.001, 0.9, 0.3, 0.5, 0.2});
+  ConstantThrust burn;
+  burn.start = test::after(20000.0);
+  burn.duration_s = 3000.0;
+  burn.acceleration_mps2 = Eigen::Vector3d(1e-4, 5e-4, -2e-4);
+  const auto model = std::make_shared<const CompositeForceModel>(
+      std::vector{make_force_model(ForceModelPreset::Leo), make_thrust(burn)});
+  const Epoch end = test::after(60000.0);
+  const CartesianState a =
+      Propagator(model, with_method(IntegrationMethod::Automatic)).propagate_to(leo, end);
+  const CartesianState b =
+      Propagator(model, with_method(IntegrationMethod::Dop853)).propagate_to(leo, end);
+  EXPECT_LT((a.position_m - b.position_m).norm(), 1e-2);
+  EXPECT_LT((a.velocity_mps - b.velocity_mps).norm(), 1e-5);
+}
+
+TEST(Multistep, OrderOutsideTheTablesIsRefused) {
+  IntegratorSettings settings;
+  settings.multistep_order = 1;
+  EXPECT_THROW(Propagator(make_force_model(ForceModelPreset::J2), settings), std::invalid_argument);
+  settings.multistep_order = kMaxMultistepOrder + 1;
+  EXPECT_THROW(Propagator(make_force_model(ForceModelPreset::J2), settings), std::invalid_argument);
 }
 
 }  // namespace

@@ -209,6 +209,7 @@ TEST(PipelineConfigYaml, ReadsSettingsAndRejectsUnknownOnes) {
   const auto config = parse_pipeline_config(YAML::Load(
       "force_model: twobody\nfalse_alarm_probability: 1.0e-6\nconfirm: false\n"
       "pending_timeout_days: 2\nhistory_length: 4\nmax_prediction_gap_days: 3\n"
+      "integrator: dop853\n"
       "regimes:\n  geo:\n    od_position_sigma_rtn_m: [1, 2, 3]\n"
       "    unmodelled_accel_sigma_rtn_mps2: [0, 1.0e-9, 0]\n"
       "tle:\n  false_alarm_probability: 0.01\n  near_earth:\n    semi_major_axis_sigma_m: 15\n"));
@@ -218,6 +219,9 @@ TEST(PipelineConfigYaml, ReadsSettingsAndRejectsUnknownOnes) {
   EXPECT_DOUBLE_EQ(config.pending_timeout_s, 2 * 86400.0);
   EXPECT_EQ(config.history_length, 4u);
   EXPECT_DOUBLE_EQ(config.max_prediction_gap_s, 3 * 86400.0);
+  EXPECT_EQ(config.integrator.method, astro::IntegrationMethod::Dop853);
+  EXPECT_EQ(parse_pipeline_config(YAML::Load("{}")).integrator.method,
+            astro::IntegrationMethod::Automatic);
   EXPECT_EQ(config.test.noise(maneuver::OrbitRegime::Geo).od_position_sigma_rtn_m,
             Eigen::Vector3d(1, 2, 3));
   EXPECT_EQ(config.test.noise(maneuver::OrbitRegime::Geo).unmodelled_accel_sigma_rtn_mps2,
@@ -232,6 +236,7 @@ TEST(PipelineConfigYaml, ReadsSettingsAndRejectsUnknownOnes) {
   for (const char* bad :
        {"position_treshold_m: 3\n", "force_model: nbody\n", "false_alarm_probability: 1.5\n",
         "pending_timeout_days: -1\n", "history_length: 2.5\n", "confirm: maybe\n",
+        "integrator: rk4\n",
         "regimes: {lunar: {}}\n", "regimes: {leo: {od_position_sigma_rtn_m: [1, 2]}}\n",
         "regimes: {leo: {od_position_sigma_rtn_m: [0, 1, 1]}}\n", "tle: {far: 1}\n"}) {
     EXPECT_THROW(parse_pipeline_config(YAML::Load(bad)), std::invalid_argument) << bad;

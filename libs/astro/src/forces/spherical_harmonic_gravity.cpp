@@ -494,10 +494,11 @@ bool cpu_has_avx2_fma() {
 }
 #endif
 
+// Fastest is the portable recursion here (see HarmonicKernel).
 Eigen::Vector3d acceleration_unnormalised(const UnnormalisedField& f, const Eigen::Vector3d& r,
                                           HarmonicKernel kernel = HarmonicKernel::Fastest) {
 #if ARGUS_HARMONICS_AVX2
-  if (kernel != HarmonicKernel::Portable && cpu_has_avx2_fma()) {
+  if (kernel == HarmonicKernel::Simd && cpu_has_avx2_fma()) {
     return acceleration_avx2(f, r);
   }
 #endif
@@ -571,6 +572,7 @@ class SphericalHarmonicGravity final : public ForceModel {
         name_("gravity-" + std::to_string(degree) + "x" + std::to_string(order)) {}
 
   std::string_view name() const override { return name_; }
+  int harmonic_degree() const override { return field_.degree; }
 
   Eigen::Vector3d acceleration(Epoch t, const Eigen::Vector3d& position_m,
                                const Eigen::Vector3d&) const override {
@@ -588,16 +590,26 @@ class SphericalHarmonicGravity final : public ForceModel {
     da_dv.setZero();
   }
 
-  // Both from one table (see jacobian_unnormalised): the STM path's cost is that of the
-  // Jacobian alone.
+  // Both from one table (see jacobian_unnormalised) when the acceleration and the Jacobian run
+  // the same kernel: the STM path's cost is that of the Jacobian alone. With Fastest on an
+  // AVX2 CPU they do not (SIMD Jacobian, portable acceleration), and the acceleration is
+  // computed apart, because it must be bit for bit what acceleration() gives: a propagation must
+  // not move when the STM is asked for, or when its partials are approximated
+  // (with_approximate_partials).
   void acceleration_and_partials(Epoch t, const Eigen::Vector3d& position_m, const Eigen::Vector3d&,
                                  Eigen::Vector3d& acceleration_mps2, Eigen::Matrix3d& da_dr,
                                  Eigen::Matrix3d& da_dv) const override {
     const Eigen::Matrix3d m = detail::gcrf_to_itrf_fast(t);
-    Eigen::Vector3d acceleration_itrf;
-    da_dr = m.transpose() *
-            jacobian_unnormalised(field_, m * position_m, &acceleration_itrf, kernel_) * m;
-    acceleration_mps2 = m.transpose() * acceleration_itrf;
+    const Eigen::Vector3d r_itrf = m * position_m;
+    if (kernel_ == HarmonicKernel::Fastest && cpu_has_avx2_fma()) {
+      da_dr = m.transpose() * jacobian_unnormalised(field_, r_itrf, nullptr, kernel_) * m;
+      acceleration_mps2 = m.transpose() * acceleration_unnormalised(field_, r_itrf, kernel_);
+    } else {
+      Eigen::Vector3d acceleration_itrf;
+      da_dr =
+          m.transpose() * jacobian_unnormalised(field_, r_itrf, &acceleration_itrf, kernel_) * m;
+      acceleration_mps2 = m.transpose() * acceleration_itrf;
+    }
     da_dv.setZero();
   }
 

@@ -203,6 +203,8 @@ class Dop853Stepper {
   long evaluations() const { return evaluations_; }
   // The step size the controller proposes next (magnitude).
   double step_size() const { return h_; }
+  // dy/dt at (t(), y()), evaluated once per step anyway (first same as last).
+  const Vec& derivative() const { return f_current_; }
 
   // Takes one accepted step toward t_end (never past it) and returns StepFailure::None, or the
   // reason it cannot go on. Does nothing when t() == t_end.

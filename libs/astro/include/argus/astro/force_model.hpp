@@ -57,6 +57,10 @@ class ForceModel {
     (void)velocity_mps;
     (void)values;
   }
+  // The highest degree of the Earth's gravity field in the term (2 for J2; 0 for a term
+  // without one). Along an orbit a degree-n field varies at up to about n times the orbital
+  // frequency, which is what the fixed step of the multistep integrator must resolve.
+  virtual int harmonic_degree() const { return 0; }
 };
 
 // The sum of several terms.
@@ -77,12 +81,14 @@ class CompositeForceModel final : public ForceModel {
   void switching_functions(Epoch t, const Eigen::Vector3d& position_m,
                            const Eigen::Vector3d& velocity_mps,
                            std::vector<double>& values) const override;
+  int harmonic_degree() const override { return harmonic_degree_; }
   const std::vector<std::shared_ptr<const ForceModel>>& terms() const { return terms_; }
 
  private:
   std::vector<std::shared_ptr<const ForceModel>> terms_;
   std::string name_;
   int switching_count_ = 0;
+  int harmonic_degree_ = 0;
 };
 
 // A model whose acceleration is `exact`'s and whose partials (the variational equations' matrix)

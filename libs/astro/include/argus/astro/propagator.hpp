@@ -1,6 +1,7 @@
 #pragma once
-// Numerical orbit propagation: an adaptive embedded Runge-Kutta integrator over a composable
-// force model, with the state transition matrix from the variational equations.
+// Numerical orbit propagation over a composable force model: an adaptive embedded Runge-Kutta
+// integrator (DOP853), and on long near-circular arcs a fixed-step Stormer-Cowell multistep
+// method; the state transition matrix from the variational equations.
 #include <array>
 #include <functional>
 #include <memory>
@@ -9,11 +10,21 @@
 #include <vector>
 
 #include "argus/astro/force_model.hpp"
+#include "argus/astro/multistep.hpp"
 #include "argus/astro/state.hpp"
 
 namespace argus::astro {
 
+// Automatic: propagate_to and propagate_with_stm integrate each force-model segment without
+// switching functions (shadow edges, table layers) on a near-circular orbit (e <= 0.1) that is
+// long enough (at least 3 * multistep_order steps) with the fixed-step Stormer-Cowell / Adams
+// predictor-corrector (integrators/stormer_cowell.hpp), and everything else with DOP853; the
+// dense-output and event entry points always use DOP853. Dop853: DOP853 everywhere.
+enum class IntegrationMethod { Automatic, Dop853 };
+
 struct IntegratorSettings {
+  IntegrationMethod method = IntegrationMethod::Automatic;
+  int multistep_order = 14;  // k: accelerations per formula, in [2, kMaxMultistepOrder]
   double relative_tolerance = 1e-12;
   double absolute_tolerance = 1e-6;  // [m] and [m/s] alike, per component
   double initial_step_s = 60.0;

@@ -56,11 +56,15 @@ class GravityField {
 // here (Montenbruck & Gill, Satellite Orbits, sec. 3.2.5).
 inline constexpr int kMaxSphericalHarmonicDegree = 60;
 
-// Which implementation of the acceleration's recursion runs: Fastest is an AVX2/FMA kernel on
-// x86-64 CPUs that have those instructions (checked at run time) and the portable one
-// elsewhere; Portable forces the latter. They agree to rounding (~1e-15 relative).
-enum class HarmonicKernel { Fastest, Portable };
-// Whether HarmonicKernel::Fastest is the SIMD kernel on this CPU.
+// Which implementation of the recursion runs. Simd is the AVX2/FMA column-wise kernel on x86-64
+// CPUs that have those instructions (checked at run time; the portable one elsewhere); Portable
+// is the row-wise recursion; Fastest is the one measured faster for each quantity: Simd for the
+// Jacobian (1.6x on the 12x12 field), Portable for the acceleration alone (the SIMD kernel's
+// column pairing costs more than it saves there: 12x12 231 ns against 281 ns, 20x20 436 ns
+// against 564 ns, on the 2-core AMD EPYC this project's CI runs on; tools/bench/
+// propagation_bench prints both). All agree to rounding (~1e-15 relative).
+enum class HarmonicKernel { Fastest, Portable, Simd };
+// Whether HarmonicKernel::Simd is the SIMD kernel on this CPU.
 bool harmonic_simd_kernel_available();
 
 // The acceleration [m/s^2] of the degree 2..`degree`, order 0..`order` part of `field` at the
@@ -84,8 +88,8 @@ double spherical_harmonic_potential(const GravityField& field, int degree, int o
 // -> ITRF with the installed Earth orientation parameters, interpolated between 12-hour nodes;
 // see src/forces/earth_rotation_cache.hpp). Add it to make_point_mass_gravity(). Its partials
 // (for the STM) are spherical_harmonic_acceleration_jacobian rotated back to GCRF;
-// acceleration_and_partials gives both from one recursion (12x12, AVX2: ~0.1 us for the
-// acceleration, ~0.2 us for both; central differences would take six accelerations). Throws
+// acceleration_and_partials gives both from one recursion (12x12: ~0.25 us for the
+// acceleration, ~0.5 us for both; central differences would take six accelerations). Throws
 // std::invalid_argument for degree < 2, degree > field.max_degree() or
 // kMaxSphericalHarmonicDegree, or order outside [0, degree].
 // `kernel` as for spherical_harmonic_acceleration (Portable: for comparisons and benchmarks).

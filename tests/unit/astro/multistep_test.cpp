@@ -1,0 +1,97 @@
+// The Adams and Stormer-Cowell coefficients against their published values.
+#include "argus/astro/multistep.hpp"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <vector>
+
+namespace argus::astro {
+namespace {
+
+void expect_series(MultistepFormula formula, const std::vector<double>& published) {
+  const std::vector<double> got =
+      backward_difference_coefficients(formula, static_cast<int>(published.size()));
+  ASSERT_EQ(got.size(), published.size());
+  for (std::size_t j = 0; j < published.size(); ++j) {
+    EXPECT_NEAR(got[j], published[j], 1e-15) << "coefficient " << j;
+  }
+}
+
+// The backward-difference coefficients as fractions, as tabulated in Montenbruck & Gill,
+// Satellite Orbits (Springer 2000), sec. 4.2 (Adams-Bashforth gamma_j, Adams-Moulton gamma*_j,
+// Stormer sigma_j, Cowell sigma*_j) and in Henrici (1962), ch. 5 and 6.
+TEST(MultistepCoefficients, BackwardDifferenceSeriesMatchPublishedTables) {
+  expect_series(MultistepFormula::AdamsBashforth,
+                {1.0, 1.0 / 2, 5.0 / 12, 3.0 / 8, 251.0 / 720, 95.0 / 288, 19087.0 / 60480,
+                 5257.0 / 17280, 1070017.0 / 3628800});
+  expect_series(MultistepFormula::AdamsMoulton,
+                {1.0, -1.0 / 2, -1.0 / 12, -1.0 / 24, -19.0 / 720, -3.0 / 160, -863.0 / 60480,
+                 -275.0 / 24192, -33953.0 / 3628800});
+  expect_series(MultistepFormula::Stormer, {1.0, 0.0, 1.0 / 12, 1.0 / 12, 19.0 / 240, 3.0 / 40,
+                                            863.0 / 12096, 275.0 / 4032, 33953.0 / 518400});
+  expect_series(MultistepFormula::Cowell, {1.0, -1.0, 1.0 / 12, 0.0, -1.0 / 240, -1.0 / 240,
+                                           -221.0 / 60480, -19.0 / 6048, -9829.0 / 3628800});
+}
+
+// The low orders in ordinate form are the textbook formulas: AB2 (3/2, -1/2), AB3
+// (23, -16, 5)/12, the trapezoid AM2 (1/2, 1/2), AM3 (5, 8, -1)/12, Stormer-3
+// (13, -2, 1)/12 and Cowell-3 = Numerov's method (1, 10, 1)/12.
+TEST(MultistepCoefficients, LowOrdersInOrdinateFormAreTheTextbookFormulas) {
+  const MultistepFormulas two = multistep_formulas(2);
+  EXPECT_DOUBLE_EQ(two.adams_bashforth[0], 1.5);
+  EXPECT_DOUBLE_EQ(two.adams_bashforth[1], -0.5);
+  EXPECT_DOUBLE_EQ(two.adams_moulton[0], 0.5);
+  EXPECT_DOUBLE_EQ(two.adams_moulton[1], 0.5);
+  const MultistepFormulas three = multistep_formulas(3);
+  const double ab3[] = {23.0 / 12, -16.0 / 12, 5.0 / 12};
+  const double am3[] = {5.0 / 12, 8.0 / 12, -1.0 / 12};
+  const double st3[] = {13.0 / 12, -2.0 / 12, 1.0 / 12};
+  const double co3[] = {1.0 / 12, 10.0 / 12, 1.0 / 12};
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_NEAR(three.adams_bashforth[i], ab3[i], 1e-15) << i;
+    EXPECT_NEAR(three.adams_moulton[i], am3[i], 1e-15) << i;
+    EXPECT_NEAR(three.stormer[i], st3[i], 1e-15) << i;
+    EXPECT_NEAR(three.cowell[i], co3[i], 1e-15) << i;
+  }
+}
+
+// Each formula of order k is exact for accelerations that are polynomials of degree < k. With
+// h = 1 and t_n = 0: for f = 1, v_{n+1} - v_n = 1 and the second difference of r = t^2 / 2 is 1;
+// for f = t, v_{n+1} - v_n = 1/2 and the second difference of r = t^3 / 6 is 0. Tested up to
+// the highest order, where cancellation in the ordinate form is worst.
+TEST(MultistepCoefficients, WeightsAreExactForConstantsAndLinearTerms) {
+  for (int k = 2; k <= kMaxMultistepOrder; ++k) {
+    const MultistepFormulas f = multistep_formulas(k);
+    double ab = 0.0, am = 0.0, st = 0.0, co = 0.0;
+    double ab1 = 0.0, am1 = 0.0, st1 = 0.0, co1 = 0.0;  // f = t, t_n = 0, h = 1
+    for (int i = 0; i < k; ++i) {
+      const auto iu = static_cast<std::size_t>(i);
+      ab += f.adams_bashforth[iu];
+      am += f.adams_moulton[iu];
+      st += f.stormer[iu];
+      co += f.cowell[iu];
+      ab1 += f.adams_bashforth[iu] * -i;
+      am1 += f.adams_moulton[iu] * (1 - i);
+      st1 += f.stormer[iu] * -i;
+      co1 += f.cowell[iu] * (1 - i);
+    }
+    EXPECT_NEAR(ab, 1.0, 1e-11) << k;
+    EXPECT_NEAR(am, 1.0, 1e-11) << k;
+    EXPECT_NEAR(st, 1.0, 1e-11) << k;
+    EXPECT_NEAR(co, 1.0, 1e-11) << k;
+    EXPECT_NEAR(ab1, 0.5, 1e-10) << k;
+    EXPECT_NEAR(am1, 0.5, 1e-10) << k;
+    if (k >= 3) {
+      EXPECT_NEAR(st1, 0.0, 1e-10) << k;
+      EXPECT_NEAR(co1, 0.0, 1e-10) << k;
+    }
+    EXPECT_GT(f.velocity_error_factor, 0.0);
+    EXPECT_GT(f.position_error_factor, 0.0);
+  }
+  EXPECT_THROW(multistep_formulas(1), std::invalid_argument);
+  EXPECT_THROW(multistep_formulas(kMaxMultistepOrder + 1), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace argus::astro
