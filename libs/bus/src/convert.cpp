@@ -380,9 +380,11 @@ ManeuverReportSample::ManeuverReportSample(const io::ManeuverReport& report) {
                  post.covariance ? kCovarianceLength : 0);
   sample_.confirmed = report.confirmed;
 
-  // Non-UTF-8 bytes in free text must not make the report unpublishable: replace them.
-  report_json_ =
-      io::report_to_json(report).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  // The report line the store holds (and argus detect writes), so that a DDS reader gets the
+  // stored bits: the DOM writer can differ from it by one unit in the last place of a value in
+  // km. Non-UTF-8 bytes in free text become U+FFFD there, so they cannot make the report
+  // unpublishable.
+  report_json_ = io::format_report_line(report);
   sample_.report_json = put_unbounded(report_json_, "report_json");
 }
 
@@ -461,7 +463,8 @@ Converted<io::ManeuverReport> to_record(const argus_ManeuverReport& sample,
     const std::string json_text = get_unbounded(sample.report_json);
     if (!json_text.empty()) {
       try {
-        report = io::report_from_json(nlohmann::json::parse(json_text));
+        // The line reader: exact, bit for bit, on what the writer above produced.
+        report = io::parse_report_line(json_text);
         from_json = true;
       } catch (const std::exception&) {
         report = io::ManeuverReport{};  // unparseable: typed fields only

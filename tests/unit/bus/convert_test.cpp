@@ -239,7 +239,8 @@ TEST(BusConvert, ManeuverReportJsonIsTheFullReport) {
   EXPECT_EQ(json.at("model"), original.model);
   EXPECT_EQ(json.at("burns").size(), 2u);
   EXPECT_TRUE(json.contains("detection"));  // extension members travel too
-  EXPECT_EQ(json, io::report_to_json(original));
+  // The very line the store holds, bit for bit.
+  EXPECT_EQ(std::string(sample.get().report_json), io::format_report_line(original));
 }
 
 TEST(BusConvert, ManeuverReportFallsBackToTypedFields) {

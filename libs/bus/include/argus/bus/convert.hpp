@@ -68,7 +68,8 @@ Converted<io::StateRecord> to_record(const argus_OrbitState& sample);
 
 class ManeuverReportSample {
  public:
-  // report_json is io::report_to_json(report), compact.
+  // report_json is io::format_report_line(report), the text the store holds. Throws
+  // std::invalid_argument for a non-finite number (as the store refuses it).
   explicit ManeuverReportSample(const io::ManeuverReport& report);
   ManeuverReportSample(const ManeuverReportSample&) = delete;
   ManeuverReportSample& operator=(const ManeuverReportSample&) = delete;
