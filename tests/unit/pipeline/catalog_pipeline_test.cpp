@@ -236,8 +236,8 @@ TEST(PipelineConfigYaml, ReadsSettingsAndRejectsUnknownOnes) {
   for (const char* bad :
        {"position_treshold_m: 3\n", "force_model: nbody\n", "false_alarm_probability: 1.5\n",
         "pending_timeout_days: -1\n", "history_length: 2.5\n", "confirm: maybe\n",
-        "integrator: rk4\n",
-        "regimes: {lunar: {}}\n", "regimes: {leo: {od_position_sigma_rtn_m: [1, 2]}}\n",
+        "integrator: rk4\n", "regimes: {lunar: {}}\n",
+        "regimes: {leo: {od_position_sigma_rtn_m: [1, 2]}}\n",
         "regimes: {leo: {od_position_sigma_rtn_m: [0, 1, 1]}}\n", "tle: {far: 1}\n"}) {
     EXPECT_THROW(parse_pipeline_config(YAML::Load(bad)), std::invalid_argument) << bad;
   }
