@@ -62,10 +62,31 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
   }
   std::stable_sort(choice.fits.begin(), choice.fits.end(),
                    [](const ModelFit& a, const ModelFit& b) { return a.bic < b.bic; });
+  // Underdetermined fits with the same determined parameters (impulsive-2 and lowthrust-2 when
+  // every post OD follows both burns) are each exact fits of the post-burn orbit: the same
+  // chi-square up to the solver's convergence and the same penalty, so their order would be left
+  // to round-off. Of such a tie (within bic_ambiguity, so it is reported as ambiguous anyway) the
+  // model with fewer nominal parameters is chosen: impulsive-2 is lowthrust-2's limit of short
+  // burns, and when the data cannot tell them apart the simpler (nested) model is the one a
+  // reader can act on (parsimony, as behind the BIC itself: Schwarz 1978).
+  auto determined = [](const ModelFit& f) {
+    return f.refinement.residual_count - 6 - f.refinement.degrees_of_freedom;
+  };
+  if (choice.fits.front().refinement.underdetermined) {
+    auto simplest = choice.fits.begin();
+    for (auto it = choice.fits.begin() + 1; it != choice.fits.end(); ++it) {
+      if (it->refinement.underdetermined && determined(*it) == determined(choice.fits.front()) &&
+          it->bic - choice.fits.front().bic < options.bic_ambiguity &&
+          parameter_count(it->model) < parameter_count(simplest->model)) {
+        simplest = it;
+      }
+    }
+    std::rotate(choice.fits.begin(), simplest, simplest + 1);
+  }
   const ModelFit& best = choice.fits.front();
   choice.ambiguous = best.refinement.ambiguous;
   for (std::size_t i = 1; i < choice.fits.size(); ++i) {
-    const double delta = choice.fits[i].bic - best.bic;
+    const double delta = std::abs(choice.fits[i].bic - best.bic);
     if (delta < options.bic_ambiguity) {
       choice.ambiguous = true;
       choice.notes.push_back(fmt::format(

@@ -400,6 +400,41 @@ TEST(ModelChoice, PicksTwoImpulsesForATwoBurnTruth) {
   for (const auto& alternative : alternatives) EXPECT_GT(alternative.chi2, 100.0);
 }
 
+TEST(ModelChoice, OfTwoExactTwoBurnFitsPrefersTheImpulses) {
+  // With every post OD after both burns, impulsive-2 and lowthrust-2 are both exact fits of the
+  // post-burn orbit with the same determined parameters: their BIC differ only by the solver's
+  // convergence, so the order is not left to it; the nested, simpler impulsive-2 is chosen and
+  // the choice is flagged as ambiguous, with lowthrust-2 as the first alternative. The finite
+  // burns are listed first so that the input order does not decide either; with these noisy
+  // ODs (seed 1) the lowthrust-2 fit ends 1e-9 below impulsive-2 in BIC, so ordering by BIC
+  // alone would pick it on round-off.
+  const ManeuverHypothesis truth =
+      impulses({{1500.0, {0.0, 1.5, 0.2}}, {4300.0, {0.1, -0.8, 0.6}}});
+  std::mt19937_64 rng(1);
+  const Scenario s = make_scenario(orbit_state(6878e3, 0.9), truth, {6500.0, 9000.0, 12000.0},
+                                   od_covariance(10.0, 0.01), &rng);
+  std::vector<ManeuverHypothesis> candidates;
+  candidates.push_back(finite_burns({{1400.0, 200.0, Eigen::Vector3d{0.0, 1.3, 0.3} / 200.0},
+                                     {4200.0, 200.0, Eigen::Vector3d{0.0, -0.6, 0.5} / 200.0}}));
+  candidates.push_back(impulses({{1650.0, {0.0, 1.3, 0.3}}, {4100.0, {0.0, -0.6, 0.5}}}));
+  ModelChoiceOptions options;
+  options.refine = options_for(s);
+  const ModelChoice choice =
+      choose_maneuver_model(s.force_model, s.before, s.after, candidates, options);
+  ASSERT_EQ(choice.fits.size(), 2U);
+  ASSERT_TRUE(choice.fits[1].refinement.underdetermined);
+  ASSERT_LT(std::abs(choice.fits[1].bic - choice.fits[0].bic), options.bic_ambiguity);
+  EXPECT_EQ(choice.chosen().model, ManeuverModel::Impulsive2);
+  EXPECT_TRUE(choice.ambiguous);
+  EXPECT_EQ(choice.alternatives().front().model, "lowthrust-2");
+  bool noted = false;
+  for (const auto& note : choice.notes) {
+    noted = noted || (note.find("impulsive-2 and lowthrust-2") != std::string::npos &&
+                      note.find("cannot tell them apart") != std::string::npos);
+  }
+  EXPECT_TRUE(noted);
+}
+
 TEST(ModelChoice, AnOdBetweenTheBurnsMakesTheirSplitObservable) {
   const ManeuverHypothesis truth =
       impulses({{1500.0, {0.0, 1.5, 0.2}}, {4300.0, {0.1, -0.8, 0.6}}});

@@ -32,7 +32,10 @@ struct ModelFit {
 };
 
 struct ModelChoice {
-  // Every model that was fitted, best (least BIC) first; the chosen one is fits.front().
+  // Every model that was fitted, best (least BIC) first; the chosen one is fits.front(). One
+  // exception: of underdetermined fits with the same determined parameters whose BIC differ by
+  // less than bic_ambiguity (e.g. impulsive-2 and lowthrust-2 when every post OD follows both
+  // burns), the model with fewer parameters comes first, and the choice is ambiguous.
   std::vector<ModelFit> fits;
   // True when the runner-up is within bic_ambiguity of the chosen model, or the chosen fit itself
   // is ambiguous (a poorly observable epoch, a rank-deficient fit).
