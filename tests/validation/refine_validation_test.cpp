@@ -10,11 +10,12 @@
 
 #include "argus/astro/constants.hpp"
 #include "argus/maneuver/refine.hpp"
+#include "noisy_leo_ods.hpp"
 
 namespace argus::maneuver {
 namespace {
 
-const astro::Epoch kT0 = astro::Epoch::from_utc_iso("2026-03-01T00:00:00Z");
+using validation::kT0;
 
 struct Summary {
   double spread = 0.0;
@@ -26,28 +27,14 @@ Summary run(const ManeuverHypothesis& truth, const std::vector<double>& post_off
   const auto model = astro::make_force_model(astro::ForceModelPreset::J2);
   RefineOptions options;
   options.integrator.relative_tolerance = 1e-11;
-  const double r = 6878e3;
-  const double v = std::sqrt(astro::constants::kEarthMu_m3s2 / r) * 1.0005;
-  const astro::CartesianState prior{
-      kT0, {r, 0.0, 0.0}, {0.0, v * std::cos(0.9), v * std::sin(0.9)}};
-  astro::Vector6d d;
-  d << Eigen::Vector3d::Constant(sigma_position_m * sigma_position_m),
-      Eigen::Vector3d::Constant(sigma_velocity_mps * sigma_velocity_mps);
-  const astro::Matrix6d covariance = d.asDiagonal();
-  const astro::Matrix6d l = Eigen::LLT<astro::Matrix6d>(covariance).matrixL();
+  const astro::CartesianState prior = validation::leo_prior();
   std::vector<astro::CartesianState> exact;
   for (const double offset_s : post_offsets_s) {
     exact.push_back(propagate_through_maneuver(model, options.integrator, prior, truth,
                                                kT0.plus_seconds(offset_s)));
   }
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> normal(0.0, 1.0);
-  auto noisy = [&](const astro::CartesianState& x) {
-    astro::Vector6d u;
-    for (int i = 0; i < 6; ++i) u[i] = normal(rng);
-    return OrbitDetermination{astro::CartesianState::from_vector(x.epoch, x.as_vector() + l * u),
-                              covariance};
-  };
+  validation::NoisyOds ods(sigma_position_m, sigma_velocity_mps, seed);
+  auto noisy = [&ods](const astro::CartesianState& x) { return ods.draw(x); };
   std::vector<double> normalised;
   int within = 0;
   for (int trial = 0; trial < trials; ++trial) {
