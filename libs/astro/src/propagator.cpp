@@ -130,8 +130,9 @@ constexpr double kMaxMultistepEccentricity = 0.1;
 // The step as an angle of the orbit at perigee [rad], at the default relative tolerance 1e-12:
 // kMultistepStepAngle / max(n, 8) for a field of degree n, which varies at up to ~n times the
 // orbital frequency. Measured with k = 14 on one day of a 400 km orbit against a DOP853 run at
-// rel 1e-14: point mass at 90 s 2e-6 m; the Leo preset (12x12) at 45 s 3e-4 m, 50 s 4e-4 m,
-// 55 s 2e-3 m; the 20x20 field at 30 s 3e-4 m, 45 s 6e-2 m. The step is set by the field and
+// rel 1e-14: point mass at 75 s 4e-6 m; the Leo preset (12x12 field, drag, Sun, Moon) at 43 s
+// 4e-5 m, 50 s 3e-4 m, 55 s 1e-3 m, 60 s 3.5e-2 m (where the field stops being resolved); the
+// 20x20 field at 30 s 1e-5 m (at 45 s, k = 12: 6e-2 m). The step is set by the field and
 // not by a local error estimate because the predictor-corrector difference under-estimates
 // the global effect of an under-resolved field by orders of magnitude (the same runs: its
 // estimates stayed below 1e-4 of the tolerance while the error grew to centimetres). Other
