@@ -90,7 +90,6 @@ class StormerCowellStepper {
 
   double t() const { return t_; }
   Vec y() const { return Blocks::join(position_, velocity_); }
-  long evaluations() const { return evaluations_; }
   // The scaled local error of the last attempted step (1 = the tolerance).
   double last_error() const { return last_error_; }
 
@@ -110,7 +109,6 @@ class StormerCowellStepper {
     const Half predicted_velocity = velocity_ + h_ * bashforth_sum;
     const double t_new = t_ + h_;
     rhs_(t_new, Blocks::join(predicted_position, predicted_velocity), dydt_);
-    ++evaluations_;
     const Half predicted_acceleration = Blocks::velocity_part(dydt_);
     if (!predicted_acceleration.allFinite()) return MultistepOutcome::NotFinite;
 
@@ -125,28 +123,29 @@ class StormerCowellStepper {
     const Half corrected_position = position_ + corrected_increment;
     const Half corrected_velocity = velocity_ + h_ * moulton_sum;
 
-    // The local error, scaled like DOP853's (abs + rel |y| per controlled component, RMS).
-    const Vec corrected = Blocks::join(corrected_position, corrected_velocity);
-    const Vec predicted = Blocks::join(predicted_position, predicted_velocity);
-    const Vec old = Blocks::join(position_, velocity_);
+    // The local error, scaled like DOP853's (abs + rel |y| per controlled component, RMS), read
+    // from the halves: component c of y is block c / 6, position-like for c % 6 < 3.
     double sum_sq = 0.0;
     const int n = control_.controlled_components;
     for (int c = 0; c < n; ++c) {
       const bool is_position = (c % 6) < 3;
+      const int i = 3 * (c / 6) + c % 3;
+      const Half& old_half = is_position ? position_ : velocity_;
+      const Half& corrected_half = is_position ? corrected_position : corrected_velocity;
+      const Half& predicted_half = is_position ? predicted_position : predicted_velocity;
       const double factor =
           is_position ? formulas_.position_error_factor : formulas_.velocity_error_factor;
-      const double scale =
-          control_.absolute_tolerance +
-          control_.relative_tolerance * std::max(std::abs(old[c]), std::abs(corrected[c]));
-      const double e = factor * (corrected[c] - predicted[c]) / scale;
+      const double scale = control_.absolute_tolerance +
+                           control_.relative_tolerance *
+                               std::max(std::abs(old_half[i]), std::abs(corrected_half[i]));
+      const double e = factor * (corrected_half[i] - predicted_half[i]) / scale;
       sum_sq += e * e;
     }
     last_error_ = std::sqrt(sum_sq / n);
     if (!std::isfinite(last_error_)) return MultistepOutcome::NotFinite;
     if (last_error_ > 1.0) return MultistepOutcome::ErrorTooLarge;
 
-    rhs_(t_new, corrected, dydt_);
-    ++evaluations_;
+    rhs_(t_new, Blocks::join(corrected_position, corrected_velocity), dydt_);
     const Half acceleration = Blocks::velocity_part(dydt_);
     if (!acceleration.allFinite()) return MultistepOutcome::NotFinite;
     for (int i = k - 1; i > 0; --i) {
@@ -171,7 +170,6 @@ class StormerCowellStepper {
   Half velocity_;
   Half increment_;
   Vec dydt_;
-  long evaluations_ = 0;
   double last_error_ = 0.0;
 };
 
