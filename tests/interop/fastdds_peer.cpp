@@ -72,8 +72,8 @@ constexpr std::size_t kObjectIdBound = 64;
 constexpr std::size_t kSourceBound = 128;
 constexpr std::size_t kCovarianceLength = 21;
 
-// Per-instance history depth of the OD writer: the same as Argus's own producers
-// (bus::qos::kOrbitStateDepth), so that a daemon that joins late still gets every OD of an object.
+// Per-instance history depth of the OD writer: the depth of Argus's own producers' transient-local
+// history (bus::qos::kOrbitStateDepth), so that a daemon that joins late gets as many ODs.
 constexpr std::int32_t kOrbitStateDepth = 64;
 
 class BadInput : public std::runtime_error {
@@ -215,9 +215,10 @@ void unlimited_resources(dds::ResourceLimitsQosPolicy& limits) {
   limits.max_samples_per_instance = 0;
 }
 
-// What Argus's producers offer (bus::qos::orbit_states_writer): reliable, keep-last per object,
-// TRANSIENT_LOCAL, so that argusd's transient-local reader gets the ODs written before discovery
-// completed (a volatile writer loses them, DDS-NOTES.md).
+// What DESIGN.md asks of OD producers: reliable, keep-last per object, TRANSIENT_LOCAL, so that
+// argusd's transient-local reader gets the ODs written before discovery completed (a volatile
+// writer loses them, DDS-NOTES.md). Argus's own producers are KEEP_ALL (bus/qos.hpp); a foreign
+// producer keeping the last kOrbitStateDepth per object is what the contract allows.
 dds::DataWriterQos orbit_state_writer_qos() {
   dds::DataWriterQos qos;
   qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;

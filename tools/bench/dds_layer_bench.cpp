@@ -5,8 +5,14 @@
 //
 //   dds_layer_bench size FILE...                      serialized size of the records (XCDR1
 //                                                     payload, what ddsperf's "size" counts)
-//   dds_layer_bench sub --domain N --samples M        take M samples as argusd does, print rate
-//   dds_layer_bench pub --domain N --samples M FILE...  write M samples cycling over the records
+//   dds_layer_bench sub --domain N [--warmup W] --samples M   take W + M samples as argusd
+//                                                     does, print the rate of the last M
+//   dds_layer_bench pub --domain N [--warmup W] --samples M FILE...  write W + M samples
+//                                                     cycling over the records, as argus replay
+//                                                     writes (batched, KEEP_ALL, durable depth 4)
+//
+// The warm-up fills the writer's transient-local history first (see run_pub), so that the
+// timed samples show a producer in its steady state, as a long-running one is.
 //
 // The records come from state JSON Lines files (the e2e bench's scenario), parsed before timing,
 // so the samples are the ones the daemon gets, keys and sizes included. Both sides include the
@@ -22,6 +28,7 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "argus/bus/endpoints.hpp"
@@ -74,14 +81,14 @@ int run_size(const std::vector<std::string>& paths) {
   return 0;
 }
 
-int run_pub(std::uint32_t domain, std::uint64_t samples, std::int32_t durable_depth, bool batch,
-            const std::vector<std::string>& paths) {
+int run_pub(std::uint32_t domain, std::uint64_t warmup, std::uint64_t samples,
+            std::int32_t durable_depth, bool batch, const std::vector<std::string>& paths) {
   const auto records = load_records(paths);
   const argus::bus::Participant participant(domain);
-  // ddsperf packs many samples into one datagram (write batching, flushed after each burst);
-  // argus replay and argusd send one datagram per write. --batch shows what batching would buy.
-  // Cyclone reads the setting when a writer is created, so it goes before the writer.
-  if (batch) dds_write_set_batch(true);
+  // As argus replay publishes: write batching (many samples per datagram, as ddsperf writes
+  // too), flushed every 256 writes. --no-batch shows one datagram per write, what it would cost
+  // without. Cyclone reads the setting when a writer is created, so it goes before the writer.
+  argus::bus::set_write_batching(batch);
   argus::bus::EndpointOptions options;
   // As `argus replay` publishes (its --durable-depth default): the transient-local history
   // then costs what it costs the real producer, no more.
@@ -91,22 +98,47 @@ int run_pub(std::uint32_t domain, std::uint64_t samples, std::int32_t durable_de
     std::fprintf(stderr, "dds_layer_bench pub: no reader on domain %u within 20 s\n", domain);
     return 1;
   }
-  const auto start = Clock::now();
-  for (std::uint64_t i = 0; i < samples; ++i) {
-    writer.write(records[i % records.size()]);
+  // As argus replay writes: again while the reader holds the KEEP_ALL writer back, counted.
+  std::uint64_t back_pressure_waits = 0;
+  std::uint64_t next = 0;
+  auto write_records = [&](std::uint64_t count) {
+    for (std::uint64_t i = 0; i < count; ++i, ++next) {
+      back_pressure_waits +=
+          writer.write_with_back_pressure(records[next % records.size()], std::chrono::seconds(60));
+      if ((i + 1) % 256 == 0) writer.flush();
+    }
+    writer.flush();
+  };
+  // --warmup: the first samples fill the writer's transient-local history (durable depth per
+  // object), untimed. Filling it is a one-off cost of every producer's start (each kept sample
+  // is new memory, ~4 kB in Cyclone 0.10, faulted in page by page); a long-running producer
+  // then recycles that memory, which is what the timed part measures.
+  if (warmup > 0) {
+    const auto warm_start = Clock::now();
+    write_records(warmup);
+    const bool warm = writer.wait_for_acknowledgments(std::chrono::seconds(120));
+    std::printf("pub: warm-up of %llu samples in %.2f s (%.0f/s)%s\n",
+                static_cast<unsigned long long>(warmup), seconds_between(warm_start, Clock::now()),
+                static_cast<double>(warmup) / seconds_between(warm_start, Clock::now()),
+                warm ? "" : " (NOT all acknowledged)");
+    std::this_thread::sleep_for(std::chrono::seconds(1));  // the reader's clock starts after it
   }
-  if (batch) dds_write_flush(writer.writer().handle());
+  const auto start = Clock::now();
+  write_records(samples);
   const auto written = Clock::now();
   const bool acknowledged = writer.wait_for_acknowledgments(std::chrono::seconds(60));
   const auto end = Clock::now();
-  std::printf("pub: %llu samples written in %.2f s (%.0f/s), all acknowledged after %.2f s%s\n",
-              static_cast<unsigned long long>(samples), seconds_between(start, written),
-              static_cast<double>(samples) / seconds_between(start, written),
-              seconds_between(start, end), acknowledged ? "" : " (NOT all acknowledged)");
+  std::printf(
+      "pub: %llu samples written in %.2f s (%.0f/s), all acknowledged after %.2f s%s; %llu "
+      "writes waited for the reader\n",
+      static_cast<unsigned long long>(samples), seconds_between(start, written),
+      static_cast<double>(samples) / seconds_between(start, written), seconds_between(start, end),
+      acknowledged ? "" : " (NOT all acknowledged)",
+      static_cast<unsigned long long>(back_pressure_waits));
   return acknowledged ? 0 : 1;
 }
 
-int run_sub(std::uint32_t domain, std::uint64_t samples, double timeout_s) {
+int run_sub(std::uint32_t domain, std::uint64_t warmup, std::uint64_t samples, double timeout_s) {
   const argus::bus::Participant participant(domain);
   argus::bus::OrbitStateReader reader(participant);
   argus::bus::WaitSet waitset(participant);
@@ -114,6 +146,7 @@ int run_sub(std::uint32_t domain, std::uint64_t samples, double timeout_s) {
   // The daemon's loop (services/argusd): wait, then take batches of its default max_batch until
   // the reader is empty, converting every sample to a record.
   constexpr std::size_t kMaxBatch = 256;
+  std::vector<argus::bus::OrbitStateReader::Result> batch;
   std::uint64_t received = 0;
   std::uint64_t errors = 0;
   Clock::time_point first;
@@ -126,12 +159,19 @@ int run_sub(std::uint32_t domain, std::uint64_t samples, double timeout_s) {
   // a reader that lags more than a keep-last depth per object loses the overwritten samples
   // (keep-last is not "lost" in the reader's status), so the count may never be reached.
   constexpr auto kIdle = std::chrono::seconds(3);
+  // The first --warmup samples are taken but not timed or counted (see run_pub).
+  std::uint64_t warm = 0;
   while (received + errors < samples && Clock::now() < deadline &&
-         (received + errors == 0 || Clock::now() - last < kIdle)) {
+         (received + errors + warm == 0 || Clock::now() - last < kIdle)) {
     waitset.wait(std::chrono::milliseconds(200));
     for (;;) {
-      const auto batch = reader.take(kMaxBatch);
+      reader.take(kMaxBatch, batch);
       if (batch.empty()) break;
+      last = Clock::now();
+      if (warm < warmup) {
+        warm += batch.size();
+        continue;
+      }
       if (received + errors == 0) first = Clock::now();
       for (const auto& result : batch) {
         if (std::holds_alternative<argus::io::StateRecord>(result)) {
@@ -162,8 +202,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::uint32_t domain = 93;
   std::uint64_t samples = 1'000'000;
+  std::uint64_t warmup = 0;
   std::int32_t durable_depth = 4;
-  bool batch = false;
+  bool batch = true;
   double timeout_s = 120.0;
   std::vector<std::string> paths;
 
@@ -171,22 +212,30 @@ int main(int argc, char** argv) {
   size->add_option("files", paths, "State JSON Lines files")->required();
   auto* pub = app.add_subcommand("pub", "Write --samples samples, cycling over the records");
   pub->add_option("--domain", domain, "DDS domain id")->capture_default_str();
-  pub->add_option("--samples", samples, "Samples to write")->capture_default_str();
+  pub->add_option("--samples", samples, "Samples to write, timed")->capture_default_str();
+  pub->add_option("--warmup", warmup,
+                  "Samples to write first, untimed, to fill the transient-local history")
+      ->capture_default_str();
   pub->add_option("--durable-depth", durable_depth,
                   "Transient-local depth per object (argus replay's default)")
       ->capture_default_str();
-  pub->add_flag("--batch", batch, "Cyclone write batching, as ddsperf writes (not as Argus does)");
+  pub->add_flag("!--no-batch", batch,
+                "One datagram per write, without Cyclone's write batching (argus replay and "
+                "ddsperf batch)");
   pub->add_option("files", paths, "State JSON Lines files")->required();
   auto* sub = app.add_subcommand("sub", "Take --samples samples as argusd does; print the rate");
   sub->add_option("--domain", domain, "DDS domain id")->capture_default_str();
-  sub->add_option("--samples", samples, "Samples to wait for")->capture_default_str();
+  sub->add_option("--samples", samples, "Samples to wait for after the warm-up")
+      ->capture_default_str();
+  sub->add_option("--warmup", warmup, "Samples to take first, untimed (the pub's --warmup)")
+      ->capture_default_str();
   sub->add_option("--timeout", timeout_s, "Give up after this long [s]")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   try {
     if (size->parsed()) return run_size(paths);
-    if (pub->parsed()) return run_pub(domain, samples, durable_depth, batch, paths);
-    return run_sub(domain, samples, timeout_s);
+    if (pub->parsed()) return run_pub(domain, warmup, samples, durable_depth, batch, paths);
+    return run_sub(domain, warmup, samples, timeout_s);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dds_layer_bench: %s\n", e.what());
     return 1;

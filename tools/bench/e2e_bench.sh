@@ -6,8 +6,9 @@
 #   a) Cyclone's own ddsperf throughput (pub size N / sub, KS topic, one key per object), N the
 #      serialized size of the catalog's OrbitState samples (full covariance), in samples/s;
 #   b) the DDS layer alone: the same samples through argus::bus's OrbitState writer and reader
-#      with Argus's QoS, no pipeline (dds_layer_bench, two processes as ddsperf); also with
-#      Cyclone's write batching, which ddsperf uses and Argus does not, to show what it is worth;
+#      with Argus's QoS, no pipeline (dds_layer_bench, two processes as ddsperf), with write
+#      batching as argus replay and ddsperf publish; also one datagram per write, to show what
+#      batching is worth;
 #   c) end to end: `argus replay` of the catalog into a running argusd on a SQLite store (and on
 #      PostgreSQL with ARGUS_BENCH_POSTGRES_URL), ODs/s = accepted ODs / wall time from none to
 #      all accepted, polled from argusd's /metrics (0.2 s), with argusd's CPU and stage times;
@@ -39,6 +40,10 @@ bench_bin=${BENCH_BIN_DIR:-$build/tools/bench}
 objects=${OBJECTS:-50000}
 ods=${ODS_PER_OBJECT:-4}
 dds_samples=${DDS_SAMPLES:-300000}
+# b) first fills the producer's transient-local history (argus replay's durable depth, 4 per
+# object), untimed: a one-off cost of a producer's start (new memory, ~4 kB a sample in Cyclone
+# 0.10); the timed samples then show the steady state of a long-running producer.
+dds_warmup=$((objects * 4))
 ddsperf_seconds=${DDSPERF_SECONDS:-6}
 latency_objects=${LATENCY_OBJECTS:-2000}
 latency_burners=${LATENCY_BURNERS:-10}
@@ -172,13 +177,15 @@ ddsperf_rate=$(awk 'BEGIN { n = 0 } $3 == "size" && $10 > 0 { t[n] = $2; total[n
 read -r ddsperf_rate ddsperf_lost <<< "$ddsperf_rate"
 echo "   $ddsperf_rate samples/s, ${ddsperf_lost:-?} lost"
 
-# dds_layer [--batch]: one pub/sub run; sets layer_rate and layer_received.
+# dds_layer [--no-batch]: one pub/sub run; sets layer_rate and layer_received.
 dds_layer() {
-  "$bench_bin/dds_layer_bench" sub --domain $dds_domain --samples "$dds_samples" --timeout 300 \
+  "$bench_bin/dds_layer_bench" sub --domain $dds_domain --warmup "$dds_warmup" \
+    --samples "$dds_samples" --timeout 300 \
     > "$work/dds-sub.txt" 2>&1 &
   local sub=$!
   for _ in $(seq 1 100); do grep -q "sub: ready" "$work/dds-sub.txt" && break; sleep 0.1; done
-  "$bench_bin/dds_layer_bench" pub --domain $dds_domain --samples "$dds_samples" "$@" \
+  "$bench_bin/dds_layer_bench" pub --domain $dds_domain --warmup "$dds_warmup" \
+    --samples "$dds_samples" "$@" \
     "${quiet_files[@]}" 2>&1 | sed 's/^/   /' || true
   wait "$sub" || true
   local line
@@ -187,11 +194,11 @@ dds_layer() {
   layer_received=$(sed -n 's/^received=\([0-9]*\).*/\1/p' <<< "$line")
   echo "   sub: $line"
 }
-echo "== b) DDS layer alone: argus::bus OrbitState writer -> reader, Argus QoS, $dds_samples samples"
+echo "== b) DDS layer alone: argus::bus OrbitState writer -> reader, Argus QoS, $dds_samples samples after $dds_warmup untimed"
 dds_layer
 dds_rate=$layer_rate dds_received=$layer_received
-echo "== b') the same with Cyclone's write batching (as ddsperf writes; Argus does not)"
-dds_layer --batch
+echo "== b') the same without write batching (one datagram per write; argus replay batches)"
+dds_layer --no-batch
 dds_batch_rate=$layer_rate dds_batch_received=$layer_received
 
 # --- c) end to end
@@ -342,10 +349,10 @@ echo "== Argus end to end: $objects quiet LEO objects x $ods ODs, $(nproc) cores
 printf '%-62s %18s   %s\n' "measurement" "figure" "target"
 printf '%-62s %18s   %s\n' "a) ddsperf pub/sub, KS $sample_size B (= one OrbitState), $objects keys" \
   "$ddsperf_rate /s" "reference"
-printf '%-62s %18s   %s\n' "b) DDS layer: argus::bus writer -> reader, Argus QoS" "$dds_rate /s" \
+printf '%-62s %18s   %s\n' "b) DDS layer: argus::bus writer -> reader, Argus QoS, warm" "$dds_rate /s" \
   ">= $target_dds /s (ddsperf / 2): $(verdict "$dds_rate" "$target_dds")"
 printf '%-62s %18s   %s\n' "   (received $dds_received of $dds_samples)" "" ""
-printf '%-62s %18s   %s\n' "b') the same with Cyclone write batching (ddsperf's way)" \
+printf '%-62s %18s   %s\n' "b') the same, one datagram per write (no batching)" \
   "$dds_batch_rate /s" "diagnostic ($dds_batch_received of $dds_samples received)"
 printf '%-62s %18s   %s\n' "c) end to end, SQLite: replay -> argusd -> store (all ODs)" \
   "$sqlite_rate ODs/s" ">= 5000 ODs/s: $(verdict "$sqlite_rate" 5000)"

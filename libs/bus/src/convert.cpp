@@ -139,10 +139,20 @@ double get_finite(double value, std::string_view field) {
   return value;
 }
 
+// Element `index` of an array field. The name "field[index]" is built only for a rejection:
+// built for every element, it was the largest cost of reading an OrbitState (24 strings per
+// sample; 7 % of a DDS reader's CPU in tools/bench/dds_layer_bench).
+double get_finite(double value, std::string_view field, std::size_t index) {
+  if (!std::isfinite(value)) {
+    get_finite(value, std::string(field) + "[" + std::to_string(index) + "]");
+  }
+  return value;
+}
+
 Eigen::Vector3d get_vector3(const double (&values)[3], std::string_view field) {
   Eigen::Vector3d v;
-  for (int i = 0; i < 3; ++i) {
-    v[i] = get_finite(values[i], std::string(field) + "[" + std::to_string(i) + "]");
+  for (std::size_t i = 0; i < 3; ++i) {
+    v[static_cast<Eigen::Index>(i)] = get_finite(values[i], field, i);
   }
   return v;
 }
@@ -177,7 +187,7 @@ std::optional<astro::Matrix6d> get_covariance(const dds_sequence_double& sequenc
                                  " values; expected 0 or 21");
   }
   for (std::size_t k = 0; k < kCovarianceLength; ++k) {
-    get_finite(sequence._buffer[k], std::string(field) + "[" + std::to_string(k) + "]");
+    get_finite(sequence._buffer[k], field, k);
   }
   // Row i's diagonal element sits at i(i+1)/2 + i in the row-by-row lower triangle.
   for (std::size_t i = 0; i < 6; ++i) {

@@ -43,6 +43,21 @@ void TypedWriter<TopicTraits>::write(const Record& record) const {
   writer_.write(&sample.get());
 }
 
+template <class TopicTraits>
+std::uint32_t TypedWriter<TopicTraits>::write_with_back_pressure(
+    const Record& record, std::chrono::nanoseconds patience) const {
+  const typename TopicTraits::Sample sample(record);
+  const auto give_up = std::chrono::steady_clock::now() + patience;
+  for (std::uint32_t timeouts = 0;; ++timeouts) {
+    try {
+      writer_.write(&sample.get());
+      return timeouts;
+    } catch (const DdsError& e) {
+      if (e.code() != DDS_RETCODE_TIMEOUT || std::chrono::steady_clock::now() >= give_up) throw;
+    }
+  }
+}
+
 namespace {
 
 // The shard content filter (EndpointOptions::shard): Cyclone calls it for every sample that
@@ -116,6 +131,13 @@ template <class TopicTraits>
 std::vector<typename TypedReader<TopicTraits>::Result> TypedReader<TopicTraits>::take(
     std::size_t max_samples) {
   std::vector<Result> results;
+  take(max_samples, results);
+  return results;
+}
+
+template <class TopicTraits>
+std::size_t TypedReader<TopicTraits>::take(std::size_t max_samples, std::vector<Result>& results) {
+  results.clear();
   // Instances already counted as disposed / writerless in this take (samples of one instance
   // all carry its current instance state).
   std::vector<dds_instance_handle_t> disposed;
@@ -144,7 +166,7 @@ std::vector<typename TypedReader<TopicTraits>::Result> TypedReader<TopicTraits>:
     }
     results.push_back(std::move(result));
   });
-  return results;
+  return results.size();
 }
 
 template class TypedWriter<detail::OrbitStateTopic>;

@@ -37,6 +37,14 @@ void Writer::write(const void* sample) const {
   check(dds_write(handle(), sample), "dds_write");
 }
 
+void Writer::flush() const {
+  dds_write_flush(handle());
+}
+
+void set_write_batching(bool enabled) {
+  dds_write_set_batch(enabled);
+}
+
 std::uint32_t Writer::matched_readers() const {
   dds_publication_matched_status_t status;
   check(dds_get_publication_matched_status(handle(), &status),
@@ -78,6 +86,8 @@ bool Writer::wait_for_readers(std::uint32_t count, std::chrono::nanoseconds time
 }
 
 bool Writer::wait_for_acknowledgments(std::chrono::nanoseconds timeout) const {
+  // A batched write not yet sent can never be acknowledged: send it first.
+  flush();
   const dds_return_t rc = dds_wait_for_acks(handle(), to_dds_duration(timeout));
   if (rc == DDS_RETCODE_TIMEOUT) {
     return false;

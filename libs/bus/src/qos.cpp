@@ -121,7 +121,7 @@ namespace qos {
 Qos orbit_states_writer() {
   Qos q;
   q.reliable(kMaxBlocking)
-      .keep_last(kOrbitStateDepth)
+      .keep_all()
       .transient_local()
       .durability_service_keep_last(kOrbitStateDepth)
       .liveliness_automatic(kLivelinessLease)

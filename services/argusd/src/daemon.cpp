@@ -96,8 +96,11 @@ void Daemon::submit(pipeline::PipelineInput input, const ServiceKeepAlive& keep_
 }
 
 std::size_t Daemon::take_and_submit(const ServiceKeepAlive& keep_alive) {
-  auto samples = states_.take(config_.max_batch);
-  auto element_sets = element_sets_.take(config_.max_batch);
+  // Into the member buffers, whose capacity stays from one take to the next.
+  auto& samples = state_batch_;
+  auto& element_sets = element_set_batch_;
+  states_.take(config_.max_batch, samples);
+  element_sets_.take(config_.max_batch, element_sets);
   for (auto& sample : samples) {
     if (const auto* error = std::get_if<bus::ConversionError>(&sample)) {
       submit({pipeline::make_rejection_event(error->object_id, error->reason, error->detail, "dds"),

@@ -13,6 +13,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "argus/bus/endpoints.hpp"
 #include "argus/bus/waitset.hpp"
@@ -66,6 +67,9 @@ class Daemon {
   bus::Participant participant_;
   bus::OrbitStateReader states_;
   bus::ElementSetReader element_sets_;  // TLEs / SGP4 OMMs: the pipeline's TLE path
+  // What one take_and_submit() took (kept between calls for their capacity; see take()).
+  std::vector<bus::OrbitStateReader::Result> state_batch_;
+  std::vector<bus::ElementSetReader::Result> element_set_batch_;
   bus::ManeuverReportWriter reports_;
   bus::TrackEventWriter events_;
   bus::GuardCondition stop_;

@@ -43,7 +43,7 @@ int run(int argc, char** argv) {
   bus::Participant participant(
       static_cast<dds_domainid_t>(domain_text == nullptr ? 71 : std::atoi(domain_text)));
 
-  if (role == "states" || role == "paced-states" || role == "late-states") {
+  if (role == "states" || role == "held-states" || role == "late-states") {
     if (argc < 5) {
       return 2;
     }
@@ -58,13 +58,13 @@ int run(int argc, char** argv) {
     }
     for (int sequence = 0; sequence < per_object; ++sequence) {
       for (int object = 0; object < objects; ++object) {
-        writer.write(bus::testing::make_state(object, sequence));
-      }
-      // "paced-states": as argus replay does, wait for acknowledgments every half history
-      // depth, so that the writer's keep-last history never overwrites an unacknowledged OD.
-      if (role == "paced-states" && (sequence + 1) % (bus::qos::kOrbitStateDepth / 2) == 0 &&
-          !writer.wait_for_acknowledgments(kPatience)) {
-        return 4;
+        // "held-states": as argus replay does, write again while the reader holds the KEEP_ALL
+        // writer back. The others write once: a write that times out fails the peer.
+        if (role == "held-states") {
+          writer.write_with_back_pressure(bus::testing::make_state(object, sequence), kPatience);
+        } else {
+          writer.write(bus::testing::make_state(object, sequence));
+        }
       }
     }
     if (role != "late-states") {

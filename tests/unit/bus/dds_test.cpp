@@ -179,7 +179,7 @@ TEST(BusWaitSet, WakesOnData) {
 TEST(BusOrbitStates, ThousandCrossLoopbackWithNothingLost) {
   // 50 objects x 20 ODs from another process: every OD arrives once, bit for bit. The peer
   // writes them all before we take any (it only waits for acknowledgments), so this also shows
-  // the keep-last depth (qos::kOrbitStateDepth = 64 >= 20 per object) loses nothing.
+  // that a writer running ahead of its reader loses nothing (KEEP_ALL, qos.hpp).
   constexpr int kObjects = 50;
   constexpr int kPerObject = 20;
   constexpr std::size_t kTotal = std::size_t{kObjects} * kPerObject;
@@ -541,15 +541,15 @@ TEST(BusShards, AShardFilterOnReportsIsRefused) {
   EXPECT_THROW(OrbitStateReader(participant, options), std::invalid_argument);
 }
 
-TEST(BusOrbitStates, AFullReaderHoldsAPacedWriterBackAndLosesNothing) {
+TEST(BusOrbitStates, AFullReaderHoldsTheWriterBackAndLosesNothing) {
   // The daemon's OD readers are KEEP_ALL with a bound (qos::kOrbitStateReaderMaxSamples): a
   // reader that falls behind refuses samples at the bound, without acknowledging them, and the
-  // reliable writer sends them again once it takes. A producer that paces itself on
-  // acknowledgments (as argus replay does every half history depth of an object) then waits
-  // instead of overwriting. A 100-sample reader that starts taking only 2 s after its producer
-  // began writing 1 000 ODs of one object gets every one of them, in order. (A keep-last-64
-  // reader acknowledges what it then overwrites: it kept 64 of the 1 000 in the same trial, and
-  // counted no loss.)
+  // reliable writer sends them again once it takes. The producers' writers are KEEP_ALL too:
+  // they keep every unacknowledged OD and block (the peer writes again on TIMEOUT, as argus
+  // replay does) instead of overwriting. A 100-sample reader that starts taking only 2 s after
+  // its producer began writing 1 000 ODs of one object gets every one of them, in order. (A
+  // keep-last-64 reader acknowledges what it then overwrites: it kept 64 of the 1 000 in the
+  // same trial, and counted no loss.)
   constexpr int kOds = 1000;
   const std::string topic = unique_topic("full_reader");
   const Participant participant(test_domain());
@@ -557,7 +557,7 @@ TEST(BusOrbitStates, AFullReaderHoldsAPacedWriterBackAndLosesNothing) {
   options.topic_name = topic;
   options.max_samples = 100;
   OrbitStateReader reader(participant, options);
-  testing::PeerProcess peer({"paced-states", topic, "1", std::to_string(kOds)});
+  testing::PeerProcess peer({"held-states", topic, "1", std::to_string(kOds)});
   ASSERT_TRUE(reader.wait_for_writers(1, kPatience));
   std::this_thread::sleep_for(std::chrono::seconds(2));  // the producer writes meanwhile
   const auto results = take_until(participant, reader, kOds);

@@ -8,7 +8,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <map>
 #include <thread>
 
 #include "argus/bus/endpoints.hpp"
@@ -22,12 +21,14 @@ namespace {
 // --durable-depth). Memory is objects x depth x ~4 kB (Cyclone 0.10 serializes each sample into
 // a 4 kB block), whatever the file size: with the topic's default (bus::qos::kOrbitStateDepth =
 // 64) a generated 41 600-object history took 11.2 GB; 4 keeps it near 0.7 GB. A reader matched
-// all along loses nothing at any depth: the writers' keep-last depth for unacknowledged records
-// stays kOrbitStateDepth, and pace_object below waits for acknowledgments long before it fills.
+// all along loses nothing at any depth: the writers are KEEP_ALL (qos.hpp), so a record stays
+// until every reader acknowledged it, and a write blocks while readers lag.
 // A reader that restarts mid-replay gets the last 4 records of each object, which covers what a
 // daemon has in flight for an interleaved catalog (one or two records per object); for more,
 // resume with --from or replay again (report ids are deterministic, so nothing duplicates).
 constexpr std::int32_t kDefaultDurableDepth = 4;
+// Records published between two flushes of the write batches at most (see run_replay).
+constexpr std::size_t kRecordsPerFlush = 256;
 
 struct ReplayOptions {
   std::vector<std::string> inputs;
@@ -106,6 +107,12 @@ int run_replay(const ReplayOptions& o) {
     return kExitBadInput;
   }
   const bus::Participant participant(o.domain);
+  // Pack records into shared datagrams (bus::set_write_batching): one datagram per record
+  // costs a system call and a loopback delivery each, and halves what a producer can publish.
+  // What a batch holds goes out when a datagram is full, before every wait (for readers'
+  // acknowledgments, or for the next record's time under --rate) and every kRecordsPerFlush
+  // records, so nothing waits in it for long.
+  bus::set_write_batching(true);
   bus::EndpointOptions writer_options;
   writer_options.durable_depth = o.durable_depth;
   const bus::OrbitStateWriter state_writer(participant, writer_options);
@@ -125,20 +132,13 @@ int run_replay(const ReplayOptions& o) {
           o.wait_for_readers, topic, o.domain, o.discovery_timeout_s, o.durable_depth);
     }
   };
-  // Keep-last per object: a reader that has not yet acknowledged an object's older records
-  // loses them when the writer's history of that object overflows (DDS-NOTES.md). So once any
-  // object has half a history's depth written since the last acknowledgment, wait for it. A
-  // catalog snapshot (many objects, few records each) never waits; one object's long history
-  // waits every kOrbitStateDepth / 2 records.
-  std::map<std::string, int, std::less<>> unacknowledged_per_object;
-  auto pace_object = [&](const std::string& object_id) {
-    if (++unacknowledged_per_object[object_id] < bus::qos::kOrbitStateDepth / 2) return;
-    const auto timeout = as_duration(o.linger_s);
-    if (!state_writer.wait_for_acknowledgments(timeout) ||
-        !element_set_writer.wait_for_acknowledgments(timeout)) {
-      spdlog::warn("readers did not acknowledge within {:.0f} s; going on", o.linger_s);
-    }
-    unacknowledged_per_object.clear();
+  // The writers are KEEP_ALL: while readers lag (argusd at its reader's bound refuses records
+  // until its workers catch up) a write blocks; that is back-pressure, counted, not a failure.
+  const auto patience = as_duration(o.linger_s);
+  std::size_t back_pressure_waits = 0;  // writes that timed out and went again
+  auto flush_batches = [&] {
+    state_writer.flush();
+    element_set_writer.flush();
   };
   ReplayProgress progress;
   const auto wall_start = std::chrono::steady_clock::now();
@@ -151,20 +151,24 @@ int run_replay(const ReplayOptions& o) {
     if (!first_epoch) first_epoch = epoch;
     if (o.rate > 0.0 && !o.max) {
       // Pace by epoch: the first OD goes at once, the others at their scaled epoch offsets.
-      std::this_thread::sleep_until(wall_start +
-                                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                        as_duration(epoch.seconds_since(*first_epoch) / o.rate)));
+      const auto due = wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                        as_duration(epoch.seconds_since(*first_epoch) / o.rate));
+      if (std::chrono::steady_clock::now() < due) {
+        flush_batches();
+        std::this_thread::sleep_until(due);
+      }
     }
     try {
       if (input->tle) {
         wait_for_readers(element_set_writer, "ElementSet", element_sets_waited);
-        element_set_writer.write({*input->tle, input->origin, ++sequence});
+        const bus::ElementSetRecord element_set{*input->tle, input->origin, ++sequence};
+        back_pressure_waits += element_set_writer.write_with_back_pressure(element_set, patience);
       } else {
         wait_for_readers(state_writer, "OrbitState", states_waited);
-        state_writer.write(input->record);
+        back_pressure_waits += state_writer.write_with_back_pressure(input->record, patience);
       }
       ++published;
-      pace_object(input->record.object_id);
+      if (published % kRecordsPerFlush == 0) flush_batches();
     } catch (const std::exception& e) {
       ++failed;
       spdlog::warn("{}: not published: {}", input->origin, e.what());
@@ -179,9 +183,9 @@ int run_replay(const ReplayOptions& o) {
                             element_set_writer.wait_for_acknowledgments(linger);
   spdlog::info(
       "replay: {} published, {} rejected, {} not published, {} skipped before --from, {} "
-      "thinned by --sample-every{}",
+      "thinned by --sample-every, {} writes waited for lagging readers{}",
       published, rejected, failed, inputs->skipped_before_from(), inputs->skipped_by_sampling(),
-      acknowledged ? ", all acknowledged" : ", NOT all acknowledged in time");
+      back_pressure_waits, acknowledged ? ", all acknowledged" : ", NOT all acknowledged in time");
   return failed == 0 && acknowledged ? kExitOk : kExitRuntimeFailure;
 }
 

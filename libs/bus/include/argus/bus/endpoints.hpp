@@ -42,9 +42,9 @@ struct EndpointOptions {
   std::vector<std::string> partitions;  // empty: the default partition
   // Writers only: how many records per instance the transient-local history keeps for readers
   // that join late or restart (the durability service's keep-last depth); 0 = the topic's QoS
-  // (qos.hpp). Must not exceed the topic's keep-last depth. Each kept record costs memory for
-  // as long as the writer lives (about 4 kB in Cyclone 0.10, whose serializer allocates in 4 kB
-  // blocks), so a producer of a whole catalog's history trades late-joiner depth for memory.
+  // (qos.hpp). Each kept record costs memory for as long as the writer lives (about 4 kB in
+  // Cyclone 0.10, whose serializer allocates in 4 kB blocks), so a producer of a whole catalog's
+  // history trades late-joiner depth for memory.
   std::int32_t durable_depth = 0;
   // Readers of the OD topics (OrbitState, ElementSet) only: take only the objects of this
   // shard (shard.hpp), through a content filter on the reader's own topic entity, so the other
@@ -123,6 +123,12 @@ class TypedWriter {
   // Throws EncodeError (the record does not fit the IDL) or DdsError (e.g. TIMEOUT when
   // reliable readers lag beyond qos::kMaxBlocking).
   void write(const Record& record) const;
+  // write(), again while readers hold the writer back: a KEEP_ALL writer (the OD producers,
+  // qos.hpp) blocks while its readers lag and fails with TIMEOUT after qos::kMaxBlocking, which
+  // is back-pressure, not a loss. Tries for up to `patience` in all, then throws that TIMEOUT.
+  // Returns how many writes timed out before this one went.
+  std::uint32_t write_with_back_pressure(const Record& record,
+                                         std::chrono::nanoseconds patience) const;
   // See Writer: matched readers, and acknowledgment of everything written so far.
   bool wait_for_readers(std::uint32_t count, std::chrono::nanoseconds timeout) const {
     return writer_.wait_for_readers(count, timeout);
@@ -131,6 +137,8 @@ class TypedWriter {
     return writer_.wait_for_acknowledgments(timeout);
   }
   std::uint32_t matched_readers() const { return writer_.matched_readers(); }
+  // See Writer::flush (write batching).
+  void flush() const { writer_.flush(); }
   const Writer& writer() const { return writer_; }
 
  private:
@@ -149,6 +157,11 @@ class TypedReader {
   // Takes up to `max_samples` samples. Each valid sample becomes a record or a
   // ConversionError; lifecycle-only samples (valid_data false) yield nothing but are counted.
   std::vector<Result> take(std::size_t max_samples = 4096);
+  // The same into `results` (cleared first), whose capacity a loop that takes again and again
+  // keeps: a fresh vector per take grew by reallocation, and past glibc's mmap threshold (a
+  // few hundred records) each growth mapped and faulted in new pages, the largest cost of a
+  // DDS reader in tools/bench/dds_layer_bench. Returns results.size().
+  std::size_t take(std::size_t max_samples, std::vector<Result>& results);
 
   // Attach this to a WaitSet; it triggers while samples wait.
   const ReadCondition& read_condition() const { return reader_.read_condition(); }

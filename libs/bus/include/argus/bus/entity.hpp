@@ -72,14 +72,25 @@ class Writer : public Entity {
   // dds_write of one idlc sample; throws DdsError (TIMEOUT when reliable readers lag longer
   // than the QoS's max blocking time).
   void write(const void* sample) const;
+  // Sends at once what write batching (set_write_batching) still holds for this writer; a
+  // no-op without batching.
+  void flush() const;
 
   std::uint32_t matched_readers() const;
   // Blocks until at least `count` readers match, or `timeout` passes. True when they did.
   bool wait_for_readers(std::uint32_t count, std::chrono::nanoseconds timeout) const;
   // Blocks until every matched reliable reader acknowledged everything written so far
-  // (dds_wait_for_acks). True when they did, false on timeout.
+  // (flush, then dds_wait_for_acks). True when they did, false on timeout.
   bool wait_for_acknowledgments(std::chrono::nanoseconds timeout) const;
 };
+
+// Cyclone's write batching, for the whole process and the writers created after the call
+// (Cyclone 0.10 reads the setting when it creates a writer): writes are packed into shared
+// datagrams, sent when one is full or on Writer::flush, instead of one datagram per write.
+// Worth it for bulk producers (argus replay: measured in tools/bench/dds_layer_bench, one
+// datagram per write costs a system call and a loopback delivery each, ~20 us on a 2-core VM);
+// not for argusd, whose reports should leave at once.
+void set_write_batching(bool enabled);
 
 // Triggers while its reader holds samples (any sample, view and instance state): attach it to a
 // WaitSet and take until the reader is empty.

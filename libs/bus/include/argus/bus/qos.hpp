@@ -57,9 +57,12 @@ namespace qos {
 // RxO needs offered lease <= requested lease) and still observe the writers' own leases.
 inline constexpr std::chrono::seconds kLivelinessLease{5};
 
-// Per-instance depth of OrbitState histories (writer and durability service). One instance is
-// one object; 64 ODs of one object while a daemon restarts is far beyond any real tracking
-// cadence, while memory stays bounded per object.
+// Per-instance depth of the OrbitState producers' transient-local history (the durability
+// service: what a reader that joins late or restarts gets). One instance is one object; 64 ODs
+// of one object while a daemon restarts is far beyond any real tracking cadence. Each kept OD
+// costs the producer ~4.2 kB (Cyclone 0.10 keeps a 4 kB block per sample for a string key:
+// its serializer grows buffers in 4 kB steps), so a producer of a whole catalog lowers it
+// (EndpointOptions::durable_depth; argus replay keeps 4).
 inline constexpr std::int32_t kOrbitStateDepth = 64;
 // The daemon's OD readers keep ALL samples, up to this many in all (about 1 kB each). Why not
 // keep-last: a keep-last reader accepts and acknowledges every sample and overwrites an unread
@@ -79,11 +82,23 @@ inline constexpr std::int32_t kTrackEventDepth = 64;
 // How long a reliable write may block when readers lag (then it throws DdsError TIMEOUT).
 inline constexpr std::chrono::seconds kMaxBlocking{1};
 
-// OD producers (argus replay, external OD pipelines): reliable, keep-last kOrbitStateDepth,
-// TRANSIENT_LOCAL with a durability service of the same depth, so a daemon that (re)starts
-// after the producer still receives the ODs it missed (DDS-NOTES.md: a late-joining reader
-// otherwise loses what was written before discovery completed). Autodispose off: a producer
-// that exits has not made the objects cease to exist.
+// Argus's OD producers (argus replay, benches, test peers): reliable, KEEP_ALL, TRANSIENT_LOCAL
+// with a keep-last durability service of kOrbitStateDepth, so a daemon that (re)starts after
+// the producer still receives the ODs it missed (DDS-NOTES.md: a late-joining reader otherwise
+// loses what was written before discovery completed). Autodispose off: a producer that exits
+// has not made the objects cease to exist.
+// Why KEEP_ALL and not keep-last (DESIGN.md asks that a burst lose nothing): a keep-last
+// writer overwrites an object's ODs that its readers have not yet acknowledged, silently, once
+// more than the depth are in flight, so a fast producer had to pace itself on acknowledgments.
+// A KEEP_ALL writer never drops an unacknowledged OD: when readers lag it blocks (up to
+// kMaxBlocking, then the write fails with TIMEOUT and the producer retries), which is the
+// back-pressure DESIGN.md wants. It also keeps less: with a reader matched, Cyclone 0.10's
+// keep-last writer retained its whole keep-last depth of acknowledged ODs per object (64 x 4.2
+// kB), the KEEP_ALL one only the durability service's depth. Measured with
+// tools/bench/dds_layer_bench (batched, 2-core VM, durable depth 4), 100 objects: keep-last 64
+// unpaced wrote 300 000 at 146 000/s and 118 363 arrived; KEEP_ALL, 200 000 of 200 000 arrived
+// at 186 000/s. 10 000 objects x 20 ODs: 880 MB against 200 MB. External
+// producers (Fast DDS, tests/interop) may stay keep-last: history is not a matched policy.
 Qos orbit_states_writer();
 // The daemon: reliable, KEEP_ALL up to kOrbitStateReaderMaxSamples, TRANSIENT_LOCAL (asks for
 // the producers' history on matching; a volatile reader would get only new ODs).
