@@ -7,10 +7,14 @@
      security. The QoS of Argus's topics are not XML profiles (Cyclone 0.10 has none); they are
      fixed in code, libs/bus/include/argus/bus/qos.hpp, so that every Argus program agrees:
 
-       argus_OrbitState, argus_ElementSet   RELIABLE. Producers: KEEP_LAST 64 per object,
-                                            TRANSIENT_LOCAL with a durability-service depth
-                                            (64; argus replay's durable-depth option, 4) so
-                                            a restarted daemon gets what it missed; AUTOMATIC
+       argus_OrbitState, argus_ElementSet   RELIABLE. Argus's producers: KEEP_ALL (an
+                                            unacknowledged OD is never overwritten; a lagging
+                                            reader blocks the write), write batching in argus
+                                            replay, TRANSIENT_LOCAL with a keep-last
+                                            durability service (64 per object; argus replay's
+                                            durable-depth option, 4) so a restarted daemon
+                                            gets what it missed (foreign producers may be
+                                            KEEP_LAST: history is not matched); AUTOMATIC
                                             liveliness, autodispose off. argusd's readers:
                                             KEEP_ALL up to 16384 samples; at the bound they
                                             refuse samples and the reliable producer sends them

@@ -70,10 +70,10 @@ inline constexpr std::int32_t kOrbitStateDepth = 64;
 // (tried: 1 000 ODs of one object to a keep-last-64 reader that waited 2 s gave 64 samples,
 // samples_lost 0). A KEEP_ALL reader at its bound refuses the sample instead (counted in
 // samples_rejected) and does not acknowledge it; the reliable writer keeps it and sends it
-// again. A producer that paces on acknowledgments (argus replay: every half history depth of an
-// object) is thereby held back and loses nothing (same trial, paced: all 1 000 arrived, about
-// 200 refusals). One that does not pace can still overwrite unacknowledged ODs in its own
-// keep-last history (unpaced, the same trial lost 2 to 222 of 1 000, uncounted: the writer
+// again. A KEEP_ALL producer (Argus's own, below) is thereby held back and loses nothing (same
+// trial: all 1 000 arrived, about 200 refusals). A keep-last producer that does not pace on
+// acknowledgments can still overwrite unacknowledged ODs in its own history (unpaced, the
+// same trial lost 2 to 222 of 1 000, uncounted: the writer
 // declares them irrelevant). The daemon stops taking while its worker queues are full, which
 // brings the back-pressure to the producers.
 inline constexpr std::int32_t kOrbitStateReaderMaxSamples = 16384;
