@@ -175,6 +175,9 @@ bool integrate_multistep(Rhs& rhs, double& t, Eigen::Matrix<double, N, 1>& y, do
   using Half = typename Blocks::Half;
   const MultistepFormulas& formulas = formulas_of_order(settings.multistep_order);
   const int k = formulas.order;
+  // The STM's columns take the newest of the same k accelerations (stormer_cowell.hpp).
+  const MultistepFormulas& variational =
+      formulas_of_order(std::min(settings.multistep_stm_order, k));
   double h_target = multistep_step_for<N>(y, settings, rhs.force_model.harmonic_degree());
   if (!(h_target > 0.0)) return false;
   for (int restarts = 0; restarts <= 8; ++restarts) {
@@ -198,8 +201,9 @@ bool integrate_multistep(Rhs& rhs, double& t, Eigen::Matrix<double, N, 1>& y, do
       accelerations[static_cast<std::size_t>(i)] = Blocks::velocity_part(starter.derivative());
     }
     control.max_steps -= starter.accepted_steps() + starter.rejected_steps();
-    detail::StormerCowellStepper<N, Rhs> stepper(rhs, formulas, h, starter.t(), accelerations,
-                                                 position_before_last, starter.y(), control);
+    detail::StormerCowellStepper<N, Rhs> stepper(rhs, formulas, variational, h, starter.t(),
+                                                 accelerations, position_before_last, starter.y(),
+                                                 control);
     const auto total = static_cast<long>(steps);
     long done = k - 1;
     detail::MultistepOutcome outcome = detail::MultistepOutcome::Stepped;
@@ -346,6 +350,10 @@ Propagator::Propagator(std::shared_ptr<const ForceModel> force_model, Integrator
   }
   if (settings_.multistep_order < 2 || settings_.multistep_order > kMaxMultistepOrder) {
     throw std::invalid_argument("IntegratorSettings: multistep_order must be in [2, " +
+                                std::to_string(kMaxMultistepOrder) + "]");
+  }
+  if (settings_.multistep_stm_order < 2 || settings_.multistep_stm_order > kMaxMultistepOrder) {
+    throw std::invalid_argument("IntegratorSettings: multistep_stm_order must be in [2, " +
                                 std::to_string(kMaxMultistepOrder) + "]");
   }
 }

@@ -1,10 +1,16 @@
-// The Adams and Stormer-Cowell coefficients against their published values.
+// The Adams and Stormer-Cowell coefficients against their published values; the STM's
+// lower-order formulas (IntegratorSettings::multistep_stm_order) against DOP853.
 #include "argus/astro/multistep.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
+
+#include "argus/astro/force_model.hpp"
+#include "argus/astro/propagator.hpp"
+#include "orbit_test_util.hpp"
 
 namespace argus::astro {
 namespace {
@@ -91,6 +97,52 @@ TEST(MultistepCoefficients, WeightsAreExactForConstantsAndLinearTerms) {
   }
   EXPECT_THROW(multistep_formulas(1), std::invalid_argument);
   EXPECT_THROW(multistep_formulas(kMaxMultistepOrder + 1), std::invalid_argument);
+}
+
+// The worst relative error of a position or velocity half of a column of the STM: the columns
+// and halves differ by orders of magnitude (and in units), so each is held to its own size.
+double worst_column_error(const Matrix6d& stm, const Matrix6d& reference) {
+  double worst = 0.0;
+  for (int j = 0; j < 6; ++j) {
+    for (int half = 0; half < 2; ++half) {
+      const Eigen::Vector3d ref = reference.block<3, 1>(3 * half, j);
+      worst = std::max(worst, (stm.block<3, 1>(3 * half, j) - ref).norm() / ref.norm());
+    }
+  }
+  return worst;
+}
+
+// The STM's columns take the newest multistep_stm_order (default 9) of the state's 14
+// accelerations. Over one day of a 400 km orbit with the Leo preset the STM agrees with a tight
+// DOP853 run to 1e-7 (measured: 5e-10; order 6 gives 6e-7, order 2 gives 2), and the state is
+// bit for bit the one of propagate_to, whatever the STM's order: block 0 is not touched.
+TEST(MultistepStm, LowerOrderStmAgreesWithDop853AndLeavesTheStateAlone) {
+  const CartesianState leo = test::state_from_elements(
+      test::kTestEpoch, test::Elements{6778e3, 0.001, 0.9, 0.3, 0.5, 0.2});
+  const Epoch end = test::after(86400.0);
+  const auto model = make_force_model(ForceModelPreset::Leo);
+  IntegratorSettings tight;
+  tight.method = IntegrationMethod::Dop853;
+  tight.relative_tolerance = 1e-14;
+  tight.absolute_tolerance = 1e-10;
+  const StateWithStm reference = Propagator(model, tight).propagate_with_stm(leo, end);
+
+  const IntegratorSettings defaults;
+  ASSERT_LT(defaults.multistep_stm_order, defaults.multistep_order);
+  const Propagator multistep(model, defaults);
+  const CartesianState plain = multistep.propagate_to(leo, end);
+  const StateWithStm with_stm = multistep.propagate_with_stm(leo, end);
+  EXPECT_LT(worst_column_error(with_stm.stm, reference.stm), 1e-7);
+  EXPECT_EQ(with_stm.state.position_m, plain.position_m);
+  EXPECT_EQ(with_stm.state.velocity_mps, plain.velocity_mps);
+
+  // The setting is live: order 2 ruins the STM (and nothing else).
+  IntegratorSettings second_order;
+  second_order.multistep_stm_order = 2;
+  const StateWithStm broken = Propagator(model, second_order).propagate_with_stm(leo, end);
+  EXPECT_GT(worst_column_error(broken.stm, reference.stm), 1e-3);
+  EXPECT_EQ(broken.state.position_m, plain.position_m);
+  EXPECT_EQ(broken.state.velocity_mps, plain.velocity_mps);
 }
 
 }  // namespace

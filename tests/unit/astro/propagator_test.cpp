@@ -564,6 +564,11 @@ TEST(Multistep, OrderOutsideTheTablesIsRefused) {
   EXPECT_THROW(Propagator(make_force_model(ForceModelPreset::J2), settings), std::invalid_argument);
   settings.multistep_order = kMaxMultistepOrder + 1;
   EXPECT_THROW(Propagator(make_force_model(ForceModelPreset::J2), settings), std::invalid_argument);
+  settings = IntegratorSettings{};
+  settings.multistep_stm_order = 1;
+  EXPECT_THROW(Propagator(make_force_model(ForceModelPreset::J2), settings), std::invalid_argument);
+  settings.multistep_stm_order = kMaxMultistepOrder + 1;
+  EXPECT_THROW(Propagator(make_force_model(ForceModelPreset::J2), settings), std::invalid_argument);
 }
 
 }  // namespace

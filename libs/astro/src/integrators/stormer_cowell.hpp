@@ -19,6 +19,11 @@
 // difference of r is never formed from two large numbers (round-off grows like the number of
 // steps, not its square). The corrector-predictor difference estimates the local error (Milne's
 // device, multistep.hpp); the caller restarts with a shorter step when it exceeds the tolerance.
+//
+// Blocks 1 .. N/6 - 1 (the STM's columns) may use formulas of a lower order than block 0 (the
+// state), on the same step and grid: the newest `variational.order` accelerations of the same
+// history. The variational equations need far less accuracy than the state (IntegratorSettings::
+// multistep_stm_order), and the sums over the history are most of the stepper's own cost.
 #include <Eigen/Dense>
 #include <array>
 #include <cmath>
@@ -71,11 +76,18 @@ class StormerCowellStepper {
   using Half = typename Blocks::Half;
 
   // `history` holds the k starting points t0 + i h, i = 0 .. k - 1, oldest first, with the
-  // accelerations there (the velocity-like halves of the right-hand side).
-  StormerCowellStepper(Rhs& rhs, const MultistepFormulas& formulas, double h, double t_last,
+  // accelerations there (the velocity-like halves of the right-hand side). `formulas` (order k)
+  // integrate block 0, `variational` (order <= k) the other blocks.
+  StormerCowellStepper(Rhs& rhs, const MultistepFormulas& formulas,
+                       const MultistepFormulas& variational, double h, double t_last,
                        const std::array<Half, kMaxMultistepOrder>& accelerations_oldest_first,
                        const Half& position_before_last, const Vec& y_last, StepControl control)
-      : rhs_(rhs), formulas_(formulas), h_(h), t_(t_last), control_(control) {
+      : rhs_(rhs),
+        formulas_(formulas),
+        variational_(variational.order <= formulas.order ? variational : formulas),
+        h_(h),
+        t_(t_last),
+        control_(control) {
     const int k = formulas_.order;
     for (int i = 0; i < k; ++i)
       history_[static_cast<std::size_t>(i)] =
@@ -94,15 +106,17 @@ class StormerCowellStepper {
   double last_error() const { return last_error_; }
 
   MultistepOutcome step() {
-    const int k = formulas_.order;
     const double h2 = h_ * h_;
-    // history_[i] = f_{n-i}.
-    Half stormer_sum = formulas_.stormer[0] * history_[0];
-    Half bashforth_sum = formulas_.adams_bashforth[0] * history_[0];
-    for (int i = 1; i < k; ++i) {
-      const auto iu = static_cast<std::size_t>(i);
-      stormer_sum += formulas_.stormer[iu] * history_[iu];
-      bashforth_sum += formulas_.adams_bashforth[iu] * history_[iu];
+    // history_[i] = f_{n-i}: the first `order` entries are the newest, which the lower-order
+    // formulas of the variational blocks take. In the halves, block 0 is components 0 .. 2.
+    Half stormer_sum;
+    Half bashforth_sum;
+    weighted_sums<0, 3, 3>(formulas_.stormer, formulas_.adams_bashforth, formulas_.order,
+                           history_[0], &history_[1], stormer_sum, bashforth_sum);
+    if constexpr (kVariational > 0) {
+      weighted_sums<3, kVariational, kChunk>(variational_.stormer, variational_.adams_bashforth,
+                                             variational_.order, history_[0], &history_[1],
+                                             stormer_sum, bashforth_sum);
     }
     const Half predicted_increment = increment_ + h2 * stormer_sum;
     const Half predicted_position = position_ + predicted_increment;
@@ -112,12 +126,14 @@ class StormerCowellStepper {
     const Half predicted_acceleration = Blocks::velocity_part(dydt_);
     if (!predicted_acceleration.allFinite()) return MultistepOutcome::NotFinite;
 
-    Half cowell_sum = formulas_.cowell[0] * predicted_acceleration;
-    Half moulton_sum = formulas_.adams_moulton[0] * predicted_acceleration;
-    for (int i = 1; i < k; ++i) {
-      const auto iu = static_cast<std::size_t>(i);
-      cowell_sum += formulas_.cowell[iu] * history_[iu - 1];
-      moulton_sum += formulas_.adams_moulton[iu] * history_[iu - 1];
+    Half cowell_sum;
+    Half moulton_sum;
+    weighted_sums<0, 3, 3>(formulas_.cowell, formulas_.adams_moulton, formulas_.order,
+                           predicted_acceleration, &history_[0], cowell_sum, moulton_sum);
+    if constexpr (kVariational > 0) {
+      weighted_sums<3, kVariational, kChunk>(variational_.cowell, variational_.adams_moulton,
+                                             variational_.order, predicted_acceleration,
+                                             &history_[0], cowell_sum, moulton_sum);
     }
     const Half corrected_increment = increment_ + h2 * cowell_sum;
     const Half corrected_position = position_ + corrected_increment;
@@ -133,8 +149,8 @@ class StormerCowellStepper {
       const Half& old_half = is_position ? position_ : velocity_;
       const Half& corrected_half = is_position ? corrected_position : corrected_velocity;
       const Half& predicted_half = is_position ? predicted_position : predicted_velocity;
-      const double factor =
-          is_position ? formulas_.position_error_factor : formulas_.velocity_error_factor;
+      const MultistepFormulas& f = c < 6 ? formulas_ : variational_;
+      const double factor = is_position ? f.position_error_factor : f.velocity_error_factor;
       const double scale = control_.absolute_tolerance +
                            control_.relative_tolerance *
                                std::max(std::abs(old_half[i]), std::abs(corrected_half[i]));
@@ -148,8 +164,15 @@ class StormerCowellStepper {
     rhs_(t_new, Blocks::join(corrected_position, corrected_velocity), dydt_);
     const Half acceleration = Blocks::velocity_part(dydt_);
     if (!acceleration.allFinite()) return MultistepOutcome::NotFinite;
+    // The variational blocks of entries at or past their order are never read again.
+    const int k = formulas_.order;
     for (int i = k - 1; i > 0; --i) {
-      history_[static_cast<std::size_t>(i)] = history_[static_cast<std::size_t>(i - 1)];
+      const auto iu = static_cast<std::size_t>(i);
+      if (i < variational_.order) {
+        history_[iu] = history_[iu - 1];
+      } else {
+        history_[iu].template head<3>() = history_[iu - 1].template head<3>();
+      }
     }
     history_[0] = acceleration;
     increment_ = corrected_increment;
@@ -160,8 +183,40 @@ class StormerCowellStepper {
   }
 
  private:
+  // The components of the halves past block 0's three, summed 6 at a time where they come in
+  // sixes (3 packets of 2 for each of the two sums: 12 of the 16 SSE registers), else 3.
+  static constexpr int kVariational = Blocks::kHalf - 3;
+  static constexpr int kChunk = kVariational % 6 == 0 ? 6 : 3;
+
+  // Components [First, First + Size) of the two sums sum_{i<order} w_i x_i and u_i x_i, with
+  // x_0 = `newest` and x_i = older[i - 1]: the predictor's (x_i = f_{n-i}) or the corrector's
+  // (x_0 = the predicted f_{n+1}, x_i = f_{n+1-i}). Chunk by chunk, so that both partial sums
+  // stay in registers while the terms go by (one vector expression per term stores and reloads
+  // the whole sums at every term); each component still adds its terms in the order
+  // i = 0, 1, ... with the same operations, so with the same rounding.
+  template <int First, int Size, int Chunk>
+  static void weighted_sums(const std::array<double, kMaxMultistepOrder>& w,
+                            const std::array<double, kMaxMultistepOrder>& u, int order,
+                            const Half& newest, const Half* older, Half& w_sum, Half& u_sum) {
+    static_assert(Size % Chunk == 0, "whole chunks");
+    using Part = Eigen::Matrix<double, Chunk, 1>;
+    for (int j = First; j < First + Size; j += Chunk) {
+      Part w_part = w[0] * newest.template segment<Chunk>(j);
+      Part u_part = u[0] * newest.template segment<Chunk>(j);
+      for (int i = 1; i < order; ++i) {
+        const auto iu = static_cast<std::size_t>(i);
+        const Part x = older[i - 1].template segment<Chunk>(j);
+        w_part += w[iu] * x;
+        u_part += u[iu] * x;
+      }
+      w_sum.template segment<Chunk>(j) = w_part;
+      u_sum.template segment<Chunk>(j) = u_part;
+    }
+  }
+
   Rhs& rhs_;
   const MultistepFormulas& formulas_;
+  const MultistepFormulas& variational_;
   double h_;
   double t_;
   StepControl control_;

@@ -25,6 +25,21 @@ enum class IntegrationMethod { Automatic, Dop853 };
 struct IntegratorSettings {
   IntegrationMethod method = IntegrationMethod::Automatic;
   int multistep_order = 14;  // k: accelerations per formula, in [2, kMaxMultistepOrder]
+  // The order of the multistep formulas for the STM's columns in propagate_with_stm: the newest
+  // min(this, multistep_order) of the same accelerations, on the same steps; in
+  // [2, kMaxMultistepOrder]. The state keeps multistep_order and comes out bit for bit the same.
+  // Why lower: the STM carries covariances and Jacobians and needs ~1e-6 relative where the
+  // state needs mm, and the history sums for its 18 acceleration-like components are most of
+  // the stepper's own cost. Measured (Leo preset, 400-500 km, against DOP853 at rel 1e-14; the
+  // worst 3x3 block, relative): order 6 6e-7 over one day, 6e-5 over 10 days (the pipeline's
+  // longest prediction gap); 7 1e-8, 3e-7; 8 2e-9, 1e-7; 9 1e-9, 4e-9; 14 4e-10, 4e-9. Order 9
+  // is the lowest that stays below 1e-7 over 10 days, also at rel 1e-10 (3e-8, where 8 gives
+  // 2e-6). Together with the register-blocked sums (integrators/stormer_cowell.hpp) it takes 3 %
+  // off the instructions of a day of propagate_with_stm with the Leo preset, whose force
+  // partials are most of the rest, and 15 % with J2 (callgrind, tools/bench/propagation_bench);
+  // 5.8 % off `argus detect` on 400 ODs of quiet LEO objects (approximate partials), with the
+  // same reports byte for byte.
+  int multistep_stm_order = 9;
   double relative_tolerance = 1e-12;
   double absolute_tolerance = 1e-6;  // [m] and [m/s] alike, per component
   double initial_step_s = 60.0;
