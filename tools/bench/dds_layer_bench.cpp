@@ -20,6 +20,7 @@
 // e2e_bench.sh runs all three.
 #include <dds/ddsi/ddsi_cdrstream.h>
 #include <dds/ddsi/q_protocol.h>
+#include <sys/resource.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -128,13 +129,18 @@ int run_pub(std::uint32_t domain, std::uint64_t warmup, std::uint64_t samples,
   const auto written = Clock::now();
   const bool acknowledged = writer.wait_for_acknowledgments(std::chrono::seconds(60));
   const auto end = Clock::now();
+  // The producer's peak memory: the records, plus what the writer keeps per object (~4 kB a
+  // kept sample in Cyclone 0.10; qos.hpp).
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
   std::printf(
       "pub: %llu samples written in %.2f s (%.0f/s), all acknowledged after %.2f s%s; %llu "
-      "writes waited for the reader\n",
+      "writes waited for the reader; max RSS %.0f MB\n",
       static_cast<unsigned long long>(samples), seconds_between(start, written),
       static_cast<double>(samples) / seconds_between(start, written), seconds_between(start, end),
       acknowledged ? "" : " (NOT all acknowledged)",
-      static_cast<unsigned long long>(back_pressure_waits));
+      static_cast<unsigned long long>(back_pressure_waits),
+      static_cast<double>(usage.ru_maxrss) / 1024.0);
   return acknowledged ? 0 : 1;
 }
 
