@@ -228,7 +228,9 @@ void add_replay_command(CLI::App& root, int& exit_code) {
       ->check(CLI::Range(1, bus::qos::kOrbitStateDepth))
       ->capture_default_str();
   cmd->add_option("--linger", o->linger_s,
-                  "How long to wait at the end for readers to acknowledge everything [s]")
+                  "How long to wait at the end for readers to acknowledge everything, and "
+                  "at most for lagging readers to take one record (the writers block while "
+                  "readers lag) [s]")
       ->capture_default_str();
   cmd->callback([o, &exit_code] { exit_code = run_replay(*o); });
 }
