@@ -87,8 +87,9 @@ int run_pub(std::uint32_t domain, std::uint64_t warmup, std::uint64_t samples,
   const auto records = load_records(paths);
   const argus::bus::Participant participant(domain);
   // As argus replay publishes: write batching (many samples per datagram, as ddsperf writes
-  // too), flushed every 256 writes. --no-batch shows one datagram per write, what it would cost
-  // without. Cyclone reads the setting when a writer is created, so it goes before the writer.
+  // too), flushed every bus::kWritesPerFlush writes. --no-batch shows one datagram per write, what
+  // it would cost without. Cyclone reads the setting when a writer is created, so it goes before
+  // the writer.
   argus::bus::set_write_batching(batch);
   argus::bus::EndpointOptions options;
   // As `argus replay` publishes (its --durable-depth default): the transient-local history
@@ -106,7 +107,7 @@ int run_pub(std::uint32_t domain, std::uint64_t warmup, std::uint64_t samples,
     for (std::uint64_t i = 0; i < count; ++i, ++next) {
       back_pressure_waits +=
           writer.write_with_back_pressure(records[next % records.size()], std::chrono::seconds(60));
-      if ((i + 1) % 256 == 0) writer.flush();
+      if ((i + 1) % argus::bus::kWritesPerFlush == 0) writer.flush();
     }
     writer.flush();
   };
@@ -161,9 +162,9 @@ int run_sub(std::uint32_t domain, std::uint64_t warmup, std::uint64_t samples, d
                                            std::chrono::duration<double>(timeout_s));
   std::printf("sub: ready\n");
   std::fflush(stdout);
-  // Stop at the count, at the deadline, or when nothing came for a while after the first sample:
-  // a reader that lags more than a keep-last depth per object loses the overwritten samples
-  // (keep-last is not "lost" in the reader's status), so the count may never be reached.
+  // Stop at the count, at the deadline, or when nothing came for a while after the first sample
+  // (a producer that died, or a keep-last one that overwrote samples this reader lagged behind:
+  // keep-last is not "lost" in the reader's status, so the count may never be reached).
   constexpr auto kIdle = std::chrono::seconds(3);
   // The first --warmup samples are taken but not timed or counted (see run_pub).
   std::uint64_t warm = 0;
@@ -174,13 +175,15 @@ int run_sub(std::uint32_t domain, std::uint64_t warmup, std::uint64_t samples, d
       reader.take(kMaxBatch, batch);
       if (batch.empty()) break;
       last = Clock::now();
-      if (warm < warmup) {
-        warm += batch.size();
-        continue;
-      }
+      // A batch may hold the last warm-up samples and the first timed ones.
+      const auto skipped =
+          static_cast<std::size_t>(std::min<std::uint64_t>(batch.size(), warmup - warm));
+      warm += skipped;
+      if (skipped == batch.size()) continue;
       if (received + errors == 0) first = Clock::now();
-      for (const auto& result : batch) {
-        if (std::holds_alternative<argus::io::StateRecord>(result)) {
+      for (auto result = batch.begin() + static_cast<std::ptrdiff_t>(skipped);
+           result != batch.end(); ++result) {
+        if (std::holds_alternative<argus::io::StateRecord>(*result)) {
           ++received;
         } else {
           ++errors;

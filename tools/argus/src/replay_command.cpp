@@ -27,8 +27,6 @@ namespace {
 // daemon has in flight for an interleaved catalog (one or two records per object); for more,
 // resume with --from or replay again (report ids are deterministic, so nothing duplicates).
 constexpr std::int32_t kDefaultDurableDepth = 4;
-// Records published between two flushes of the write batches at most (see run_replay).
-constexpr std::size_t kRecordsPerFlush = 256;
 
 struct ReplayOptions {
   std::vector<std::string> inputs;
@@ -110,7 +108,7 @@ int run_replay(const ReplayOptions& o) {
   // Pack records into shared datagrams (bus::set_write_batching): one datagram per record
   // costs a system call and a loopback delivery each, and halves what a producer can publish.
   // What a batch holds goes out when a datagram is full, before every wait (for readers'
-  // acknowledgments, or for the next record's time under --rate) and every kRecordsPerFlush
+  // acknowledgments, or for the next record's time under --rate) and every bus::kWritesPerFlush
   // records, so nothing waits in it for long.
   bus::set_write_batching(true);
   bus::EndpointOptions writer_options;
@@ -168,7 +166,7 @@ int run_replay(const ReplayOptions& o) {
         back_pressure_waits += state_writer.write_with_back_pressure(input->record, patience);
       }
       ++published;
-      if (published % kRecordsPerFlush == 0) flush_batches();
+      if (published % bus::kWritesPerFlush == 0) flush_batches();
     } catch (const std::exception& e) {
       ++failed;
       spdlog::warn("{}: not published: {}", input->origin, e.what());

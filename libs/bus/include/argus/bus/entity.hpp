@@ -91,6 +91,10 @@ class Writer : public Entity {
 // datagram per write costs a system call and a loopback delivery each, ~20 us on a 2-core VM);
 // not for argusd, whose reports should leave at once.
 void set_write_batching(bool enabled);
+// How many writes a batching producer lets accumulate at most before it flushes (argus replay,
+// tools/bench/dds_layer_bench): a full datagram goes out anyway, so this only bounds how long
+// the tail of a burst waits.
+inline constexpr std::size_t kWritesPerFlush = 256;
 
 // Triggers while its reader holds samples (any sample, view and instance state): attach it to a
 // WaitSet and take until the reader is empty.
