@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "argus/astro/constants.hpp"
 #include "argus/astro/force_model.hpp"
 #include "argus/astro/propagator.hpp"
 #include "integrators/dop853.hpp"
@@ -41,7 +42,22 @@ struct SegmentClock {
   }
 };
 
+// The point-mass part of d(a)/d(r) at r, applied to dr: -mu / |r|^3 (dr - 3 u (u . dr)),
+// u = r / |r| (Montenbruck & Gill, Satellite Orbits, eq. 7.56).
+inline Eigen::Vector3d point_mass_gradient_times(const Eigen::Vector3d& r,
+                                                 const Eigen::Vector3d& dr) {
+  const double radius = r.norm();
+  const Eigen::Vector3d u = r / radius;
+  return -constants::kEarthMu_m3s2 / (radius * radius * radius) * (dr - 3.0 * u.dot(dr) * u);
+}
+
 // d/dt (r, v) = (v, a(t, r, v)); t counts seconds from `clock.origin`.
+//
+// linearized(): the right-hand side at y from the evaluation at a nearby y_evaluated, to first
+// order, for the multistep corrector's last "evaluation" (stormer_cowell.hpp). The state's
+// acceleration is a(y_evaluated) + G (r - r_evaluated) with G the point-mass gradient; both
+// right-hand sides below linearize the state alike, so that propagate_to and propagate_with_stm
+// give the same state bit for bit.
 struct StateRhs {
   const ForceModel& force_model;
   SegmentClock clock;
@@ -49,6 +65,13 @@ struct StateRhs {
   void operator()(double t, const Vector6d& y, Vector6d& dydt) const {
     dydt.head<3>() = y.tail<3>();
     dydt.tail<3>() = force_model.acceleration(clock.at(t), y.head<3>(), y.tail<3>());
+  }
+  void linearized(const Vector6d& y_evaluated, const Vector6d& dydt_evaluated, const Vector6d& y,
+                  Vector6d& dydt) const {
+    dydt.head<3>() = y.tail<3>();
+    dydt.tail<3>() =
+        dydt_evaluated.tail<3>() +
+        point_mass_gradient_times(y_evaluated.head<3>(), y.head<3>() - y_evaluated.head<3>());
   }
 };
 
@@ -65,25 +88,41 @@ inline Matrix6d unpack_stm(const Vector42d& y) {
   return Eigen::Map<const Matrix6d>(y.data() + 6);
 }
 
+// linearized(): the state as StateRhs's; the STM's columns with the partials of the last
+// evaluation (a change of them over the corrector's distance is ~1e-11 of them).
 struct StateStmRhs {
   const ForceModel& force_model;
   SegmentClock clock;
   StateStmRhs(const ForceModel& model, Epoch origin) : force_model(model), clock{origin} {}
-  void operator()(double t, const Vector42d& y, Vector42d& dydt) const {
+  void operator()(double t, const Vector42d& y, Vector42d& dydt) {
     const Epoch epoch = clock.at(t);
     const Eigen::Vector3d r = y.segment<3>(0);
     const Eigen::Vector3d v = y.segment<3>(3);
     dydt.segment<3>(0) = v;
     Eigen::Vector3d a;
-    Eigen::Matrix3d da_dr;
-    Eigen::Matrix3d da_dv;
-    force_model.acceleration_and_partials(epoch, r, v, a, da_dr, da_dv);
+    force_model.acceleration_and_partials(epoch, r, v, a, da_dr_, da_dv_);
     dydt.segment<3>(3) = a;
+    variational_part(y, dydt);
+  }
+  void linearized(const Vector42d& y_evaluated, const Vector42d& dydt_evaluated, const Vector42d& y,
+                  Vector42d& dydt) const {
+    dydt.segment<3>(0) = y.segment<3>(3);
+    dydt.segment<3>(3) = dydt_evaluated.segment<3>(3) +
+                         point_mass_gradient_times(y_evaluated.segment<3>(0),
+                                                   y.segment<3>(0) - y_evaluated.segment<3>(0));
+    variational_part(y, dydt);
+  }
+
+ private:
+  void variational_part(const Vector42d& y, Vector42d& dydt) const {
     const Eigen::Map<const Matrix6d> phi(y.data() + 6);
     Eigen::Map<Matrix6d> dphi(dydt.data() + 6);
     dphi.topRows<3>() = phi.bottomRows<3>();
-    dphi.bottomRows<3>() = da_dr * phi.topRows<3>() + da_dv * phi.bottomRows<3>();
+    dphi.bottomRows<3>() = da_dr_ * phi.topRows<3>() + da_dv_ * phi.bottomRows<3>();
   }
+  // The partials of the last evaluation.
+  Eigen::Matrix3d da_dr_ = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d da_dv_ = Eigen::Matrix3d::Zero();
 };
 
 }  // namespace argus::astro::detail

@@ -173,6 +173,7 @@ bool integrate_multistep(Rhs& rhs, double& t, Eigen::Matrix<double, N, 1>& y, do
                          const CartesianState& initial) {
   using Blocks = detail::MultistepBlocks<N>;
   using Half = typename Blocks::Half;
+  using Vec = Eigen::Matrix<double, N, 1>;
   const MultistepFormulas& formulas = formulas_of_order(settings.multistep_order);
   const int k = formulas.order;
   // The STM's columns take the newest of the same k accelerations (stormer_cowell.hpp).
@@ -185,25 +186,46 @@ bool integrate_multistep(Rhs& rhs, double& t, Eigen::Matrix<double, N, 1>& y, do
     const double steps = std::ceil(std::abs(remaining) / h_target);
     if (steps < kMinMultistepStepsPerOrder * k) return false;
     const double h = remaining / steps;
-    // Start-up: the k points t + i h, i < k, from DOP853 (ending each leg on the grid).
+    // Start-up: the k points t + i h, i < k, from DOP853, in legs of two grid intervals that
+    // end on the grid, the point inside each leg from the leg's dense output (3 more
+    // evaluations) and one evaluation there. DOP853's own step at the default tolerance is
+    // about twice the grid's (110 s on a 400 km orbit with the Leo preset), so a leg is one
+    // step: 16 evaluations per two points instead of 24 with a step per point, a third of the
+    // start-up, which is a quarter of a 6-hour LEO prediction. The dense output is of order 7:
+    // at these steps its error stays below the integration's (multistep_test.cpp measures it).
     detail::StepControl start_control = control;
-    start_control.max_step = std::min(control.max_step, std::abs(h));
-    detail::Dop853Stepper<N, Rhs> starter(rhs, t, y, std::abs(h), start_control);
+    start_control.max_step = std::min(control.max_step, 2.0 * std::abs(h));
+    detail::Dop853Stepper<N, Rhs> starter(rhs, t, y, 2.0 * std::abs(h), start_control);
     std::array<Half, kMaxMultistepOrder> accelerations;
     accelerations[0] = Blocks::velocity_part(starter.derivative());
     Half position_before_last = Blocks::position_part(y);
-    for (int i = 1; i < k; ++i) {
-      if (i == k - 1) position_before_last = Blocks::position_part(starter.y());
-      const double t_grid = t + i * h;
+    Vec y_inside;
+    Vec f_inside;
+    for (int i = 0; i < k - 1;) {
+      const int leg = i + 2 <= k - 1 ? 2 : 1;
+      const double t_inside = t + (i + 1) * h;
+      const double t_grid = t + (i + leg) * h;
+      bool inside_done = leg == 1;
       while (starter.t() != t_grid) {
         if (starter.step_toward(t_grid) != detail::StepFailure::None) return false;
+        // The last step reached or passed the point inside the leg (it started before it).
+        if (!inside_done && (starter.t() - t_inside) * h >= 0.0) {
+          y_inside = starter.dense_output().evaluate(t_inside);
+          rhs(t_inside, y_inside, f_inside);
+          accelerations[static_cast<std::size_t>(i + 1)] = Blocks::velocity_part(f_inside);
+          if (i + 1 == k - 2) position_before_last = Blocks::position_part(y_inside);
+          inside_done = true;
+        }
       }
-      accelerations[static_cast<std::size_t>(i)] = Blocks::velocity_part(starter.derivative());
+      accelerations[static_cast<std::size_t>(i + leg)] =
+          Blocks::velocity_part(starter.derivative());
+      if (i + leg == k - 2) position_before_last = Blocks::position_part(starter.y());
+      i += leg;
     }
     control.max_steps -= starter.accepted_steps() + starter.rejected_steps();
     detail::StormerCowellStepper<N, Rhs> stepper(rhs, formulas, variational, h, starter.t(),
                                                  accelerations, position_before_last, starter.y(),
-                                                 control);
+                                                 control, settings.multistep_linearized_correction);
     const auto total = static_cast<long>(steps);
     long done = k - 1;
     detail::MultistepOutcome outcome = detail::MultistepOutcome::Stepped;

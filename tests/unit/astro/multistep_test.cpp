@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 #include <vector>
 
@@ -145,5 +146,62 @@ TEST(MultistepStm, LowerOrderStmAgreesWithDop853AndLeavesTheStateAlone) {
   EXPECT_EQ(broken.state.velocity_mps, plain.velocity_mps);
 }
 
+// The corrector's final evaluation linearized from the predicted point (the default) against
+// a second force evaluation (PECE), each against a tight DOP853 run: one day of a 400 km orbit
+// and of an e = 0.08 orbit with the Leo preset, ten days of MEO with J2. Measured (position
+// error of PECE, of the linearized corrector, between the two): 3.9e-4, 3.9e-4, 2e-6 m;
+// 0.28, 0.28, 5e-6 m; 1.0e-3, 1.0e-3, 1.6e-5 m. The STM agrees with DOP853's alike (5e-10,
+// 4e-8, 3e-9 relative). The bounds are 10x those.
+TEST(MultistepCorrector, LinearizedFinalEvaluationIsAsAccurateAsPece) {
+  struct Case {
+    const char* name;
+    CartesianState start;
+    double seconds;
+    ForceModelPreset preset;
+    double error_bound_m;
+    double difference_bound_m;
+    double stm_bound;
+  };
+  const Case cases[] = {
+      {"leo",
+       test::state_from_elements(test::kTestEpoch,
+                                 test::Elements{6778e3, 0.001, 0.9, 0.3, 0.5, 0.2}),
+       86400.0, ForceModelPreset::Leo, 4e-3, 2e-5, 5e-9},
+      {"leo-eccentric",
+       test::state_from_elements(test::kTestEpoch,
+                                 test::Elements{7500e3, 0.08, 1.7, 0.3, 0.5, 0.2}),
+       86400.0, ForceModelPreset::Leo, 3.0, 5e-5, 4e-7},
+      {"meo",
+       test::state_from_elements(test::kTestEpoch,
+                                 test::Elements{26560e3, 0.01, 0.96, 0.3, 0.5, 0.2}),
+       10 * 86400.0, ForceModelPreset::J2, 1e-2, 2e-4, 3e-8},
+  };
+  for (const Case& c : cases) {
+    const auto model = make_force_model(c.preset);
+    const Epoch end = test::after(c.seconds);
+    IntegratorSettings tight;
+    tight.method = IntegrationMethod::Dop853;
+    tight.relative_tolerance = 1e-14;
+    tight.absolute_tolerance = 1e-10;
+    const StateWithStm reference = Propagator(model, tight).propagate_with_stm(c.start, end);
+    IntegratorSettings pece;
+    pece.multistep_linearized_correction = false;
+    const IntegratorSettings linearized;
+    const StateWithStm a = Propagator(model, pece).propagate_with_stm(c.start, end);
+    const StateWithStm b = Propagator(model, linearized).propagate_with_stm(c.start, end);
+    const CartesianState plain = Propagator(model, linearized).propagate_to(c.start, end);
+    const double pece_error_m = (a.state.position_m - reference.state.position_m).norm();
+    const double linearized_error_m = (b.state.position_m - reference.state.position_m).norm();
+    std::printf("%s: PECE %.2e m, linearized %.2e m, between %.2e m; STM %.1e, %.1e\n", c.name,
+                pece_error_m, linearized_error_m, (a.state.position_m - b.state.position_m).norm(),
+                worst_column_error(a.stm, reference.stm), worst_column_error(b.stm, reference.stm));
+    EXPECT_LT(linearized_error_m, c.error_bound_m) << c.name;
+    EXPECT_LT(pece_error_m, c.error_bound_m) << c.name;
+    EXPECT_LT((a.state.position_m - b.state.position_m).norm(), c.difference_bound_m) << c.name;
+    EXPECT_LT(worst_column_error(b.stm, reference.stm), c.stm_bound) << c.name;
+    // propagate_to linearizes the state as propagate_with_stm does: the same state bit for bit.
+    EXPECT_EQ(plain.position_m, b.state.position_m) << c.name;
+  }
+}
 }  // namespace
 }  // namespace argus::astro

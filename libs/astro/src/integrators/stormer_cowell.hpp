@@ -1,12 +1,14 @@
 #pragma once
-// A fixed-step Stormer-Cowell / Adams predictor-corrector (PECE) for y = (r, v) blocks, the
+// A fixed-step Stormer-Cowell / Adams predictor-corrector (PECE, or PEC with a linearized final
+// evaluation: see below) for y = (r, v) blocks, the
 // multistep family that space-surveillance propagators have long used for catalog work
 // (Gauss-Jackson is its summed form; Berry & Healy, "Implementation of Gauss-Jackson
 // integration for orbit propagation", J. Astronaut. Sci. 52, 2004).
 //
 // Why here: on a near-circular orbit the steps of an adaptive Runge-Kutta method stay the same
-// size anyway, and DOP853 pays 12 force evaluations per step where this pays 2 (one predicted,
-// one corrected), for steps about as long at the same local accuracy.
+// size anyway, and DOP853 pays 12 force evaluations per step where this pays 1 (at the
+// predicted point; the corrected point's is linearized from it, see below) for steps half as
+// long at the same local accuracy.
 //
 // The state vector is made of 6-component blocks (position-like, velocity-like): (r, v) and,
 // for the variational equations, each column of the STM. The right-hand side returns, in the
@@ -15,6 +17,15 @@
 //   evaluate a at the prediction,
 //   correct  r (Cowell), v (Adams-Moulton) with it,
 //   evaluate a at the corrected point (the history the next step uses).
+// That last evaluation costs as much as the first, yet the point has moved by only the
+// corrector-predictor difference dr (below a tenth of a millimetre in LEO at the default
+// tolerance). With IntegratorSettings::multistep_linearized_correction (the default) it is
+// replaced by its first-order Taylor term from the predicted point, a(r_p + dr) ~ a(r_p) +
+// G dr, G the point-mass gradient (the STM's columns take the partials of the predicted
+// point): one force evaluation per step instead of two. What the history then misses is the
+// rest of the gradient times dr, 1e-3 of G dr in LEO (J2): ~1e-13 m/s^2 where PEC, which
+// keeps a(r_p) itself, misses 1e-10 and loses the corrector's stability; PECE's stability is
+// kept because the dominant coupling is in G. (Measured in tests/unit/astro/multistep_test.cpp.)
 // The position is carried as r_n plus the increment d_n = r_n - r_{n-1}, so that the second
 // difference of r is never formed from two large numbers (round-off grows like the number of
 // steps, not its square). The corrector-predictor difference estimates the local error (Milne's
@@ -77,17 +88,21 @@ class StormerCowellStepper {
 
   // `history` holds the k starting points t0 + i h, i = 0 .. k - 1, oldest first, with the
   // accelerations there (the velocity-like halves of the right-hand side). `formulas` (order k)
-  // integrate block 0, `variational` (order <= k) the other blocks.
+  // integrate block 0, `variational` (order <= k) the other blocks. `linearized_correction`:
+  // PEC with the final evaluation linearized (rhs.linearized, see the file comment) instead
+  // of PECE.
   StormerCowellStepper(Rhs& rhs, const MultistepFormulas& formulas,
                        const MultistepFormulas& variational, double h, double t_last,
                        const std::array<Half, kMaxMultistepOrder>& accelerations_oldest_first,
-                       const Half& position_before_last, const Vec& y_last, StepControl control)
+                       const Half& position_before_last, const Vec& y_last, StepControl control,
+                       bool linearized_correction)
       : rhs_(rhs),
         formulas_(formulas),
         variational_(variational.order <= formulas.order ? variational : formulas),
         h_(h),
         t_(t_last),
-        control_(control) {
+        control_(control),
+        linearized_correction_(linearized_correction) {
     const int k = formulas_.order;
     for (int i = 0; i < k; ++i)
       history_[static_cast<std::size_t>(i)] =
@@ -122,7 +137,8 @@ class StormerCowellStepper {
     const Half predicted_position = position_ + predicted_increment;
     const Half predicted_velocity = velocity_ + h_ * bashforth_sum;
     const double t_new = t_ + h_;
-    rhs_(t_new, Blocks::join(predicted_position, predicted_velocity), dydt_);
+    const Vec predicted_y = Blocks::join(predicted_position, predicted_velocity);
+    rhs_(t_new, predicted_y, dydt_);
     const Half predicted_acceleration = Blocks::velocity_part(dydt_);
     if (!predicted_acceleration.allFinite()) return MultistepOutcome::NotFinite;
 
@@ -161,8 +177,13 @@ class StormerCowellStepper {
     if (!std::isfinite(last_error_)) return MultistepOutcome::NotFinite;
     if (last_error_ > 1.0) return MultistepOutcome::ErrorTooLarge;
 
-    rhs_(t_new, Blocks::join(corrected_position, corrected_velocity), dydt_);
-    const Half acceleration = Blocks::velocity_part(dydt_);
+    const Vec corrected_y = Blocks::join(corrected_position, corrected_velocity);
+    if (linearized_correction_) {
+      rhs_.linearized(predicted_y, dydt_, corrected_y, corrected_dydt_);
+    } else {
+      rhs_(t_new, corrected_y, corrected_dydt_);
+    }
+    const Half acceleration = Blocks::velocity_part(corrected_dydt_);
     if (!acceleration.allFinite()) return MultistepOutcome::NotFinite;
     // The variational blocks of entries at or past their order are never read again.
     const int k = formulas_.order;
@@ -224,7 +245,9 @@ class StormerCowellStepper {
   Half position_;
   Half velocity_;
   Half increment_;
+  bool linearized_correction_;
   Vec dydt_;
+  Vec corrected_dydt_;
   double last_error_ = 0.0;
 };
 

@@ -40,6 +40,11 @@ struct IntegratorSettings {
   // 5.8 % off `argus detect` on 400 ODs of quiet LEO objects (approximate partials), with the
   // same reports byte for byte.
   int multistep_stm_order = 9;
+  // The Stormer-Cowell corrector's final evaluation: true, its first-order Taylor term from the
+  // predicted point (one force evaluation per step); false, a second force evaluation (PECE).
+  // Why: the corrector moves the point by a tenth of a millimetre at most, over which the
+  // acceleration is linear to far below the integration error (integrators/stormer_cowell.hpp).
+  bool multistep_linearized_correction = true;
   double relative_tolerance = 1e-12;
   double absolute_tolerance = 1e-6;  // [m] and [m/s] alike, per component
   double initial_step_s = 60.0;
