@@ -120,6 +120,7 @@ pipeline:
   # of more than ~40 steps without shadow or table switching: 2.5x fewer force evaluations than
   # DOP853 for a LEO day at the same accuracy; DOP853 elsewhere) or dop853 (DOP853 everywhere).
   integrator: automatic
-  # Integrator tolerances (relative; absolute in m and m/s).
-  relative_tolerance: 1.0e-12
+  # Integrator tolerances (relative; absolute in m and m/s). 1e-10 keeps a 6-hour LEO prediction
+  # within a millimetre (pipeline_integrator_defaults() in config.hpp says how it was measured).
+  relative_tolerance: 1.0e-10
   absolute_tolerance: 1.0e-6

@@ -210,6 +210,12 @@ void parse_tle(const YAML::Node& node, maneuver::TleJumpSettings& tle) {
 
 }  // namespace
 
+astro::IntegratorSettings pipeline_integrator_defaults() {
+  astro::IntegratorSettings settings;
+  settings.relative_tolerance = 1e-10;
+  return settings;
+}
+
 PipelineConfig parse_pipeline_config(const YAML::Node& node) {
   PipelineConfig config;
   if (!node || node.IsNull()) {

@@ -45,7 +45,7 @@ constexpr const char* kSettingsHelp = R"(Settings (YAML file given by --config; 
                                   without covariance; process noise of the prediction
     tle: {false_alarm_probability: 1e-3, near_earth: {...}, deep_space: {...}}  the TLE test
     max_prediction_gap_days: 10   farther apart ODs restart the track ("lost" event)
-    relative_tolerance: 1e-12     integrator tolerances
+    relative_tolerance: 1e-10     integrator tolerances
     absolute_tolerance: 1e-6
 See deploy/argusd.example.yaml. SIGTERM or SIGINT: drain what DDS delivered, store it, exit 0.)";
 

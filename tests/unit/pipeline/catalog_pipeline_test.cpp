@@ -63,7 +63,9 @@ TEST_F(CatalogPipelineTest, QuietObjectGivesNoReport) {
       ASSERT_EQ(step.decisions.size(), 1u);
       EXPECT_EQ(step.decisions[0].verdict, "consistent");
       EXPECT_EQ(step.decisions[0].test.test, "mahalanobis");
-      EXPECT_LT(step.decisions[0].test.position_residual_m, 1e-2);
+      // The prediction integrates at the pipeline's 1e-10 (pipeline_integrator_defaults), the
+      // truth at the astro default 1e-12: 2 cm apart after 6 h with J2 alone (measured).
+      EXPECT_LT(step.decisions[0].test.position_residual_m, 5e-2);
       EXPECT_LT(step.decisions[0].test.chi2, 1e-3);
     }
     state = truth.propagate_to(state, state.epoch.plus_seconds(6 * 3600.0));

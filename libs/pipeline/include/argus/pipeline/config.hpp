@@ -16,8 +16,18 @@ class Node;
 
 namespace argus::pipeline {
 
+// The pipeline's integrator: the astro defaults with a relative tolerance of 1e-10 instead of
+// 1e-12. Why: what the pipeline compares is an OD (metres of noise at best) with a prediction,
+// and at 1e-10 the prediction is still good to a millimetre; the Stormer-Cowell step grows as
+// tolerance^(1/15) (1.36x), and a 6-hour LEO prediction takes 20 % fewer force evaluations.
+// Measured with the Leo preset (12x12, drag, Sun, Moon) at 400 and 600 km against DOP853 at
+// 1e-14: 6 h 3e-4 and 2e-4 m (1e-12: 1e-4, 8e-5), one day 1.4e-3 and 9e-5 m (1e-12: 4e-4,
+// 3e-4); 3e-10 would reach 0.4 m in a day as the 12x12 field stops being resolved. With J2
+// alone (a longer step: the step resolves degree 8 at least) 6 h come within 2 cm.
+astro::IntegratorSettings pipeline_integrator_defaults();
+
 struct PipelineConfig {
-  astro::IntegratorSettings integrator;
+  astro::IntegratorSettings integrator = pipeline_integrator_defaults();
   // The statistical test: false-alarm probability per OD pair, dynamics (nullopt = the orbit
   // regime's: `force_model: auto`), per-regime OD sigmas and process noise.
   maneuver::StatisticalTestSettings test;

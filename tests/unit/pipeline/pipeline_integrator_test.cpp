@@ -1,0 +1,51 @@
+// The pipeline's integrator defaults (pipeline_integrator_defaults, config.hpp): a relative
+// tolerance looser than the astro default, held to what the pipeline needs from a prediction.
+#include <gtest/gtest.h>
+
+#include "argus/astro/elements.hpp"
+#include "argus/astro/force_model.hpp"
+#include "argus/astro/propagator.hpp"
+#include "argus/pipeline/config.hpp"
+
+namespace argus::pipeline {
+namespace {
+
+// A 6-hour gap (the OD cadence of the e2e bench) and a day, on 400 and 600 km near-circular
+// orbits with the Leo preset, against DOP853 at 1e-14: within a centimetre (measured: 3e-4 m
+// at most for 6 h, 1.4e-3 m for a day), where the pipeline compares against ODs with metres
+// of noise. The default config is the one argusd and `argus detect` run with.
+TEST(PipelineIntegrator, DefaultsPredictWithinACentimetre) {
+  const PipelineConfig config;
+  EXPECT_EQ(config.integrator.relative_tolerance,
+            pipeline_integrator_defaults().relative_tolerance);
+  ASSERT_GT(config.integrator.relative_tolerance, astro::IntegratorSettings{}.relative_tolerance);
+  const auto model = astro::make_force_model(astro::ForceModelPreset::Leo);
+  astro::IntegratorSettings tight;
+  tight.method = astro::IntegrationMethod::Dop853;
+  tight.relative_tolerance = 1e-14;
+  tight.absolute_tolerance = 1e-10;
+  const astro::Epoch start = astro::Epoch::from_tai_ns(825'681'600'000'000'000LL);
+  for (const double altitude_m : {400e3, 600e3}) {
+    astro::KeplerianElements elements;
+    elements.semi_major_axis_m = 6378137.0 + altitude_m;
+    elements.eccentricity = 0.001;
+    elements.inclination_rad = 0.9;
+    elements.raan_rad = 0.3;
+    elements.arg_periapsis_rad = 0.5;
+    elements.true_anomaly_rad = 0.2;
+    const astro::Vector6d rv = astro::cartesian_from_keplerian(elements);
+    const astro::CartesianState state{start, rv.head<3>(), rv.tail<3>()};
+    for (const double span_s : {21600.0, 86400.0}) {
+      const astro::Epoch end = start.plus_seconds(span_s);
+      const astro::CartesianState reference =
+          astro::Propagator(model, tight).propagate_to(state, end);
+      const astro::CartesianState got =
+          astro::Propagator(model, config.integrator).propagate_to(state, end);
+      EXPECT_LT((got.position_m - reference.position_m).norm(), 1e-2)
+          << altitude_m / 1e3 << " km over " << span_s / 3600.0 << " h";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace argus::pipeline
