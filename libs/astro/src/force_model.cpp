@@ -53,6 +53,7 @@ CompositeForceModel::CompositeForceModel(std::vector<std::shared_ptr<const Force
   for (const auto& term : terms_) {
     switching_count_ += term->switching_function_count();
     harmonic_degree_ = std::max(harmonic_degree_, term->harmonic_degree());
+    velocity_partials_ = velocity_partials_ || term->partials_depend_on_velocity();
   }
 }
 
@@ -141,6 +142,9 @@ class ApproximatePartialsModel final : public ForceModel {
   }
   int switching_function_count() const override { return exact_->switching_function_count(); }
   int harmonic_degree() const override { return exact_->harmonic_degree(); }
+  bool partials_depend_on_velocity() const override {
+    return approximate_->partials_depend_on_velocity();
+  }
   void switching_functions(Epoch t, const Eigen::Vector3d& position_m,
                            const Eigen::Vector3d& velocity_mps,
                            std::vector<double>& values) const override {

@@ -93,7 +93,10 @@ inline Matrix6d unpack_stm(const Vector42d& y) {
 struct StateStmRhs {
   const ForceModel& force_model;
   SegmentClock clock;
-  StateStmRhs(const ForceModel& model, Epoch origin) : force_model(model), clock{origin} {}
+  StateStmRhs(const ForceModel& model, Epoch origin)
+      : force_model(model),
+        clock{origin},
+        velocity_partials_(model.partials_depend_on_velocity()) {}
   void operator()(double t, const Vector42d& y, Vector42d& dydt) {
     const Epoch epoch = clock.at(t);
     const Eigen::Vector3d r = y.segment<3>(0);
@@ -118,8 +121,13 @@ struct StateStmRhs {
     const Eigen::Map<const Matrix6d> phi(y.data() + 6);
     Eigen::Map<Matrix6d> dphi(dydt.data() + 6);
     dphi.topRows<3>() = phi.bottomRows<3>();
-    dphi.bottomRows<3>() = da_dr_ * phi.topRows<3>() + da_dv_ * phi.bottomRows<3>();
+    if (velocity_partials_) {
+      dphi.bottomRows<3>() = da_dr_ * phi.topRows<3>() + da_dv_ * phi.bottomRows<3>();
+    } else {
+      dphi.bottomRows<3>() = da_dr_ * phi.topRows<3>();  // da/dv = 0: gravity alone
+    }
   }
+  bool velocity_partials_;  // ForceModel::partials_depend_on_velocity
   // The partials of the last evaluation.
   Eigen::Matrix3d da_dr_ = Eigen::Matrix3d::Zero();
   Eigen::Matrix3d da_dv_ = Eigen::Matrix3d::Zero();

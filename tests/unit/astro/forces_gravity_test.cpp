@@ -164,6 +164,25 @@ TEST(ApproximatePartials, AccelerationFromOneModelPartialsFromTheOther) {
   EXPECT_THROW(with_approximate_partials(nullptr, j2), std::invalid_argument);
 }
 
+// partials_depend_on_velocity lets the variational equations skip d(a)/d(v) Phi_v: true as
+// soon as a term's partials may depend on the velocity (drag), and then da/dv is not zero;
+// false for gravity alone, whose da/dv is zero; the approximate-partials model says what its
+// partials' model says.
+TEST(ForceModelPartials, SayWhetherTheyDependOnTheVelocity) {
+  const auto leo = make_force_model(ForceModelPreset::Leo);  // drag among its terms
+  const auto j2 = make_force_model(ForceModelPreset::J2);
+  EXPECT_TRUE(leo->partials_depend_on_velocity());
+  EXPECT_FALSE(j2->partials_depend_on_velocity());
+  EXPECT_FALSE(make_force_model(ForceModelPreset::TwoBody)->partials_depend_on_velocity());
+  EXPECT_FALSE(with_approximate_partials(leo, j2)->partials_depend_on_velocity());
+  EXPECT_TRUE(with_approximate_partials(j2, leo)->partials_depend_on_velocity());
+  Eigen::Matrix3d dr, dv;
+  leo->partials(kTestEpoch, kSamplePosition, kSampleVelocity, dr, dv);
+  EXPECT_GT(dv.norm(), 0.0);
+  j2->partials(kTestEpoch, kSamplePosition, kSampleVelocity, dr, dv);
+  EXPECT_EQ(dv, Eigen::Matrix3d::Zero());
+}
+
 TEST(ForceModelPreset, ParsesAndPrints) {
   for (const auto preset : {ForceModelPreset::TwoBody, ForceModelPreset::J2, ForceModelPreset::Leo,
                             ForceModelPreset::Geo}) {

@@ -16,6 +16,7 @@ class J2Gravity final : public ForceModel {
  public:
   std::string_view name() const override { return "j2"; }
   int harmonic_degree() const override { return 2; }
+  bool partials_depend_on_velocity() const override { return false; }
 
   // a = k [x (1/r^5 - 5 z^2/r^7), y (1/r^5 - 5 z^2/r^7), z (3/r^5 - 5 z^2/r^7)],
   // k = -3/2 J2 mu Re^2: the gradient of U = -mu J2 Re^2 / r^3 * P2(z/r)

@@ -10,6 +10,7 @@ namespace {
 class PointMassGravity final : public ForceModel {
  public:
   std::string_view name() const override { return "point-mass"; }
+  bool partials_depend_on_velocity() const override { return false; }
 
   // a = -mu r / |r|^3 (Montenbruck & Gill, Satellite Orbits, eq. 3.2 for a single body).
   Eigen::Vector3d acceleration(Epoch, const Eigen::Vector3d& position_m,

@@ -573,6 +573,7 @@ class SphericalHarmonicGravity final : public ForceModel {
 
   std::string_view name() const override { return name_; }
   int harmonic_degree() const override { return field_.degree; }
+  bool partials_depend_on_velocity() const override { return false; }
 
   Eigen::Vector3d acceleration(Epoch t, const Eigen::Vector3d& position_m,
                                const Eigen::Vector3d&) const override {

@@ -38,6 +38,7 @@ class ThirdBodyGravity final : public ForceModel {
   ThirdBodyGravity(std::string_view name, double mu, Ephemeris ephemeris)
       : name_(name), mu_(mu), ephemeris_(ephemeris) {}
   std::string_view name() const override { return name_; }
+  bool partials_depend_on_velocity() const override { return false; }
   // The indirect term s/|s|^3 comes with the interpolated ephemeris, computed once per epoch.
   Eigen::Vector3d acceleration(Epoch t, const Eigen::Vector3d& position_m,
                                const Eigen::Vector3d&) const override {

@@ -61,6 +61,9 @@ class ForceModel {
   // without one). Along an orbit a degree-n field varies at up to about n times the orbital
   // frequency, which is what the fixed step of the multistep integrator must resolve.
   virtual int harmonic_degree() const { return 0; }
+  // Whether partials() may give a nonzero d(acceleration)/d(velocity). false lets the
+  // variational equations skip that product (gravity terms); default true.
+  virtual bool partials_depend_on_velocity() const { return true; }
 };
 
 // The sum of several terms.
@@ -82,6 +85,7 @@ class CompositeForceModel final : public ForceModel {
                            const Eigen::Vector3d& velocity_mps,
                            std::vector<double>& values) const override;
   int harmonic_degree() const override { return harmonic_degree_; }
+  bool partials_depend_on_velocity() const override { return velocity_partials_; }
   const std::vector<std::shared_ptr<const ForceModel>>& terms() const { return terms_; }
 
  private:
@@ -89,6 +93,7 @@ class CompositeForceModel final : public ForceModel {
   std::string name_;
   int switching_count_ = 0;
   int harmonic_degree_ = 0;
+  bool velocity_partials_ = false;
 };
 
 // A model whose acceleration is `exact`'s and whose partials (the variational equations' matrix)
