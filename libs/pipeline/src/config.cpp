@@ -213,6 +213,7 @@ void parse_tle(const YAML::Node& node, maneuver::TleJumpSettings& tle) {
 astro::IntegratorSettings pipeline_integrator_defaults() {
   astro::IntegratorSettings settings;
   settings.relative_tolerance = 1e-10;
+  settings.multistep_stm_order = 7;
   return settings;
 }
 

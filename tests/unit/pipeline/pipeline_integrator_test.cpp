@@ -2,6 +2,8 @@
 // tolerance looser than the astro default, held to what the pipeline needs from a prediction.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "argus/astro/elements.hpp"
 #include "argus/astro/force_model.hpp"
 #include "argus/astro/propagator.hpp"
@@ -9,6 +11,30 @@
 
 namespace argus::pipeline {
 namespace {
+
+const astro::Epoch kStart = astro::Epoch::from_tai_ns(825'681'600'000'000'000LL);
+
+// A near-circular LEO state at kStart, `altitude_m` above the equatorial radius.
+astro::CartesianState leo_state(double altitude_m) {
+  astro::KeplerianElements elements;
+  elements.semi_major_axis_m = 6378137.0 + altitude_m;
+  elements.eccentricity = 0.001;
+  elements.inclination_rad = 0.9;
+  elements.raan_rad = 0.3;
+  elements.arg_periapsis_rad = 0.5;
+  elements.true_anomaly_rad = 0.2;
+  const astro::Vector6d rv = astro::cartesian_from_keplerian(elements);
+  return {kStart, rv.head<3>(), rv.tail<3>()};
+}
+
+// DOP853 at 1e-14: the reference.
+astro::IntegratorSettings tight_settings() {
+  astro::IntegratorSettings tight;
+  tight.method = astro::IntegrationMethod::Dop853;
+  tight.relative_tolerance = 1e-14;
+  tight.absolute_tolerance = 1e-10;
+  return tight;
+}
 
 // A 6-hour gap (the OD cadence of the e2e bench) and a day, on 400 and 600 km near-circular
 // orbits with the Leo preset, against DOP853 at 1e-14: within a centimetre (measured: 3e-4 m
@@ -19,24 +45,13 @@ TEST(PipelineIntegrator, DefaultsPredictWithinACentimetre) {
   EXPECT_EQ(config.integrator.relative_tolerance,
             pipeline_integrator_defaults().relative_tolerance);
   ASSERT_GT(config.integrator.relative_tolerance, astro::IntegratorSettings{}.relative_tolerance);
+  ASSERT_LT(config.integrator.multistep_stm_order, astro::IntegratorSettings{}.multistep_stm_order);
   const auto model = astro::make_force_model(astro::ForceModelPreset::Leo);
-  astro::IntegratorSettings tight;
-  tight.method = astro::IntegrationMethod::Dop853;
-  tight.relative_tolerance = 1e-14;
-  tight.absolute_tolerance = 1e-10;
-  const astro::Epoch start = astro::Epoch::from_tai_ns(825'681'600'000'000'000LL);
+  const astro::IntegratorSettings tight = tight_settings();
   for (const double altitude_m : {400e3, 600e3}) {
-    astro::KeplerianElements elements;
-    elements.semi_major_axis_m = 6378137.0 + altitude_m;
-    elements.eccentricity = 0.001;
-    elements.inclination_rad = 0.9;
-    elements.raan_rad = 0.3;
-    elements.arg_periapsis_rad = 0.5;
-    elements.true_anomaly_rad = 0.2;
-    const astro::Vector6d rv = astro::cartesian_from_keplerian(elements);
-    const astro::CartesianState state{start, rv.head<3>(), rv.tail<3>()};
+    const astro::CartesianState state = leo_state(altitude_m);
     for (const double span_s : {21600.0, 86400.0}) {
-      const astro::Epoch end = start.plus_seconds(span_s);
+      const astro::Epoch end = kStart.plus_seconds(span_s);
       const astro::CartesianState reference =
           astro::Propagator(model, tight).propagate_to(state, end);
       const astro::CartesianState got =
@@ -44,6 +59,31 @@ TEST(PipelineIntegrator, DefaultsPredictWithinACentimetre) {
       EXPECT_LT((got.position_m - reference.position_m).norm(), 1e-2)
           << altitude_m / 1e3 << " km over " << span_s / 3600.0 << " h";
     }
+  }
+}
+
+// The STM the detector carries covariances with (point-mass + J2 partials, the pipeline's
+// STM order 7, tolerance 1e-10) against DOP853 at 1e-14 with the same model, over a day and
+// the 10-day longest gap of a 400 km orbit: far below the 1e-3 the J2 partials themselves
+// leave out. Measured (largest element, relative): 1e-7 and 3e-6; order 6 gives 3e-6 and
+// 3e-4, order 9 6e-10 and 2e-8.
+TEST(PipelineIntegrator, StmOfTheDetectorStaysWellBelowItsPartialsError) {
+  const PipelineConfig config;
+  const auto model =
+      astro::with_approximate_partials(astro::make_force_model(astro::ForceModelPreset::Leo),
+                                       astro::make_force_model(astro::ForceModelPreset::J2));
+  const astro::IntegratorSettings tight = tight_settings();
+  const astro::CartesianState state = leo_state(400e3);
+  for (const double span_s : {86400.0, 10 * 86400.0}) {
+    const astro::Epoch end = kStart.plus_seconds(span_s);
+    const astro::Matrix6d reference =
+        astro::Propagator(model, tight).propagate_with_stm(state, end).stm;
+    const astro::Matrix6d got =
+        astro::Propagator(model, config.integrator).propagate_with_stm(state, end).stm;
+    const double relative =
+        (got - reference).cwiseAbs().maxCoeff() / reference.cwiseAbs().maxCoeff();
+    std::printf("STM over %.0f d: %.1e relative\n", span_s / 86400.0, relative);
+    EXPECT_LT(relative, 1e-4) << span_s / 86400.0 << " days";
   }
 }
 
