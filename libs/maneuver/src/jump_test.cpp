@@ -236,10 +236,19 @@ astro::Matrix6d unmodelled_acceleration_noise(const astro::CartesianState& start
   return gamma * variance.asDiagonal() * gamma.transpose();
 }
 
+astro::IntegratorSettings approximate_stm_integrator(astro::IntegratorSettings settings) {
+  settings.multistep_order = 12;
+  settings.multistep_stm_order = 12;
+  settings.relative_tolerance = std::max(settings.relative_tolerance, 1e-7);
+  return settings;
+}
+
 JumpDetector::JumpDetector(StatisticalTestSettings settings, astro::IntegratorSettings integrator)
     : settings_(settings),
       integrator_(integrator),
-      threshold_chi2_(chi_square_quantile_upper(settings.false_alarm_probability, 6)) {}
+      threshold_chi2_(chi_square_quantile_upper(settings.false_alarm_probability, 6)),
+      stm_propagator_(astro::make_force_model(astro::ForceModelPreset::J2),
+                      approximate_stm_integrator(integrator)) {}
 
 astro::Matrix6d JumpDetector::od_covariance(const OdSample& od) const {
   if (od.covariance) {
@@ -280,7 +289,19 @@ Prediction JumpDetector::predict(const OdSample& from, astro::Epoch to) const {
   Prediction prediction;
   prediction.regime = classify_regime(from.state);
   prediction.force_model = settings_.force_model.value_or(regime_force_model(prediction.regime));
-  const astro::StateWithStm propagated = propagator_for(from).propagate_with_stm(from.state, to);
+  const astro::Propagator& propagator = propagator_for(from);
+  astro::StateWithStm propagated;
+  if (settings_.approximate_stm && prediction.force_model != astro::ForceModelPreset::TwoBody &&
+      prediction.force_model != astro::ForceModelPreset::J2) {
+    // The state with the full model, the STM from point mass + J2 along its own trajectory:
+    // two propagations, of which the STM's is cheap (J2 costs nanoseconds, and its step is the
+    // longer one of a degree-8 field), instead of 36 variational equations carried on every
+    // step of the full model's (see StatisticalTestSettings::approximate_stm).
+    propagated.state = propagator.propagate_to(from.state, to);
+    propagated.stm = stm_propagator_.propagate_with_stm(from.state, to).stm;
+  } else {
+    propagated = propagator.propagate_with_stm(from.state, to);
+  }
   prediction.state = propagated.state;
   prediction.stm = propagated.stm;
   prediction.process_noise = unmodelled_acceleration_noise(

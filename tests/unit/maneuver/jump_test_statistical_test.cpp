@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "argus/astro/elements.hpp"
@@ -173,6 +174,9 @@ TEST(JumpDetector, ApproximateStmChangesTheLeoPredictionNegligibly) {
   const Prediction e = exact_detector.predict(from, to);
   EXPECT_EQ(a.state.position_m, e.state.position_m);
   EXPECT_EQ(a.state.velocity_mps, e.state.velocity_mps);
+  std::printf("approximate STM: %.1e of the STM, %.1e of the covariance\n",
+              (a.stm - e.stm).norm() / e.stm.norm(),
+              (a.covariance - e.covariance).norm() / e.covariance.norm());
   EXPECT_LT((a.stm - e.stm).norm() / e.stm.norm(), 3e-3);
   EXPECT_LT((a.covariance - e.covariance).norm() / e.covariance.norm(), 0.02);
   // A new OD 3 sigma off along-track: the two tests' distances agree to 1 %.
@@ -183,6 +187,7 @@ TEST(JumpDetector, ApproximateStmChangesTheLeoPredictionNegligibly) {
   const OdSample new_od{observed, covariance, {}, {}};
   const double da = approximate_detector.test(a, new_od).distance;
   const double de = exact_detector.test(e, new_od).distance;
+  std::printf("distances: %.4f approximate, %.4f exact\n", da, de);
   EXPECT_NEAR(da, de, 0.01 * de);
 }
 

@@ -7,6 +7,7 @@
 #include "argus/astro/elements.hpp"
 #include "argus/astro/force_model.hpp"
 #include "argus/astro/propagator.hpp"
+#include "argus/maneuver/jump_test.hpp"
 #include "argus/pipeline/config.hpp"
 
 namespace argus::pipeline {
@@ -62,16 +63,16 @@ TEST(PipelineIntegrator, DefaultsPredictWithinACentimetre) {
   }
 }
 
-// The STM the detector carries covariances with (point-mass + J2 partials, the pipeline's
-// STM order 7, tolerance 1e-10) against DOP853 at 1e-14 with the same model, over a day and
-// the 10-day longest gap of a 400 km orbit: far below the 1e-3 the J2 partials themselves
-// leave out. Measured (largest element, relative): 1e-7 and 3e-6; order 6 gives 3e-6 and
-// 3e-4, order 9 6e-10 and 2e-8.
-TEST(PipelineIntegrator, StmOfTheDetectorStaysWellBelowItsPartialsError) {
+// The STM the detector carries covariances with (point mass + J2 along its own trajectory,
+// maneuver::approximate_stm_integrator of the pipeline's settings) against DOP853 at 1e-14 with
+// the same model, over a day and the 10-day longest gap of a 400 km orbit: far below the 1e-4
+// by which that STM differs from the full model's after 6 h (jump_test_statistical_test.cpp).
+// Measured (largest element, relative): 1e-6 and 2e-5.
+TEST(PipelineIntegrator, StmOfTheDetectorStaysWellBelowItsModelError) {
   const PipelineConfig config;
-  const auto model =
-      astro::with_approximate_partials(astro::make_force_model(astro::ForceModelPreset::Leo),
-                                       astro::make_force_model(astro::ForceModelPreset::J2));
+  const auto model = astro::make_force_model(astro::ForceModelPreset::J2);
+  const astro::IntegratorSettings settings =
+      maneuver::approximate_stm_integrator(config.integrator);
   const astro::IntegratorSettings tight = tight_settings();
   const astro::CartesianState state = leo_state(400e3);
   for (const double span_s : {86400.0, 10 * 86400.0}) {
@@ -79,7 +80,7 @@ TEST(PipelineIntegrator, StmOfTheDetectorStaysWellBelowItsPartialsError) {
     const astro::Matrix6d reference =
         astro::Propagator(model, tight).propagate_with_stm(state, end).stm;
     const astro::Matrix6d got =
-        astro::Propagator(model, config.integrator).propagate_with_stm(state, end).stm;
+        astro::Propagator(model, settings).propagate_with_stm(state, end).stm;
     const double relative =
         (got - reference).cwiseAbs().maxCoeff() / reference.cwiseAbs().maxCoeff();
     std::printf("STM over %.0f d: %.1e relative\n", span_s / 86400.0, relative);

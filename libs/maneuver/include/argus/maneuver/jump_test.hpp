@@ -132,12 +132,16 @@ struct StatisticalTestSettings {
   double false_alarm_probability = 1e-4;
   // The dynamics of the prediction; nullopt: the regime's (regime_force_model).
   std::optional<astro::ForceModelPreset> force_model;
-  // The STM that carries the covariance from the variational equations of point mass + J2
-  // (astro::with_approximate_partials); the predicted state always uses the full model. The
-  // full model's partials cost most of a LEO prediction (the 12x12 field's, numerically
-  // differentiated drag, Sun and Moon), while what they add is about 1e-3 of the STM and 1 % of
-  // the predicted covariance after 6 h in LEO, moving a Mahalanobis distance by about half a
-  // percent (jump_test_statistical_test.cpp measures it).
+  // The STM that carries the covariance: true, that of point mass + J2, integrated along its
+  // own trajectory from the prior OD, beside the full model's propagation of the state (which
+  // the predicted state always is); false, the full model's variational equations. The full
+  // model's partials cost most of a LEO prediction (the 12x12 field's, numerically
+  // differentiated drag, Sun and Moon), and even the J2 partials carried on every step of the
+  // full model's propagation cost a fifth of it, while what the full partials add is about
+  // 1e-3 of the STM and 1 % of the predicted covariance after 6 h in LEO, moving a Mahalanobis
+  // distance by about half a percent (jump_test_statistical_test.cpp measures it). The J2
+  // trajectory drifts from the full one by kilometres at most over the gap, which changes its
+  // STM by ~3 dr / r ~ 1e-3 as well.
   bool approximate_stm = true;
   std::array<RegimeNoise, 4> regimes = {
       default_regime_noise(OrbitRegime::Leo), default_regime_noise(OrbitRegime::Meo),
@@ -177,6 +181,17 @@ astro::Matrix6d unmodelled_acceleration_noise(const astro::CartesianState& start
                                               const astro::Matrix6d& stm, double gap_s,
                                               const Eigen::Vector3d& accel_sigma_rtn_mps2);
 
+// The integrator of the approximate STM (StatisticalTestSettings::approximate_stm): `settings`
+// (the detector's) with multistep order 12 for the state and the STM and a relative tolerance of
+// at least 1e-7. Why: the point-mass + J2 STM is itself 1e-4 from the full model's after 6 h in
+// LEO, so its integration need only be well below that, and at 1e-7 the Stormer-Cowell step is
+// ~2.4x the one at 1e-12 (tolerance^(1/13)): the J2 propagation with its STM then costs a
+// third of the full model's propagation of the state (callgrind, `argus detect`, LEO). Measured
+// on a 400 km orbit against DOP853 at 1e-14 (largest element, relative):
+// 1e-6 over a day, 2e-5 over the 10-day longest gap (10 days at order 10 and 1e-8: 5e-5; at
+// order 12 and 1e-6: 1.2e-4).
+astro::IntegratorSettings approximate_stm_integrator(astro::IntegratorSettings settings);
+
 // The statistical test with its own prediction. Thread-safe: propagators are built per
 // (force model, ballistic coefficients) once and cached behind a mutex.
 class JumpDetector {
@@ -205,6 +220,7 @@ class JumpDetector {
   double threshold_chi2_ = 0.0;
   mutable std::mutex mutex_;
   mutable std::map<PropagatorKey, std::unique_ptr<astro::Propagator>> propagators_;
+  astro::Propagator stm_propagator_;  // point mass + J2: the approximate STM
 };
 
 }  // namespace argus::maneuver
