@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <memory>
 
 #include "argus/astro/elements.hpp"
 #include "argus/astro/force_model.hpp"
@@ -35,6 +36,18 @@ astro::IntegratorSettings tight_settings() {
   tight.relative_tolerance = 1e-14;
   tight.absolute_tolerance = 1e-10;
   return tight;
+}
+
+// The largest element of `settings`' STM of `model` over `span_s` from a 400 km orbit, relative
+// to the largest of DOP853's at 1e-14.
+double stm_error(const std::shared_ptr<const astro::ForceModel>& model,
+                 const astro::IntegratorSettings& settings, double span_s) {
+  const astro::CartesianState state = leo_state(400e3);
+  const astro::Epoch end = kStart.plus_seconds(span_s);
+  const astro::Matrix6d reference =
+      astro::Propagator(model, tight_settings()).propagate_with_stm(state, end).stm;
+  const astro::Matrix6d got = astro::Propagator(model, settings).propagate_with_stm(state, end).stm;
+  return (got - reference).cwiseAbs().maxCoeff() / reference.cwiseAbs().maxCoeff();
 }
 
 // A 6-hour gap (the OD cadence of the e2e bench) and a day, on 400 and 600 km near-circular
@@ -73,17 +86,26 @@ TEST(PipelineIntegrator, StmOfTheDetectorStaysWellBelowItsModelError) {
   const auto model = astro::make_force_model(astro::ForceModelPreset::J2);
   const astro::IntegratorSettings settings =
       maneuver::approximate_stm_integrator(config.integrator);
-  const astro::IntegratorSettings tight = tight_settings();
-  const astro::CartesianState state = leo_state(400e3);
   for (const double span_s : {86400.0, 10 * 86400.0}) {
-    const astro::Epoch end = kStart.plus_seconds(span_s);
-    const astro::Matrix6d reference =
-        astro::Propagator(model, tight).propagate_with_stm(state, end).stm;
-    const astro::Matrix6d got =
-        astro::Propagator(model, settings).propagate_with_stm(state, end).stm;
-    const double relative =
-        (got - reference).cwiseAbs().maxCoeff() / reference.cwiseAbs().maxCoeff();
+    const double relative = stm_error(model, settings, span_s);
     std::printf("STM over %.0f d: %.1e relative\n", span_s / 86400.0, relative);
+    EXPECT_LT(relative, 1e-4) << span_s / 86400.0 << " days";
+  }
+}
+
+// The STM of the full model's propagations at the pipeline's settings (multistep STM order 7,
+// 1e-10), with the point-mass + J2 partials the refinement and the first guesses take, against
+// DOP853 at 1e-14 with the same model: over a day and the 10-day longest gap of a 400 km orbit,
+// far below the 1e-3 those partials leave out. Measured: 1e-7 and 3e-6 (order 6 gives 3e-6
+// and 3e-4, order 9 6e-10 and 2e-8).
+TEST(PipelineIntegrator, FullModelStmAtOrderSevenStaysWellBelowItsPartialsError) {
+  const PipelineConfig config;
+  const auto model =
+      astro::with_approximate_partials(astro::make_force_model(astro::ForceModelPreset::Leo),
+                                       astro::make_force_model(astro::ForceModelPreset::J2));
+  for (const double span_s : {86400.0, 10 * 86400.0}) {
+    const double relative = stm_error(model, config.integrator, span_s);
+    std::printf("full-model STM over %.0f d: %.1e relative\n", span_s / 86400.0, relative);
     EXPECT_LT(relative, 1e-4) << span_s / 86400.0 << " days";
   }
 }

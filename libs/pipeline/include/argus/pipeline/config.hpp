@@ -24,10 +24,12 @@ namespace argus::pipeline {
 // 1e-14: 6 h 3e-4 and 2e-4 m (1e-12: 1e-4, 8e-5), one day 1.4e-3 and 9e-5 m (1e-12: 4e-4,
 // 3e-4); 3e-10 would reach 0.4 m in a day as the 12x12 field stops being resolved. With J2
 // alone (a longer step: the step resolves degree 8 at least) 6 h come within 2 cm.
-// The STM's multistep order is 7 instead of 9: its error at 1e-10 (1e-7 relative over a day,
-// 3e-6 over the 10-day longest gap; order 6 would reach 3e-4) stays far below that of the
-// point-mass + J2 partials the detector's STM uses (1e-3; StatisticalTestSettings::
-// approximate_stm), and the STM's history sums cost 2/9 less.
+// The STM's multistep order is 7 instead of 9, for the STMs of the full model's propagations
+// (the refinement's Jacobians, the first guesses, and the detector with approximate_stm off):
+// at 1e-10 within 1e-7 of DOP853 over a day and 3e-6 over the 10-day longest gap (order 6
+// would reach 3e-4), which Jacobians through point-mass + J2 partials (1e-3 from the full
+// model's) do not notice; the STM's history sums cost 2/9 less. The detector's own STM has its
+// integrator (maneuver::approximate_stm_integrator).
 astro::IntegratorSettings pipeline_integrator_defaults();
 
 struct PipelineConfig {
