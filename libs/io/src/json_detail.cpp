@@ -1,10 +1,13 @@
 #include "json_detail.hpp"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
+#include <string_view>
 #include <system_error>
 
 #include "argus/io/records.hpp"
@@ -205,6 +208,124 @@ std::string type_name(const json& value) {
   return value.type_name();
 }
 
+// The shortest decimal that reads back as a finite double, as Decimal holds it (no leading
+// zeros, "0" for zero), but on the stack: 15 to 17 digits do not fit a std::string's small
+// buffer, and the JSON Lines writers format tens of numbers per record (an allocation each,
+// and three more string copies on the way to the text, were most of writing a record).
+struct ShortestDigits {
+  bool negative = false;
+  std::array<char, 24> digits{};
+  std::size_t count = 0;
+  std::int64_t exponent = 0;
+  std::string_view view() const { return {digits.data(), count}; }
+  bool zero() const { return count == 1 && digits[0] == '0'; }
+};
+
+ShortestDigits shortest_digits(double value) {
+  // Shortest round-trip digits (C++17 std::to_chars without precision), scientific form
+  // "-d.ddde+XX": at most 17 significant digits.
+  std::array<char, 64> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value,
+                                    std::chars_format::scientific);
+  if (!std::isfinite(value)) {
+    throw std::invalid_argument("not a finite number: " + std::string(buffer.data(), result.ptr));
+  }
+  ShortestDigits d;
+  const char* p = buffer.data();
+  if (*p == '-') {
+    d.negative = true;
+    ++p;
+  }
+  std::int64_t fraction_digits = 0;
+  bool seen_point = false;
+  for (; p < result.ptr && *p != 'e'; ++p) {
+    if (*p == '.') {
+      seen_point = true;
+      continue;
+    }
+    if (!(d.count == 0 && *p == '0')) d.digits[d.count++] = *p;
+    if (seen_point) ++fraction_digits;
+  }
+  int exponent10 = 0;
+  if (p < result.ptr) {
+    ++p;  // 'e'
+    if (p < result.ptr && *p == '+') ++p;
+    std::from_chars(p, result.ptr, exponent10);
+  }
+  if (d.count == 0) {
+    d.digits[0] = '0';
+    d.count = 1;
+  } else {
+    d.exponent = exponent10 - fraction_digits;
+  }
+  return d;
+}
+
+// JSON number text of negative, digits x 10^exponent (digits canonical, "0" for zero): plain
+// notation for everyday magnitudes, always with a '.' or an exponent so that readers see a
+// floating-point number. Decimal::to_json_text and the writers' fast path share it.
+void append_json_number_text(std::string& out, bool negative, std::string_view digits,
+                             std::int64_t exponent) {
+  if (negative) out += '-';
+  if (digits == "0") {
+    out += "0.0";
+    return;
+  }
+  const auto count = static_cast<std::int64_t>(digits.size());
+  const std::int64_t integer_digits = count + exponent;  // digits left of the decimal point
+  if (exponent >= 0 && integer_digits <= 21) {
+    out += digits;
+    out.append(static_cast<std::size_t>(exponent), '0');
+    out += ".0";
+  } else if (exponent < 0 && integer_digits > 0) {
+    const auto split = static_cast<std::size_t>(integer_digits);
+    out += digits.substr(0, split);
+    out += '.';
+    out += digits.substr(split);
+  } else if (integer_digits <= 0 && integer_digits > -6) {
+    out += "0.";
+    out.append(static_cast<std::size_t>(-integer_digits), '0');
+    out += digits;
+  } else {
+    out += digits[0];
+    if (count > 1) {
+      out += '.';
+      out += digits.substr(1);
+    }
+    out += 'e';
+    out += std::to_string(integer_digits - 1);
+  }
+}
+
+// The double nearest negative, digits x 10^exponent; nullopt when it overflows or underflows.
+std::optional<double> nearest_double(bool negative, std::string_view digits,
+                                     std::int64_t exponent) {
+  std::array<char, 64> text{};
+  std::size_t n = 0;
+  if (negative) text[n++] = '-';
+  if (digits.size() + 24 > text.size()) {
+    // Longer than any shortest form (only a Decimal read from text gets here).
+    std::string long_text =
+        std::string(negative ? "-" : "") + std::string(digits) + "e" + std::to_string(exponent);
+    double value = 0.0;
+    const auto [end, ec] =
+        std::from_chars(long_text.data(), long_text.data() + long_text.size(), value);
+    if (ec != std::errc() || end != long_text.data() + long_text.size()) return std::nullopt;
+    return value;
+  }
+  digits.copy(text.data() + n, digits.size());
+  n += digits.size();
+  text[n++] = 'e';
+  const auto written = std::to_chars(text.data() + n, text.data() + text.size(), exponent);
+  double value = 0.0;
+  // std::from_chars rounds correctly (to nearest) and, unlike strtod, ignores the locale.
+  const auto [end, ec] = std::from_chars(text.data(), written.ptr, value);
+  if (ec != std::errc() || end != written.ptr) {
+    return std::nullopt;  // overflow or underflow
+  }
+  return value;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -273,16 +394,12 @@ std::optional<Decimal> Decimal::from_text(std::string_view text) {
 }
 
 Decimal Decimal::from_double(double value) {
-  // Shortest round-trip digits (C++17 std::to_chars without precision), scientific form
-  // "d.ddde+XX", which from_text reads.
-  char buffer[64];
-  const auto result =
-      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::scientific);
-  auto decimal = from_text(std::string_view(buffer, static_cast<std::size_t>(result.ptr - buffer)));
-  if (!decimal) {
-    throw std::invalid_argument("not a finite number: " + std::string(buffer, result.ptr));
-  }
-  return *decimal;
+  const ShortestDigits shortest = shortest_digits(value);
+  Decimal d;
+  d.negative = shortest.negative;
+  d.digits = std::string(shortest.view());
+  d.exponent = shortest.exponent;
+  return d;
 }
 
 Decimal Decimal::from_integer(std::int64_t value) {
@@ -310,52 +427,12 @@ Decimal Decimal::shifted(int powers_of_ten) const {
 }
 
 std::optional<double> Decimal::to_double() const {
-  std::string text;
-  text.reserve(digits.size() + 24);
-  if (negative) {
-    text += '-';
-  }
-  text += digits;
-  text += 'e';
-  text += std::to_string(exponent);
-  double value = 0.0;
-  // std::from_chars rounds correctly (to nearest) and, unlike strtod, ignores the locale.
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc() || end != text.data() + text.size()) {
-    return std::nullopt;  // overflow or underflow
-  }
-  return value;
+  return nearest_double(negative, digits, exponent);
 }
 
 std::string Decimal::to_json_text() const {
-  std::string out = negative ? "-" : "";
-  if (digits == "0") {
-    return out + "0.0";
-  }
-  const auto count = static_cast<std::int64_t>(digits.size());
-  const std::int64_t integer_digits = count + exponent;  // digits left of the decimal point
-  if (exponent >= 0 && integer_digits <= 21) {
-    out += digits;
-    out.append(static_cast<std::size_t>(exponent), '0');
-    out += ".0";
-  } else if (exponent < 0 && integer_digits > 0) {
-    const auto split = static_cast<std::size_t>(integer_digits);
-    out += digits.substr(0, split);
-    out += '.';
-    out += digits.substr(split);
-  } else if (integer_digits <= 0 && integer_digits > -6) {
-    out += "0.";
-    out.append(static_cast<std::size_t>(-integer_digits), '0');
-    out += digits;
-  } else {
-    out += digits[0];
-    if (count > 1) {
-      out += '.';
-      out += digits.substr(1);
-    }
-    out += 'e';
-    out += std::to_string(integer_digits - 1);
-  }
+  std::string out;
+  append_json_number_text(out, negative, digits, exponent);
   return out;
 }
 
@@ -363,7 +440,9 @@ double scale_exact(double value, int powers_of_ten) {
   if (!std::isfinite(value)) {
     return value;
   }
-  const auto scaled = Decimal::from_double(value).shifted(powers_of_ten).to_double();
+  const ShortestDigits shortest = shortest_digits(value);
+  const auto scaled = nearest_double(shortest.negative, shortest.view(),
+                                     shortest.zero() ? 0 : shortest.exponent + powers_of_ten);
   // Out of double range: the plain product gives the right infinity or (sub)normal tail.
   return scaled ? *scaled : value * std::pow(10.0, powers_of_ten);
 }
@@ -711,7 +790,9 @@ void JsonLineWriter::scaled(double si_value, int powers_of_ten) {
                                 "\"");
   }
   before_value();
-  out_ += Decimal::from_double(si_value).shifted(-powers_of_ten).to_json_text();
+  const ShortestDigits shortest = shortest_digits(si_value);
+  append_json_number_text(out_, shortest.negative, shortest.view(),
+                          shortest.zero() ? 0 : shortest.exponent - powers_of_ten);
 }
 
 void JsonLineWriter::vector3(const Eigen::Vector3d& value, int powers_of_ten) {
