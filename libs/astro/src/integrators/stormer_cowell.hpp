@@ -1,9 +1,9 @@
 #pragma once
 // A fixed-step Stormer-Cowell / Adams predictor-corrector (PECE, or PEC with a linearized final
-// evaluation: see below) for y = (r, v) blocks, the
-// multistep family that space-surveillance propagators have long used for catalog work
-// (Gauss-Jackson is its summed form; Berry & Healy, "Implementation of Gauss-Jackson
-// integration for orbit propagation", J. Astronaut. Sci. 52, 2004).
+// evaluation: see below) for y = (r, v) blocks, the multistep family that space-surveillance
+// propagators have long used for catalog work (Gauss-Jackson is its summed form; Berry & Healy,
+// "Implementation of Gauss-Jackson integration for orbit propagation", J. Astronaut. Sci. 52,
+// 2004).
 //
 // Why here: on a near-circular orbit the steps of an adaptive Runge-Kutta method stay the same
 // size anyway, and DOP853 pays 12 force evaluations per step where this pays 1 (at the
