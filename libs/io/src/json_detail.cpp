@@ -243,13 +243,19 @@ ShortestDigits shortest_digits(double value) {
       seen_point = true;
       continue;
     }
-    if (!(d.count == 0 && *p == '0')) d.digits[d.count++] = *p;
-    if (seen_point) ++fraction_digits;
+    if (!(d.count == 0 && *p == '0')) {
+      d.digits[d.count++] = *p;
+    }
+    if (seen_point) {
+      ++fraction_digits;
+    }
   }
   int exponent10 = 0;
   if (p < result.ptr) {
     ++p;  // 'e'
-    if (p < result.ptr && *p == '+') ++p;
+    if (p < result.ptr && *p == '+') {
+      ++p;
+    }
     std::from_chars(p, result.ptr, exponent10);
   }
   if (d.count == 0) {
@@ -266,7 +272,9 @@ ShortestDigits shortest_digits(double value) {
 // floating-point number. Decimal::to_json_text and the writers' fast path share it.
 void append_json_number_text(std::string& out, bool negative, std::string_view digits,
                              std::int64_t exponent) {
-  if (negative) out += '-';
+  if (negative) {
+    out += '-';
+  }
   if (digits == "0") {
     out += "0.0";
     return;
@@ -302,7 +310,9 @@ std::optional<double> nearest_double(bool negative, std::string_view digits,
                                      std::int64_t exponent) {
   std::array<char, 64> text{};
   std::size_t n = 0;
-  if (negative) text[n++] = '-';
+  if (negative) {
+    text[n++] = '-';
+  }
   if (digits.size() + 24 > text.size()) {
     // Longer than any shortest form (only a Decimal read from text gets here).
     std::string long_text =
@@ -310,7 +320,9 @@ std::optional<double> nearest_double(bool negative, std::string_view digits,
     double value = 0.0;
     const auto [end, ec] =
         std::from_chars(long_text.data(), long_text.data() + long_text.size(), value);
-    if (ec != std::errc() || end != long_text.data() + long_text.size()) return std::nullopt;
+    if (ec != std::errc() || end != long_text.data() + long_text.size()) {
+      return std::nullopt;
+    }
     return value;
   }
   digits.copy(text.data() + n, digits.size());

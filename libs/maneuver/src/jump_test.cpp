@@ -5,6 +5,7 @@
 #include <limits>
 #include <numeric>
 #include <stdexcept>
+#include <utility>
 
 #include "argus/astro/constants.hpp"
 #include "argus/astro/elements.hpp"
@@ -244,9 +245,9 @@ astro::IntegratorSettings approximate_stm_integrator(astro::IntegratorSettings s
 }
 
 JumpDetector::JumpDetector(StatisticalTestSettings settings, astro::IntegratorSettings integrator)
-    : settings_(settings),
+    : settings_(std::move(settings)),
       integrator_(integrator),
-      threshold_chi2_(chi_square_quantile_upper(settings.false_alarm_probability, 6)),
+      threshold_chi2_(chi_square_quantile_upper(settings_.false_alarm_probability, 6)),
       stm_propagator_(astro::make_force_model(astro::ForceModelPreset::J2),
                       approximate_stm_integrator(integrator)) {}
 
