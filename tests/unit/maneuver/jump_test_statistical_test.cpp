@@ -156,9 +156,10 @@ TEST(JumpDetector, QuietPairIsConsistentAndABurnIsAnInPlaneJump) {
 
 TEST(JumpDetector, ApproximateStmChangesTheLeoPredictionNegligibly) {
   // StatisticalTestSettings::approximate_stm (the default): under the Leo preset the predicted
-  // state is the full model's, bit for bit; the covariance carried by the point-mass + J2 STM
-  // differs from the full STM's by about 1 % after 6 h (measured: STM 1.2e-3, covariance 0.7 %),
-  // which moves a Mahalanobis distance by about half that.
+  // state is the full model's, bit for bit; the point-mass + J2 STM, integrated along its own
+  // trajectory, differs from the full STM after 6 h by 1.2e-4, the covariance it carries by
+  // 2.1e-4, and a 3-sigma distance by 5e-5 (J2 partials along the full trajectory, before:
+  // 1.2e-3, 2.4e-3, 6e-6). The bounds are those of the earlier approximation.
   StatisticalTestSettings approximate;
   approximate.force_model = astro::ForceModelPreset::Leo;
   StatisticalTestSettings exact = approximate;

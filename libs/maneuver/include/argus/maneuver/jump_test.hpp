@@ -133,15 +133,15 @@ struct StatisticalTestSettings {
   // The dynamics of the prediction; nullopt: the regime's (regime_force_model).
   std::optional<astro::ForceModelPreset> force_model;
   // The STM that carries the covariance: true, that of point mass + J2, integrated along its
-  // own trajectory from the prior OD, beside the full model's propagation of the state (which
-  // the predicted state always is); false, the full model's variational equations. The full
-  // model's partials cost most of a LEO prediction (the 12x12 field's, numerically
-  // differentiated drag, Sun and Moon), and even the J2 partials carried on every step of the
-  // full model's propagation cost a fifth of it, while what the full partials add is about
-  // 1e-3 of the STM and 1 % of the predicted covariance after 6 h in LEO, moving a Mahalanobis
-  // distance by about half a percent (jump_test_statistical_test.cpp measures it). The J2
-  // trajectory drifts from the full one by kilometres at most over the gap, which changes its
-  // STM by ~3 dr / r ~ 1e-3 as well.
+  // own trajectory from the prior OD (approximate_stm_integrator), beside the full model's
+  // propagation of the state (which the predicted state always is); false, the full model's
+  // variational equations. The full model's partials cost most of a LEO prediction (the 12x12
+  // field's, numerically differentiated drag, Sun and Moon), and even J2 partials carried on
+  // every step of the full model's propagation cost a fifth of it, while the J2 STM is within
+  // 1.2e-4 of the full one after 6 h at 500 km, its predicted covariance within 2.1e-4, and a
+  // 3-sigma Mahalanobis distance moves by 5e-5 (jump_test_statistical_test.cpp measures it; J2
+  // partials along the full model's trajectory, the previous approximation: 1.2e-3, 2.4e-3 and
+  // 6e-6).
   bool approximate_stm = true;
   std::array<RegimeNoise, 4> regimes = {
       default_regime_noise(OrbitRegime::Leo), default_regime_noise(OrbitRegime::Meo),
