@@ -251,6 +251,12 @@ JumpDetector::JumpDetector(StatisticalTestSettings settings, astro::IntegratorSe
       stm_propagator_(astro::make_force_model(astro::ForceModelPreset::J2),
                       approximate_stm_integrator(integrator)) {}
 
+bool JumpDetector::approximates_stm(astro::ForceModelPreset preset) const {
+  // Two-body and J2 are their own point-mass + J2 approximation.
+  return settings_.approximate_stm && preset != astro::ForceModelPreset::TwoBody &&
+         preset != astro::ForceModelPreset::J2;
+}
+
 astro::Matrix6d JumpDetector::od_covariance(const OdSample& od) const {
   if (od.covariance) {
     return *od.covariance;
@@ -275,8 +281,7 @@ const astro::Propagator& JumpDetector::propagator_for(const OdSample& from) cons
   auto it = propagators_.find(key);
   if (it == propagators_.end()) {
     auto model = astro::make_force_model(preset, astro::ObjectParameters{drag, srp});
-    if (settings_.approximate_stm && preset != astro::ForceModelPreset::TwoBody &&
-        preset != astro::ForceModelPreset::J2) {
+    if (approximates_stm(preset)) {
       model = astro::with_approximate_partials(
           std::move(model), astro::make_force_model(astro::ForceModelPreset::J2));
     }
@@ -292,8 +297,7 @@ Prediction JumpDetector::predict(const OdSample& from, astro::Epoch to) const {
   prediction.force_model = settings_.force_model.value_or(regime_force_model(prediction.regime));
   const astro::Propagator& propagator = propagator_for(from);
   astro::StateWithStm propagated;
-  if (settings_.approximate_stm && prediction.force_model != astro::ForceModelPreset::TwoBody &&
-      prediction.force_model != astro::ForceModelPreset::J2) {
+  if (approximates_stm(prediction.force_model)) {
     // The state with the full model, the STM from point mass + J2 along its own trajectory:
     // two propagations, of which the STM's is cheap (J2 costs nanoseconds, and its step is the
     // longer one of a degree-8 field), instead of 36 variational equations carried on every

@@ -215,6 +215,8 @@ class JumpDetector {
 
  private:
   using PropagatorKey = std::tuple<int, double, double>;  // preset, drag, srp
+  // Whether predictions under `preset` take the point-mass + J2 STM (settings_.approximate_stm).
+  bool approximates_stm(astro::ForceModelPreset preset) const;
   StatisticalTestSettings settings_;
   astro::IntegratorSettings integrator_;
   double threshold_chi2_ = 0.0;
