@@ -305,37 +305,36 @@ void append_json_number_text(std::string& out, bool negative, std::string_view d
   }
 }
 
+// The double `text` reads as, read whole; nullopt when it overflows or underflows.
+std::optional<double> read_double(std::string_view text) {
+  double value = 0.0;
+  // std::from_chars rounds correctly (to nearest) and, unlike strtod, ignores the locale.
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size()) {
+    return std::nullopt;
+  }
+  return value;
+}
+
 // The double nearest negative, digits x 10^exponent; nullopt when it overflows or underflows.
 std::optional<double> nearest_double(bool negative, std::string_view digits,
                                      std::int64_t exponent) {
   std::array<char, 64> text{};
+  if (digits.size() + 24 > text.size()) {
+    // Longer than any shortest form (only a Decimal read from text gets here).
+    return read_double(std::string(negative ? "-" : "") + std::string(digits) + "e" +
+                       std::to_string(exponent));
+  }
   std::size_t n = 0;
   if (negative) {
     text[n++] = '-';
-  }
-  if (digits.size() + 24 > text.size()) {
-    // Longer than any shortest form (only a Decimal read from text gets here).
-    std::string long_text =
-        std::string(negative ? "-" : "") + std::string(digits) + "e" + std::to_string(exponent);
-    double value = 0.0;
-    const auto [end, ec] =
-        std::from_chars(long_text.data(), long_text.data() + long_text.size(), value);
-    if (ec != std::errc() || end != long_text.data() + long_text.size()) {
-      return std::nullopt;
-    }
-    return value;
   }
   digits.copy(text.data() + n, digits.size());
   n += digits.size();
   text[n++] = 'e';
   const auto written = std::to_chars(text.data() + n, text.data() + text.size(), exponent);
-  double value = 0.0;
-  // std::from_chars rounds correctly (to nearest) and, unlike strtod, ignores the locale.
-  const auto [end, ec] = std::from_chars(text.data(), written.ptr, value);
-  if (ec != std::errc() || end != written.ptr) {
-    return std::nullopt;  // overflow or underflow
-  }
-  return value;
+  return read_double(
+      std::string_view(text.data(), static_cast<std::size_t>(written.ptr - text.data())));
 }
 
 }  // namespace
