@@ -258,8 +258,47 @@ void CatalogPipeline::restore_track(Track track) {
   if (!latest_epoch_ || newest > *latest_epoch_) {
     latest_epoch_ = newest;
   }
+  std::optional<std::int64_t> before;
+  if (const auto it = tracks_.find(track.object_id); it != tracks_.end()) {
+    before = pending_epoch_tai_ns(it->second);
+  }
+  reindex_pending(track, before);
   std::string id = track.object_id;
   tracks_.insert_or_assign(std::move(id), std::move(track));
+}
+
+std::optional<std::int64_t> CatalogPipeline::pending_epoch_tai_ns(const Track& track) {
+  if (!track.pending) {
+    return std::nullopt;
+  }
+  return track.pending->jump.od.state.epoch.tai_ns();
+}
+
+void CatalogPipeline::reindex_pending(const Track& track, std::optional<std::int64_t> before) {
+  const auto after = pending_epoch_tai_ns(track);
+  if (before == after) {
+    return;
+  }
+  if (before) {
+    pending_by_epoch_.erase({*before, track.object_id});
+  }
+  if (after) {
+    pending_by_epoch_.emplace(*after, track.object_id);
+  }
+}
+
+std::vector<std::string> CatalogPipeline::pending_ids(std::optional<astro::Epoch> now) const {
+  std::vector<std::string> ids;
+  for (const auto& [epoch_tai_ns, id] : pending_by_epoch_) {
+    // Oldest first: the first that has not timed out ends the expired ones.
+    if (now && !(now->seconds_since(astro::Epoch::from_tai_ns(epoch_tai_ns)) >
+                 config_.pending_timeout_s)) {
+      break;
+    }
+    ids.push_back(id);
+  }
+  std::sort(ids.begin(), ids.end());
+  return ids;
 }
 
 const Track* CatalogPipeline::track(const std::string& object_id) const {
@@ -268,8 +307,7 @@ const Track* CatalogPipeline::track(const std::string& object_id) const {
 }
 
 std::size_t CatalogPipeline::pending_count() const {
-  return static_cast<std::size_t>(std::count_if(
-      tracks_.begin(), tracks_.end(), [](const auto& entry) { return entry.second.pending; }));
+  return pending_by_epoch_.size();
 }
 
 StepResult CatalogPipeline::ingest(const io::StateRecord& input, const std::string& origin) {
@@ -332,7 +370,10 @@ StepResult CatalogPipeline::ingest_od(TrackOd od) {
   if (it == tracks_.end()) {
     return start_track(std::move(od));
   }
-  return compare_with_track(it->second, std::move(od));
+  const auto before = pending_epoch_tai_ns(it->second);
+  StepResult result = compare_with_track(it->second, std::move(od));
+  reindex_pending(it->second, before);
+  return result;
 }
 
 StepResult CatalogPipeline::start_track(TrackOd od) {
@@ -768,28 +809,24 @@ void CatalogPipeline::report_unconfirmed(Track& track, const std::string& why, S
 }
 
 std::vector<StepResult> CatalogPipeline::flush_expired(astro::Epoch now) {
-  std::vector<StepResult> results;
-  for (auto& [id, track] : tracks_) {
-    if (track.pending &&
-        now.seconds_since(track.pending->jump.od.state.epoch) > config_.pending_timeout_s) {
-      StepResult result;
-      report_unconfirmed(track, "timeout", result);
-      result.updated_track = track;
-      results.push_back(std::move(result));
-    }
-  }
-  return results;
+  return report_pending(pending_ids(now), "timeout");
 }
 
 std::vector<StepResult> CatalogPipeline::finish() {
+  return report_pending(pending_ids(std::nullopt), "end-of-input");
+}
+
+std::vector<StepResult> CatalogPipeline::report_pending(const std::vector<std::string>& ids,
+                                                        const std::string& why) {
   std::vector<StepResult> results;
-  for (auto& [id, track] : tracks_) {
-    if (track.pending) {
-      StepResult result;
-      report_unconfirmed(track, "end-of-input", result);
-      result.updated_track = track;
-      results.push_back(std::move(result));
-    }
+  for (const auto& id : ids) {
+    Track& track = tracks_.find(id)->second;
+    const auto before = pending_epoch_tai_ns(track);
+    StepResult result;
+    report_unconfirmed(track, why, result);
+    reindex_pending(track, before);
+    result.updated_track = track;
+    results.push_back(std::move(result));
   }
   return results;
 }

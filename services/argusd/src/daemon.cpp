@@ -131,6 +131,9 @@ std::size_t Daemon::take_and_submit(const ServiceKeepAlive& keep_alive) {
 void Daemon::store_worker_output(pipeline::WorkerOutput&& output) {
   metrics_.observe_stage(Stage::Pipeline, output.pipeline_seconds);
   store::StoreBatch batch;
+  // The debug line's arguments (two UTC conversions) would be computed even when the level
+  // drops the line: decide once per batch.
+  const bool log_decisions = spdlog::should_log(spdlog::level::debug);
   for (auto& step : output.steps) {
     if (step.accepted) {
       counters_.states_accepted++;
@@ -139,6 +142,9 @@ void Daemon::store_worker_output(pipeline::WorkerOutput&& output) {
     for (const auto& d : step.decisions) {
       if (d.verdict.starts_with("jump")) {
         metrics_.jump_detected();
+      }
+      if (!log_decisions) {
+        continue;
       }
       spdlog::debug(
           "{} {} -> {} ({}): |dr| {:.3f} m |dv| {:.6f} m/s distance {:.3f} "

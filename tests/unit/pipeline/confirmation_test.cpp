@@ -163,6 +163,46 @@ TEST_F(Confirmation, PendingJumpsAreReportedUnconfirmedAtTimeoutAndAtEndOfInput)
   EXPECT_EQ(pipeline.pending_count(), 0u);
 }
 
+// flush_expired and pending_count read an index of the pending tracks (by jump epoch), not the
+// tracks themselves: it must follow every change, and the reports keep the tracks' id order.
+TEST_F(Confirmation, ExpiryFollowsEveryPendingTrackAndReportsInIdOrder) {
+  config.pending_timeout_s = 24 * kHour;
+  config.refine_estimates = false;  // when, not what
+  CatalogPipeline pipeline(config);
+  // Jumps seen at 12 h ("c"), 14 h ("a") and 16 h ("b"), ingested in that order.
+  const std::vector<std::pair<std::string, double>> jumps = {
+      {"c", 12 * kHour}, {"a", 14 * kHour}, {"b", 16 * kHour}};
+  for (const auto& [id, jump_s] : jumps) {
+    pipeline.ingest(od(id, at(0)), "f");
+    pipeline.ingest(od(id, burned_at(jump_s)), "f");
+  }
+  ASSERT_EQ(pipeline.pending_count(), 3u);
+  // At 39 h, the jumps of 12 h and 14 h are more than 24 h old; that of 16 h is not.
+  const auto expired = pipeline.flush_expired(start.epoch.plus_seconds(39 * kHour));
+  ASSERT_EQ(expired.size(), 2u);
+  EXPECT_EQ(expired[0].reports.at(0).object_id, "a");
+  EXPECT_EQ(expired[1].reports.at(0).object_id, "c");
+  EXPECT_EQ(pipeline.pending_count(), 1u);
+  EXPECT_TRUE(pipeline.flush_expired(start.epoch.plus_seconds(39 * kHour)).empty());
+  // Restoring "b" without its pending jump takes it out of the index too.
+  Track b = *pipeline.track("b");
+  ASSERT_TRUE(b.pending);
+  b.pending.reset();
+  pipeline.restore_track(b);
+  EXPECT_EQ(pipeline.pending_count(), 0u);
+  EXPECT_TRUE(pipeline.finish().empty());
+  // And restoring it with the jump puts it back.
+  Track pending_again = *pipeline.track("a");
+  pending_again.object_id = "d";
+  pending_again.pending = PendingJump{};
+  pending_again.pending->jump.od = od("d", burned_at(20 * kHour));
+  pipeline.restore_track(pending_again);
+  EXPECT_EQ(pipeline.pending_count(), 1u);
+  EXPECT_TRUE(pipeline.flush_expired(start.epoch.plus_seconds(43 * kHour)).empty());
+  ASSERT_EQ(pipeline.flush_expired(start.epoch.plus_seconds(45 * kHour)).size(), 1u);
+  EXPECT_EQ(pipeline.pending_count(), 0u);
+}
+
 TEST_F(Confirmation, DuplicatesAreCountedAndOlderOdsCheckedAgainstTheHistory) {
   CatalogPipeline pipeline(config);
   for (int k = 0; k <= 4; ++k) {

@@ -16,10 +16,13 @@
 // jump is held pending in turn. A pending jump whose object sends
 // no OD within pending_timeout_s (flush_expired), or that is still pending when an offline input
 // ends (finish), is reported as an unconfirmed maneuver (confirmed = false): never dropped.
+#include <cstdint>
 #include <deque>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "argus/io/records.hpp"
@@ -142,10 +145,27 @@ class CatalogPipeline {
   void finish_estimate(io::ManeuverReport& report, const TrackOd& before,
                        const std::vector<const TrackOd*>& after) const;
 
+  // The epoch (TAI ns) of the track's pending jump OD, if it has one.
+  static std::optional<std::int64_t> pending_epoch_tai_ns(const Track& track);
+  // Brings pending_by_epoch_ in step with `track`, whose pending jump had the epoch `before`
+  // (nullopt: none) when the change began.
+  void reindex_pending(const Track& track, std::optional<std::int64_t> before);
+  // The ids of the tracks with a pending jump whose OD is older than `now` minus the timeout
+  // (with nullopt, of every track with a pending jump), in id order, the order of tracks_.
+  std::vector<std::string> pending_ids(std::optional<astro::Epoch> now) const;
+  // report_unconfirmed for each of these tracks, one result per track, in the order given.
+  std::vector<StepResult> report_pending(const std::vector<std::string>& ids,
+                                         const std::string& why);
+
   PipelineConfig config_;
   maneuver::JumpDetector detector_;
   maneuver::TleJumpDetector tle_detector_;
   std::map<std::string, Track, std::less<>> tracks_;
+  // (pending jump epoch in TAI ns, object id) of every track with a pending jump, oldest first:
+  // flush_expired, which argusd calls after every batch, and pending_count then cost
+  // O(pending), not a walk over every track. Those two walks were 10 % of argusd's CPU with
+  // 50 000 tracks (tools/bench/e2e_bench.sh, perf).
+  std::set<std::pair<std::int64_t, std::string>> pending_by_epoch_;
   std::optional<astro::Epoch> latest_epoch_;
 };
 
