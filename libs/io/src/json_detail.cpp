@@ -770,6 +770,18 @@ void JsonLineWriter::key(std::string_view name) {
 }
 
 void JsonLineWriter::append_string(std::string_view text) {
+  // Printable ASCII other than '"' and '\\' is written as it is, which is what nlohmann's
+  // escaping does with it: keys, epochs, frames, ids and sources nearly always are, and the
+  // detour through a json value and its dump cost three allocations per string.
+  const bool verbatim = std::all_of(text.begin(), text.end(), [](char c) {
+    return c >= 0x20 && c < 0x7f && c != '"' && c != '\\';
+  });
+  if (verbatim) {
+    out_ += '"';
+    out_ += text;
+    out_ += '"';
+    return;
+  }
   // nlohmann's escaping; invalid UTF-8 (only possible in hand-built records) becomes U+FFFD
   // rather than an exception.
   out_ += nlohmann::json(std::string(text))

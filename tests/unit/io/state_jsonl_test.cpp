@@ -275,6 +275,25 @@ TEST(StateJsonl, WritesEveryMember) {
   EXPECT_EQ(j["time_scale"], "TT");
 }
 
+// Strings are written verbatim when they are printable ASCII without '"' or '\\', and through
+// nlohmann's escaping otherwise: either way the text is what nlohmann writes, and reads back.
+TEST(StateJsonl, WritesStringsAsNlohmannEscapesThem) {
+  const std::vector<std::string> sources = {
+      "plain file.jsonl:12", "quote \" inside",   "back\\slash", "tab\there",     "\x01", "del\x7f",
+      "caf\xc3\xa9",         "\xe2\x82\xac euro", "/slash/",     "bad utf-8 \xff"};
+  for (const auto& source : sources) {
+    StateRecord r;
+    r.object_id = "A";
+    r.source = source;
+    const std::string line = format_state_line(r);
+    const std::string expected = json(source).dump(-1, ' ', false, json::error_handler_t::replace);
+    EXPECT_NE(line.find("\"source\":" + expected), std::string::npos) << line;
+    if (source != "bad utf-8 \xff") {
+      EXPECT_EQ(parse_state_line(line).source, source);
+    }
+  }
+}
+
 TEST(StateJsonl, RefusesToWriteNonFiniteNumbers) {
   StateRecord r;
   r.object_id = "A";
