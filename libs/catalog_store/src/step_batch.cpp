@@ -12,12 +12,16 @@ pipeline::Track to_pipeline_track(const store::TrackRecord& record,
   track.accepted_count = record.accepted_count;
   // The layout version is in the JSON too, so a backend that does not keep the column (or a
   // row written before it existed, version 0 and an empty object) still restores correctly.
-  const int version = record.pipeline_state.is_object()
-                          ? record.pipeline_state.value("version", record.pipeline_state_version)
-                          : record.pipeline_state_version;
   try {
-    pipeline::restore_track_state(track, record.pipeline_state, version);
-  } catch (const std::invalid_argument& e) {
+    const nlohmann::json state = nlohmann::json::parse(record.pipeline_state_json, nullptr, false);
+    if (state.is_discarded()) {
+      throw std::invalid_argument("track '" + record.object_id +
+                                  "': pipeline state unreadable: not JSON");
+    }
+    const int version = state.is_object() ? state.value("version", record.pipeline_state_version)
+                                          : record.pipeline_state_version;
+    pipeline::restore_track_state(track, state, version);
+  } catch (const std::exception& e) {  // unreadable, or a member of the wrong type
     if (unreadable_reason != nullptr) *unreadable_reason = e.what();
     track = pipeline::Track{};
     track.object_id = record.object_id;
@@ -32,7 +36,7 @@ store::TrackRecord to_track_record(const pipeline::Track& track) {
   record.object_id = track.object_id;
   record.last_od = track.last_od;
   record.accepted_count = track.accepted_count;
-  record.pipeline_state = pipeline::track_state_to_json(track);
+  record.pipeline_state_json = pipeline::track_state_json(track);
   record.pipeline_state_version = pipeline::kTrackStateVersion;
   if (track.pending) {
     record.pending_epoch = track.pending->jump.od.state.epoch;

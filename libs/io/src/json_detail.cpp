@@ -723,10 +723,14 @@ Kinematics decode_kinematics(const Decoder& decoder, const json& object, const F
   return k;
 }
 
+}  // namespace argus::io::detail
+
+namespace argus::io {
+
 // ---------------------------------------------------------------------------------------------
 // Writing
 
-void JsonLineWriter::before_value() {
+void JsonWriter::before_value() {
   if (after_key_) {
     after_key_ = false;
     return;
@@ -739,29 +743,29 @@ void JsonLineWriter::before_value() {
   }
 }
 
-void JsonLineWriter::begin_object() {
+void JsonWriter::begin_object() {
   before_value();
   out_ += '{';
   first_in_container_.push_back(true);
 }
 
-void JsonLineWriter::end_object() {
+void JsonWriter::end_object() {
   out_ += '}';
   first_in_container_.pop_back();
 }
 
-void JsonLineWriter::begin_array() {
+void JsonWriter::begin_array() {
   before_value();
   out_ += '[';
   first_in_container_.push_back(true);
 }
 
-void JsonLineWriter::end_array() {
+void JsonWriter::end_array() {
   out_ += ']';
   first_in_container_.pop_back();
 }
 
-void JsonLineWriter::key(std::string_view name) {
+void JsonWriter::key(std::string_view name) {
   before_value();
   append_string(name);
   out_ += ':';
@@ -769,16 +773,22 @@ void JsonLineWriter::key(std::string_view name) {
   last_key_ = std::string(name);
 }
 
-void JsonLineWriter::append_string(std::string_view text) {
-  // Printable ASCII other than '"' and '\\' is written as it is, which is what nlohmann's
-  // escaping does with it: keys, epochs, frames, ids and sources nearly always are, and the
-  // detour through a json value and its dump cost three allocations per string.
-  const bool verbatim = std::all_of(text.begin(), text.end(), [](char c) {
-    return c >= 0x20 && c < 0x7f && c != '"' && c != '\\';
-  });
-  if (verbatim) {
+void JsonWriter::append_string(std::string_view text) {
+  // Printable ASCII is written as nlohmann's escaping writes it: as it is, with '"' and '\\'
+  // preceded by a backslash. Keys, epochs, frames, ids and sources nearly always are, and so are
+  // the state lines that a track's stored state embeds; the detour through a json value and its
+  // dump cost three allocations per string.
+  const bool printable =
+      std::all_of(text.begin(), text.end(), [](char c) { return c >= 0x20 && c < 0x7f; });
+  if (printable) {
+    out_.reserve(out_.size() + text.size() + 2);
     out_ += '"';
-    out_ += text;
+    for (const char c : text) {
+      if (c == '"' || c == '\\') {
+        out_ += '\\';
+      }
+      out_ += c;
+    }
     out_ += '"';
     return;
   }
@@ -788,37 +798,47 @@ void JsonLineWriter::append_string(std::string_view text) {
               .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
-void JsonLineWriter::string(std::string_view text) {
+void JsonWriter::string(std::string_view text) {
   before_value();
   append_string(text);
 }
 
-void JsonLineWriter::boolean(bool value) {
+void JsonWriter::boolean(bool value) {
   before_value();
   out_ += value ? "true" : "false";
 }
 
-void JsonLineWriter::null() {
+void JsonWriter::null() {
   before_value();
   out_ += "null";
 }
 
-void JsonLineWriter::number(double value) {
+void JsonWriter::number(double value) {
   scaled(value, 0);
 }
 
-void JsonLineWriter::scaled(double si_value, int powers_of_ten) {
+void JsonWriter::integer(std::int64_t value) {
+  before_value();
+  out_ += std::to_string(value);
+}
+
+void JsonWriter::unsigned_integer(std::uint64_t value) {
+  before_value();
+  out_ += std::to_string(value);
+}
+
+void JsonWriter::scaled(double si_value, int powers_of_ten) {
   if (!std::isfinite(si_value)) {
     throw std::invalid_argument("JSON has no NaN or infinity: cannot write member \"" + last_key_ +
                                 "\"");
   }
   before_value();
-  const ShortestDigits shortest = shortest_digits(si_value);
-  append_json_number_text(out_, shortest.negative, shortest.view(),
-                          shortest.zero() ? 0 : shortest.exponent - powers_of_ten);
+  const detail::ShortestDigits shortest = detail::shortest_digits(si_value);
+  detail::append_json_number_text(out_, shortest.negative, shortest.view(),
+                                  shortest.zero() ? 0 : shortest.exponent - powers_of_ten);
 }
 
-void JsonLineWriter::vector3(const Eigen::Vector3d& value, int powers_of_ten) {
+void JsonWriter::vector3(const Eigen::Vector3d& value, int powers_of_ten) {
   begin_array();
   for (Eigen::Index i = 0; i < 3; ++i) {
     scaled(value[i], powers_of_ten);
@@ -826,37 +846,41 @@ void JsonLineWriter::vector3(const Eigen::Vector3d& value, int powers_of_ten) {
   end_array();
 }
 
-void JsonLineWriter::covariance(const astro::Matrix6d& covariance_si) {
+void JsonWriter::covariance(const astro::Matrix6d& covariance_si) {
   begin_array();
   for (Eigen::Index row = 0; row < 6; ++row) {
     for (Eigen::Index col = 0; col <= row; ++col) {
-      scaled(covariance_si(row, col), kKm2ToM2);
+      scaled(covariance_si(row, col), detail::kKm2ToM2);
     }
   }
   end_array();
 }
 
-void JsonLineWriter::epoch(astro::Epoch value) {
+void JsonWriter::epoch(astro::Epoch value) {
   string(value.to_utc_iso(6));
 }
 
-void JsonLineWriter::value(const nlohmann::json& j) {
+void JsonWriter::value(const nlohmann::json& j) {
   before_value();
   out_ += j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
-void JsonLineWriter::kinematics(const Kinematics& value) {
-  key("epoch");
-  epoch(value.state.epoch);
-  key("frame");
-  string(astro::to_string(value.frame));
-  key("position_km");
-  vector3(value.state.position_m, kKmToM);
-  key("velocity_kms");
-  vector3(value.state.velocity_mps, kKmToM);
+}  // namespace argus::io
+
+namespace argus::io::detail {
+
+void write_kinematics(JsonWriter& w, const Kinematics& value) {
+  w.key("epoch");
+  w.epoch(value.state.epoch);
+  w.key("frame");
+  w.string(astro::to_string(value.frame));
+  w.key("position_km");
+  w.vector3(value.state.position_m, kKmToM);
+  w.key("velocity_kms");
+  w.vector3(value.state.velocity_mps, kKmToM);
   if (value.covariance) {
-    key("covariance");
-    covariance(*value.covariance);
+    w.key("covariance");
+    w.covariance(*value.covariance);
   }
 }
 

@@ -21,6 +21,7 @@
 #include "argus/astro/state.hpp"
 #include "argus/astro/time.hpp"
 #include "argus/io/errors.hpp"
+#include "argus/io/json_writer.hpp"
 #include "argus/io/records.hpp"
 
 namespace argus::io::detail {
@@ -136,37 +137,9 @@ struct Kinematics {
 Kinematics decode_kinematics(const Decoder& decoder, const nlohmann::json& object,
                              const Field& base);
 
-// Builds one line of JSON. Keys and values are written in call order; commas are automatic.
-class JsonLineWriter {
- public:
-  void begin_object();
-  void end_object();
-  void begin_array();
-  void end_array();
-  void key(std::string_view name);
-  void string(std::string_view text);
-  void boolean(bool value);
-  void null();
-  // Shortest text that reads back as `value`; throws std::invalid_argument for NaN/inf.
-  void number(double value);
-  // `si_value` written in text units, i.e. times 10^-powers_of_ten, exactly (see file comment).
-  void scaled(double si_value, int powers_of_ten);
-  void vector3(const Eigen::Vector3d& value, int powers_of_ten = 0);
-  void covariance(const astro::Matrix6d& covariance_si);
-  void epoch(astro::Epoch value);
-  // Any JSON value, as nlohmann prints it (extension members).
-  void value(const nlohmann::json& j);
-  void kinematics(const Kinematics& value);
-  std::string take() { return std::move(out_); }
-
- private:
-  void before_value();
-  void append_string(std::string_view text);
-  std::string out_;
-  std::vector<bool> first_in_container_;
-  bool after_key_ = false;
-  std::string last_key_;
-};
+// The writer of every codec (argus/io/json_writer.hpp), and the kinematics members with it.
+using JsonLineWriter = JsonWriter;
+void write_kinematics(JsonWriter& w, const Kinematics& value);
 
 // The same kinematics as a JSON DOM (numbers as doubles in text units).
 void kinematics_to_json(const Kinematics& kinematics, nlohmann::json& object);

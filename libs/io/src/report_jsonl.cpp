@@ -317,7 +317,7 @@ std::string format_report_line(const ManeuverReport& report) {
   w.end_array();
   w.key("post_state");
   w.begin_object();
-  w.kinematics(kinematics_of(report.post_state));
+  detail::write_kinematics(w, kinematics_of(report.post_state));
   w.end_object();
   w.key("confirmed");
   w.boolean(report.confirmed);

@@ -91,7 +91,7 @@ std::string format_state_line(const StateRecord& record) {
   w.begin_object();
   w.key("object_id");
   w.string(record.object_id);
-  w.kinematics(kinematics_of(record));
+  detail::write_kinematics(w, kinematics_of(record));
   if (record.drag_m2kg) {
     w.key("drag_m2kg");
     w.number(*record.drag_m2kg);
@@ -106,7 +106,7 @@ std::string format_state_line(const StateRecord& record) {
   }
   if (record.od_sequence != 0) {
     w.key("od_sequence");
-    w.value(json(record.od_sequence));
+    w.unsigned_integer(record.od_sequence);
   }
   if (record.epoch_scale != astro::TimeScale::UTC) {
     w.key("time_scale");

@@ -7,6 +7,7 @@
 
 #include "argus/entry/reentry_prediction.hpp"
 #include "argus/io/fnv1a.hpp"
+#include "argus/io/json_writer.hpp"
 #include "argus/io/report_jsonl.hpp"
 #include "argus/io/state_jsonl.hpp"
 #include "argus/maneuver/first_guess.hpp"
@@ -140,13 +141,19 @@ io::Tle tle_from_json(const nlohmann::json& j) {
   return t;
 }
 
-// States go through the state-line codec, which round-trips every double bit for bit.
-nlohmann::json track_od_to_json(const TrackOd& od) {
-  nlohmann::json j = {{"od", io::format_state_line(od.od)}, {"origin", od.origin}};
+// States go through the state-line codec, which round-trips every double bit for bit: the
+// stored OD is its state line, as a string.
+void write_track_od(io::JsonWriter& w, const TrackOd& od) {
+  w.begin_object();
+  w.key("od");
+  w.string(io::format_state_line(od.od));
+  w.key("origin");
+  w.string(od.origin);
   if (od.tle) {
-    j["tle"] = tle_to_json(*od.tle);
+    w.key("tle");
+    w.value(tle_to_json(*od.tle));
   }
-  return j;
+  w.end_object();
 }
 
 TrackOd track_od_from_json(const nlohmann::json& j) {
@@ -179,34 +186,56 @@ std::string make_report_id(const std::string& object_id, astro::Epoch before, as
   return fmt::format("{}-{:016x}", object_id, hash);
 }
 
-nlohmann::json track_state_to_json(const Track& track) {
-  nlohmann::json state = nlohmann::json::object();
-  state["version"] = kTrackStateVersion;
-  state["last_origin"] = track.last_origin;
+std::string track_state_json(const Track& track) {
+  // Written as text, member by member: argusd stores every track it changes, and building a
+  // nlohmann DOM of the state and dumping it took ~5 % of its CPU (perf, the 50 000-object
+  // catalog of tools/bench/e2e_bench.sh: the whole track serialisation 11.6 % -> 7.3 %).
+  io::JsonWriter w;
+  w.begin_object();
+  w.key("version");
+  w.integer(kTrackStateVersion);
+  w.key("last_origin");
+  w.string(track.last_origin);
   if (track.last_tle) {
-    state["last_tle"] = tle_to_json(*track.last_tle);
+    w.key("last_tle");
+    w.value(tle_to_json(*track.last_tle));
   }
-  nlohmann::json history = nlohmann::json::array();
+  w.key("history");
+  w.begin_array();
   for (const auto& od : track.history) {
-    history.push_back(track_od_to_json(od));
+    write_track_od(w, od);
   }
-  state["history"] = std::move(history);
+  w.end_array();
   if (track.pending) {
-    state["pending"] = {{"jump", track_od_to_json(track.pending->jump)},
-                        {"report", io::format_report_line(track.pending->report)}};
+    w.key("pending");
+    w.begin_object();
+    w.key("jump");
+    write_track_od(w, track.pending->jump);
+    w.key("report");
+    w.string(io::format_report_line(track.pending->report));
+    w.end_object();
   }
   if (!track.tle_residuals.empty()) {
-    nlohmann::json residuals = nlohmann::json::array();
+    w.key("tle_residuals");
+    w.begin_array();
     for (const auto& r : track.tle_residuals) {
-      residuals.push_back({r.gap_days, r.semi_major_axis_jump_m, r.inclination_jump_deg,
-                           r.position_residual_rtn_m.x(), r.position_residual_rtn_m.y(),
-                           r.position_residual_rtn_m.z()});
+      w.begin_array();
+      w.number(r.gap_days);
+      w.number(r.semi_major_axis_jump_m);
+      w.number(r.inclination_jump_deg);
+      for (Eigen::Index i = 0; i < 3; ++i) {
+        w.number(r.position_residual_rtn_m[i]);
+      }
+      w.end_array();
     }
-    state["tle_residuals"] = std::move(residuals);
+    w.end_array();
   }
-  state["duplicate_count"] = track.duplicate_count;
-  state["outlier_count"] = track.outlier_count;
-  return state;
+  w.key("duplicate_count");
+  w.unsigned_integer(track.duplicate_count);
+  w.key("outlier_count");
+  w.unsigned_integer(track.outlier_count);
+  w.end_object();
+  return w.take();
 }
 
 void restore_track_state(Track& track, const nlohmann::json& state, int version) {

@@ -637,10 +637,11 @@ LIMIT $6::bigint
         const std::optional<std::string> pending_epoch =
             t.pending_epoch ? std::optional<std::string>(std::to_string(t.pending_epoch->tai_ns()))
                             : std::nullopt;
-        tx.exec_prepared0(
-            kUpsertTrack, t.object_id, storable_text(io::format_state_line(t.last_od)),
-            to_sql_count(t.accepted_count, "track '" + t.object_id + "'"),
-            column_json(t.pipeline_state), t.pipeline_state_version, nullable(pending_epoch));
+        tx.exec_prepared0(kUpsertTrack, t.object_id,
+                          storable_text(io::format_state_line(t.last_od)),
+                          to_sql_count(t.accepted_count, "track '" + t.object_id + "'"),
+                          storable_text(t.pipeline_state_json), t.pipeline_state_version,
+                          nullable(pending_epoch));
       });
     }
   }
@@ -702,7 +703,7 @@ LIMIT $6::bigint
     track.object_id = row[0].c_str();
     try {
       track.last_od = io::parse_state_line(row[1].c_str());
-      track.pipeline_state = nlohmann::json::parse(row[3].c_str());
+      track.pipeline_state_json = row[3].c_str();
     } catch (const std::exception& e) {
       fail("track '" + track.object_id + "': stored JSON unreadable: " + e.what());
     }

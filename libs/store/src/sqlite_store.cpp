@@ -370,7 +370,7 @@ class SqliteStore final : public Store {
         upsert.bind(":accepted_count",
                     to_sql_count(t.accepted_count, "sqlite store " + db_.path() +
                                                        ": commit: track '" + t.object_id + "'"));
-        upsert.bind(":pipeline_state_json", to_column_json(t.pipeline_state));
+        upsert.bind(":pipeline_state_json", t.pipeline_state_json);
         if (t.pipeline_state_version < 0) {
           throw StoreError("sqlite store " + db_.path() + ": commit: track '" + t.object_id +
                            "': negative pipeline_state_version");
@@ -461,7 +461,7 @@ class SqliteStore final : public Store {
     track.object_id = row.column_text(0);
     try {
       track.last_od = io::parse_state_line(row.column_text(1));
-      track.pipeline_state = nlohmann::json::parse(row.column_text(3));
+      track.pipeline_state_json = row.column_text(3);
     } catch (const std::exception& e) {
       throw StoreError("sqlite store " + db_.path() + ": track '" + track.object_id +
                        "': stored JSON unreadable: " + e.what());

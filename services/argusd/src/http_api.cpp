@@ -104,10 +104,16 @@ void answer_json(httplib::Response& response, Answer&& answer) {
 }
 
 nlohmann::json track_to_json(const store::TrackRecord& track) {
+  // The store keeps the state as text; text that is not JSON (never written by Argus) shows as
+  // null.
+  nlohmann::json state = nlohmann::json::parse(track.pipeline_state_json, nullptr, false);
+  if (state.is_discarded()) {
+    state = nullptr;
+  }
   return {{"object_id", track.object_id},
           {"accepted_count", track.accepted_count},
           {"last_od", io::state_to_json(track.last_od)},
-          {"pipeline_state", track.pipeline_state}};
+          {"pipeline_state", std::move(state)}};
 }
 
 // A number, or null when it is not finite (JSON has no infinity).

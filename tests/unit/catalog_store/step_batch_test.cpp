@@ -72,12 +72,17 @@ TEST(StepBatch, TrackRecordsReadBackAndAnUnreadableStateResumesFromTheHead) {
   EXPECT_EQ(back.last_od.state.epoch, step.updated_track->last_od.state.epoch);
   EXPECT_EQ(back.pending.has_value(), step.updated_track->pending.has_value());
   store::TrackRecord broken = record;
-  broken.pipeline_state = {{"version", 999}};
-  const pipeline::Track resumed = to_pipeline_track(broken, &why);
-  EXPECT_FALSE(why.empty());
-  EXPECT_EQ(resumed.accepted_count, record.accepted_count);
-  EXPECT_TRUE(resumed.history.empty());
-  EXPECT_EQ(resumed.last_od.state.epoch, record.last_od.state.epoch);
+  // A layout this build does not know, and text that is not JSON: resumed from the head, with
+  // the reason.
+  for (const char* text : {R"({"version":999})", "{\"version\":2,\"hist", ""}) {
+    broken.pipeline_state_json = text;
+    why.clear();
+    const pipeline::Track resumed = to_pipeline_track(broken, &why);
+    EXPECT_NE(why.find("'90001'"), std::string::npos) << text << ": " << why;
+    EXPECT_EQ(resumed.accepted_count, record.accepted_count);
+    EXPECT_TRUE(resumed.history.empty());
+    EXPECT_EQ(resumed.last_od.state.epoch, record.last_od.state.epoch);
+  }
 }
 
 }  // namespace

@@ -275,8 +275,8 @@ TEST(StateJsonl, WritesEveryMember) {
   EXPECT_EQ(j["time_scale"], "TT");
 }
 
-// Strings are written verbatim when they are printable ASCII without '"' or '\\', and through
-// nlohmann's escaping otherwise: either way the text is what nlohmann writes, and reads back.
+// Printable ASCII is escaped by the writer itself ('"' and '\\' get a backslash), anything else
+// by nlohmann: either way the text is what nlohmann writes, and it reads back.
 TEST(StateJsonl, WritesStringsAsNlohmannEscapesThem) {
   const std::vector<std::string> sources = {
       "plain file.jsonl:12", "quote \" inside",   "back\\slash", "tab\there",     "\x01", "del\x7f",

@@ -240,13 +240,13 @@ TEST_F(Confirmation, PendingJumpSurvivesARestartThroughTheStoredState) {
   first.ingest(od("7", burned_at(12 * kHour)), "f:3");
   const Track& stored = *first.track("7");
   ASSERT_TRUE(stored.pending);
-  const nlohmann::json state = track_state_to_json(stored);
-  // What the store keeps: the head, the count, and the JSON (written and read as text).
+  const std::string state = track_state_json(stored);
+  // What the store keeps: the head, the count, and the JSON text.
   Track restored;
   restored.object_id = stored.object_id;
   restored.last_od = stored.last_od;
   restored.accepted_count = stored.accepted_count;
-  restore_track_state(restored, nlohmann::json::parse(state.dump()), kTrackStateVersion);
+  restore_track_state(restored, nlohmann::json::parse(state), kTrackStateVersion);
   ASSERT_TRUE(restored.pending);
   EXPECT_EQ(restored.pending->jump.od.state.position_m, stored.pending->jump.od.state.position_m);
   EXPECT_EQ(restored.pending->report.report_id, stored.pending->report.report_id);

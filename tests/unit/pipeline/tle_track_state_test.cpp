@@ -20,11 +20,11 @@ Track track_with_window() {
 
 TEST(TleTrackState, TheNoiseWindowRoundTripsBitForBit) {
   const Track stored = track_with_window();
-  const nlohmann::json state = track_state_to_json(stored);
+  const nlohmann::json state = nlohmann::json::parse(track_state_json(stored));
   EXPECT_EQ(state.at("version").get<int>(), kTrackStateVersion);
   Track restored;
   restored.object_id = stored.object_id;
-  restore_track_state(restored, nlohmann::json::parse(state.dump()), kTrackStateVersion);
+  restore_track_state(restored, state, kTrackStateVersion);
   ASSERT_EQ(restored.tle_residuals.size(), stored.tle_residuals.size());
   for (std::size_t k = 0; k < stored.tle_residuals.size(); ++k) {
     const auto& a = stored.tle_residuals[k];
@@ -38,7 +38,7 @@ TEST(TleTrackState, TheNoiseWindowRoundTripsBitForBit) {
 
 TEST(TleTrackState, AVersionOneStateRestoresWithAnEmptyWindow) {
   // Version 1 (before the noise window): the same layout without "tle_residuals".
-  nlohmann::json state = track_state_to_json(track_with_window());
+  nlohmann::json state = nlohmann::json::parse(track_state_json(track_with_window()));
   state.erase("tle_residuals");
   state["version"] = 1;
   Track restored = track_with_window();
@@ -46,7 +46,7 @@ TEST(TleTrackState, AVersionOneStateRestoresWithAnEmptyWindow) {
   EXPECT_TRUE(restored.tle_residuals.empty());
   EXPECT_TRUE(restored.history.empty());
   // A window entry that is not six numbers is an unreadable state, not a silent default.
-  nlohmann::json broken = track_state_to_json(track_with_window());
+  nlohmann::json broken = nlohmann::json::parse(track_state_json(track_with_window()));
   broken["tle_residuals"][0] = {1.0, 2.0};
   Track target;
   EXPECT_THROW(restore_track_state(target, broken, kTrackStateVersion), std::invalid_argument);

@@ -64,7 +64,7 @@ PRAGMA user_version = 1;
   EXPECT_EQ(track->last_od.state.position_m, od.state.position_m);
   EXPECT_EQ(track->pipeline_state_version, 0);
   EXPECT_FALSE(track->pending_epoch.has_value());
-  EXPECT_TRUE(track->pipeline_state.empty());
+  EXPECT_EQ(nlohmann::json::parse(track->pipeline_state_json), nlohmann::json::object());
 }
 
 TEST(SqliteTrackState, PipelineStateVersionAndPendingEpochRoundTripAcrossReopen) {
@@ -74,7 +74,7 @@ TEST(SqliteTrackState, PipelineStateVersionAndPendingEpochRoundTripAcrossReopen)
   with_pending.object_id = "40002";
   with_pending.last_od = make_state("40002", at_hours(1));
   with_pending.accepted_count = 3;
-  with_pending.pipeline_state = {{"version", 1}, {"history", nlohmann::json::array({"x"})}};
+  with_pending.pipeline_state_json = R"({"version":1,"history":["x"]})";
   with_pending.pipeline_state_version = 1;
   with_pending.pending_epoch = at_hours(2);
   TrackRecord without = with_pending;
@@ -86,7 +86,7 @@ TEST(SqliteTrackState, PipelineStateVersionAndPendingEpochRoundTripAcrossReopen)
   const auto a = store->track("40002");
   const auto b = store->track("40003");
   ASSERT_TRUE(a && b);
-  EXPECT_EQ(a->pipeline_state, with_pending.pipeline_state);
+  EXPECT_EQ(a->pipeline_state_json, with_pending.pipeline_state_json);
   EXPECT_EQ(a->pipeline_state_version, 1);
   ASSERT_TRUE(a->pending_epoch.has_value());
   EXPECT_EQ(*a->pending_epoch, at_hours(2));

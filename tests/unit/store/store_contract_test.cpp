@@ -229,7 +229,7 @@ TEST_P(StoreContract, TracksUpsertAndReloadAcrossReopen) {
   first.object_id = "90001";
   first.last_od = make_state("90001", at_hours(1));
   first.accepted_count = 1;
-  first.pipeline_state = {{"pending_jump", nullptr}, {"history", {1, 2, 3}}};
+  first.pipeline_state_json = R"({"pending_jump":null,"history":[1,2,3]})";
   TrackRecord other;
   other.object_id = "90000";
   other.last_od = make_state("90000", at_hours(1.5));
@@ -243,7 +243,8 @@ TEST_P(StoreContract, TracksUpsertAndReloadAcrossReopen) {
   TrackRecord second = first;
   second.last_od = make_state("90001", at_hours(2.25));
   second.accepted_count = 2;
-  second.pipeline_state = {{"pending_jump", {{"since", "x"}}}, {"history", {1, 2, 3, 4}}};
+  // Kept as given, byte for byte: the store does not parse or reformat it.
+  second.pipeline_state_json = R"({"pending_jump": {"since":"x"}, "history":[1,2,3,4]})";
   second.pipeline_state_version = 1;
   second.pending_epoch = astro::Epoch::from_tai_ns(kBaseTaiNs + 987654321);
   {
@@ -256,7 +257,7 @@ TEST_P(StoreContract, TracksUpsertAndReloadAcrossReopen) {
   ASSERT_TRUE(loaded.has_value());
   EXPECT_EQ(loaded->object_id, "90001");
   EXPECT_EQ(loaded->accepted_count, 2u);
-  EXPECT_EQ(loaded->pipeline_state, second.pipeline_state);
+  EXPECT_EQ(loaded->pipeline_state_json, second.pipeline_state_json);
   EXPECT_EQ(loaded->pipeline_state_version, 1);
   EXPECT_EQ(loaded->pending_epoch, second.pending_epoch);
   EXPECT_EQ(io::state_to_json(loaded->last_od), io::state_to_json(second.last_od));
@@ -268,7 +269,7 @@ TEST_P(StoreContract, TracksUpsertAndReloadAcrossReopen) {
   EXPECT_EQ(all[0].accepted_count, 12u);
   EXPECT_FALSE(all[0].last_od.covariance.has_value());
   EXPECT_EQ(io::state_to_json(all[0].last_od), io::state_to_json(other.last_od));
-  EXPECT_EQ(all[0].pipeline_state, nlohmann::json::object());
+  EXPECT_EQ(all[0].pipeline_state_json, "{}");
   EXPECT_EQ(all[0].pipeline_state_version, 0);
   EXPECT_FALSE(all[0].pending_epoch.has_value());
   EXPECT_EQ(all[1].object_id, "90001");

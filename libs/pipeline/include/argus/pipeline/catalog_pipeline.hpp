@@ -178,12 +178,13 @@ io::TrackEvent make_rejection_event(std::string object_id, std::string reason, s
 // input upserts instead of duplicating.
 std::string make_report_id(const std::string& object_id, astro::Epoch before, astro::Epoch after);
 
-// The pipeline-private part of a track (history, pending jump, TLE, counters) as JSON, for the
-// store's pipeline_state column, and back. kTrackStateVersion names the layout; restoring a
-// state of version 0 (written before issue 4: an empty object) gives a track without history;
-// version 1 has no TLE noise window (tle_residuals, added in version 2): it restarts empty.
+// The pipeline-private part of a track (history, pending jump, TLE, counters) as JSON text, for
+// the store's pipeline_state_json column, and back. kTrackStateVersion names the layout;
+// restoring a state of version 0 (written before issue 4: an empty object) gives a track
+// without history; version 1 has no TLE noise window (tle_residuals, added in version 2): it
+// restarts empty. The text is one JSON object; its members may come in any order.
 inline constexpr int kTrackStateVersion = 2;
-nlohmann::json track_state_to_json(const Track& track);
+std::string track_state_json(const Track& track);
 // Fills the pipeline-private members of `track` (whose object_id, last_od and accepted_count
 // the caller set) from `state`. Throws std::invalid_argument when it cannot be read.
 void restore_track_state(Track& track, const nlohmann::json& state, int version);

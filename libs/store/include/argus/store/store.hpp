@@ -24,9 +24,10 @@ struct TrackRecord {
   std::string object_id;
   io::StateRecord last_od;           // the last accepted OD
   std::uint64_t accepted_count = 0;  // ODs accepted on this track so far
-  // Pipeline-private state (pending jumps, history...), opaque to the store, and the version of
-  // its layout (0: none, as every track stored before schema version 2).
-  nlohmann::json pipeline_state = nlohmann::json::object();
+  // Pipeline-private state (pending jumps, history...) as JSON text, which the store keeps as it
+  // is given (opaque to it: written and read back unparsed), and the version of its layout (0:
+  // none, as every track stored before schema version 2).
+  std::string pipeline_state_json = "{}";
   int pipeline_state_version = 0;
   // Epoch of the OD of a jump waiting for confirmation (schema version 2); nullopt: none.
   std::optional<astro::Epoch> pending_epoch;
