@@ -4,7 +4,9 @@
 // Inputs are made in memory (a TLE history of one real set, Vallado's 00005, repeated with
 // increasing epochs; OEMs of a circular LEO written by format_oem and by an XML template shaped
 // like NASA JSC's ISS files), so that disk speed does not enter. Counters: lines_per_s,
-// states_per_s.
+// states_per_s. Also the state JSON Lines codec (issue 6: `argus replay` parses every line it
+// publishes, argusd formats every OD it stores): one line of argus simulate's shape, full
+// covariance, parsed and formatted.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -16,6 +18,7 @@
 #include "argus/io/archive.hpp"
 #include "argus/io/ccsds.hpp"
 #include "argus/io/oem.hpp"
+#include "argus/io/state_jsonl.hpp"
 #include "argus/io/tle.hpp"
 
 namespace {
@@ -156,5 +159,49 @@ void BM_OemXml(benchmark::State& state) {
 BENCHMARK(BM_OemXml)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+// A state line as argus simulate writes them: 10-character id, full covariance, drag and SRP.
+argus::io::StateRecord simulated_state() {
+  argus::io::StateRecord r;
+  r.object_id = "Q000012345";
+  r.state.epoch = Epoch::from_utc_iso("2026-03-01T06:00:00.123456Z");
+  r.state.position_m = {6778137.123456789, -12345.678901234, 1234.567890123};
+  r.state.velocity_mps = {-1.2345678901, 7612.3456789012, 3.4567890123};
+  argus::astro::Matrix6d c = argus::astro::Matrix6d::Zero();
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j <= i; ++j) {
+      c(i, j) = c(j, i) = (i == j ? (i < 3 ? 25.0 : 1e-4) : 1e-7 * (i + 1) * (j + 2)) * 1.0000001;
+    }
+  }
+  r.covariance = c;
+  r.drag_m2kg = 0.01;
+  r.srp_m2kg = 0.01;
+  r.source = "argus-simulate";
+  return r;
+}
+
+void BM_ParseStateLine(benchmark::State& state) {
+  const std::string line = argus::io::format_state_line(simulated_state());
+  std::int64_t lines = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(argus::io::parse_state_line(line));
+    ++lines;
+  }
+  state.counters["lines_per_s"] =
+      benchmark::Counter(static_cast<double>(lines), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ParseStateLine);
+
+void BM_FormatStateLine(benchmark::State& state) {
+  const argus::io::StateRecord record = simulated_state();
+  std::int64_t lines = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(argus::io::format_state_line(record));
+    ++lines;
+  }
+  state.counters["lines_per_s"] =
+      benchmark::Counter(static_cast<double>(lines), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_FormatStateLine);
 
 BENCHMARK_MAIN();
