@@ -22,7 +22,9 @@ pipeline::Track to_pipeline_track(const store::TrackRecord& record,
                                           : record.pipeline_state_version;
     pipeline::restore_track_state(track, state, version);
   } catch (const std::exception& e) {  // unreadable, or a member of the wrong type
-    if (unreadable_reason != nullptr) *unreadable_reason = e.what();
+    if (unreadable_reason != nullptr) {
+      *unreadable_reason = e.what();
+    }
     track = pipeline::Track{};
     track.object_id = record.object_id;
     track.last_od = record.last_od;

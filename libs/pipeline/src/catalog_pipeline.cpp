@@ -277,7 +277,9 @@ void restore_track_state(Track& track, const nlohmann::json& state, int version)
 }
 
 CatalogPipeline::CatalogPipeline(PipelineConfig config)
-    : config_(config), detector_(config_.test, config_.integrator), tle_detector_(config_.tle) {}
+    : config_(std::move(config)),
+      detector_(config_.test, config_.integrator),
+      tle_detector_(config_.tle) {}
 
 void CatalogPipeline::restore_track(Track track) {
   auto newest = track.last_od.state.epoch;

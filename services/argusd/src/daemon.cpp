@@ -59,7 +59,9 @@ Daemon::Daemon(DaemonConfig config, std::unique_ptr<store::Store> store)
   for (const auto& record : store_->tracks()) {
     // A shared store holds every shard's tracks: resume only ours (another instance owns the
     // rest, and would otherwise see its pending jumps reported twice).
-    if (!in_shard(config_, record.object_id)) continue;
+    if (!in_shard(config_, record.object_id)) {
+      continue;
+    }
     std::string unreadable;
     workers_.restore_track(catalog_store::to_pipeline_track(record, &unreadable));
     if (!unreadable.empty()) {
