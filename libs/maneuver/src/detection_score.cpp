@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <sstream>
 
 namespace argus::maneuver {
@@ -230,6 +231,16 @@ std::vector<IdsManeuverRecord> read_ids_maneuver_file(std::istream& in, const st
       burn.duration_s = real(at + 5);
       burn.dv_mps = {real(at + 6), real(at + 7), real(at + 8)};
       burn.acceleration_umps2 = {real(at + 9), real(at + 10), real(at + 11)};
+      // stod reads "-1e2", "inf" and "nan" too: a burn cannot last a negative or unbounded time,
+      // and a dv that is not a number would poison every score it enters.
+      if (!std::isfinite(burn.duration_s) || burn.duration_s < 0.0) {
+        fail(name, line_number,
+             fmt::format("burn {}: duration '{}' is not a finite number of seconds >= 0", b + 1,
+                         tokens[at + 5]));
+      }
+      if (!burn.dv_mps.allFinite() || !burn.acceleration_umps2.allFinite()) {
+        fail(name, line_number, fmt::format("burn {}: a dv or acceleration is not finite", b + 1));
+      }
       record.burns.push_back(burn);
     }
     records.push_back(std::move(record));

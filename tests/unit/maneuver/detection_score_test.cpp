@@ -83,6 +83,33 @@ TEST(LabelReaders, IdsRecordWithMissingBurnFieldsThrows) {
   EXPECT_THROW(read_ids_maneuver_file(bad_day, "x"), LabelFileError);
 }
 
+// The fuzz target found a record with a negative duration read as a burn. A duration below
+// zero or not finite, and a dv or acceleration that is not finite, refuse the record.
+TEST(LabelReaders, IdsBurnWithANegativeOrNonFiniteValueThrows) {
+  const std::string good = std::string(kCryoSatIds).substr(0, std::string(kCryoSatIds).find('\n'));
+  // Fields 17 (duration) and 18 (the first dv component) of the first burn, 1-based.
+  const auto with_field = [&](std::size_t field, const std::string& value) {
+    std::istringstream tokens(good);
+    std::vector<std::string> fields;
+    for (std::string token; tokens >> token;) {
+      fields.push_back(token);
+    }
+    fields.at(field - 1) = value;
+    std::string line;
+    for (const auto& f : fields) {
+      line += (line.empty() ? "" : " ") + f;
+    }
+    return line + "\n";
+  };
+  std::istringstream control(with_field(17, "06.0000000000000e+01"));
+  EXPECT_EQ(read_ids_maneuver_file(control, "x").size(), 1u);
+  for (const auto& [field, value] : std::vector<std::pair<std::size_t, std::string>>{
+           {17, "-1.7100000000000e+02"}, {17, "inf"}, {17, "nan"}, {18, "nan"}, {21, "-inf"}}) {
+    std::istringstream in(with_field(field, value));
+    EXPECT_THROW(read_ids_maneuver_file(in, "x"), LabelFileError) << field << " " << value;
+  }
+}
+
 TEST(LabelReaders, YamlTimesFollowTheirSatellitesTimeScale) {
   // manoeuvres_CryoSat-2.yaml prints TAI readings.
   std::istringstream doris(
