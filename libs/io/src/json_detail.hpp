@@ -137,8 +137,7 @@ struct Kinematics {
 Kinematics decode_kinematics(const Decoder& decoder, const nlohmann::json& object,
                              const Field& base);
 
-// The writer of every codec (argus/io/json_writer.hpp), and the kinematics members with it.
-using JsonLineWriter = JsonWriter;
+// The kinematics members, with the writer of every codec (argus/io/json_writer.hpp).
 void write_kinematics(JsonWriter& w, const Kinematics& value);
 
 // The same kinematics as a JSON DOM (numbers as doubles in text units).

@@ -216,7 +216,7 @@ detail::Kinematics kinematics_of(const PostState& post) {
   return {post.frame, post.state, post.covariance};
 }
 
-void write_optional_number(detail::JsonLineWriter& w, std::string_view key,
+void write_optional_number(JsonWriter& w, std::string_view key,
                            const std::optional<double>& value) {
   if (value) {
     w.key(key);
@@ -247,7 +247,7 @@ std::string format_report_line(const ManeuverReport& report) {
   if (!report.extensions.is_object()) {
     throw std::invalid_argument("ManeuverReport::extensions must be a JSON object");
   }
-  detail::JsonLineWriter w;
+  JsonWriter w;
   w.begin_object();
   w.key("report_id");
   w.string(report.report_id);
@@ -447,7 +447,7 @@ TrackEvent parse_event_line(std::string_view line) {
 }
 
 std::string format_event_line(const TrackEvent& event) {
-  detail::JsonLineWriter w;
+  JsonWriter w;
   w.begin_object();
   w.key("object_id");
   w.string(event.object_id);

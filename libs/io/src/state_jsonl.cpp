@@ -87,7 +87,7 @@ StateRecord parse_state_line(std::string_view line) {
 }
 
 std::string format_state_line(const StateRecord& record) {
-  detail::JsonLineWriter w;
+  JsonWriter w;
   w.begin_object();
   w.key("object_id");
   w.string(record.object_id);
