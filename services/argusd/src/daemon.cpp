@@ -53,6 +53,10 @@ Daemon::Daemon(DaemonConfig config, std::unique_ptr<store::Store> store)
       reports_(participant_),
       events_(participant_),
       stop_(participant_),
+      committer_(*store_, 2 * std::max<std::size_t>(1, worker_settings(config_).workers),
+                 [this](const store::StoreBatch& merged, double commit_seconds) {
+                   note_committed(merged, commit_seconds);
+                 }),
       workers_(config_.pipeline, worker_settings(config_), [this](pipeline::WorkerOutput&& output) {
         store_worker_output(std::move(output));
       }) {
@@ -136,10 +140,10 @@ void Daemon::store_worker_output(pipeline::WorkerOutput&& output) {
   // The debug line's arguments (two UTC conversions) would be computed even when the level
   // drops the line: decide once per batch.
   const bool log_decisions = spdlog::should_log(spdlog::level::debug);
+  std::uint64_t accepted = 0;
   for (auto& step : output.steps) {
     if (step.accepted) {
-      counters_.states_accepted++;
-      metrics_.state_accepted();
+      ++accepted;
     }
     for (const auto& d : step.decisions) {
       if (d.verdict.starts_with("jump")) {
@@ -158,7 +162,12 @@ void Daemon::store_worker_output(pipeline::WorkerOutput&& output) {
     catalog_store::add_step(batch, step);
   }
   metrics_.set_tracks(static_cast<double>(workers_.track_count()));
-  commit_and_publish(batch);
+  // To the committer thread: this worker goes on with its next batch while the store commits
+  // (group_commit.hpp). The ODs count as accepted once their transaction is durable.
+  committer_.submit(std::move(batch), [this, accepted] {
+    counters_.states_accepted += accepted;
+    metrics_.states_accepted(accepted);
+  });
   metrics_.set_queue_depth(fmt::format("worker-{}", output.worker),
                            static_cast<double>(workers_.queue_depth(output.worker)));
 }
@@ -193,7 +202,11 @@ void Daemon::commit_and_publish(const store::StoreBatch& batch) {
     metrics_.commit_failed();
     throw;
   }
-  metrics_.observe_stage(Stage::Commit, seconds_since(commit_start));
+  note_committed(batch, seconds_since(commit_start));
+}
+
+void Daemon::note_committed(const store::StoreBatch& batch, double commit_seconds) {
+  metrics_.observe_stage(Stage::Commit, commit_seconds);
   if (const std::uint64_t fresh = metrics_.update_store_reconnections(store_->reconnections())) {
     spdlog::warn("store: the connection was lost and re-established ({} time{}); committed once",
                  fresh, fresh == 1 ? "" : "s");
@@ -257,8 +270,12 @@ void Daemon::run() {
   while (!stop_requested_) {
     service.keep_alive();
     update_reader_metrics();
+    if (const auto failure = committer_.failure()) {
+      metrics_.commit_failed();
+      std::rethrow_exception(failure);  // a transaction failed: stop, unacked
+    }
     if (const auto failure = workers_.failure()) {
-      std::rethrow_exception(failure);  // a worker could not store its batch: stop, unacked
+      std::rethrow_exception(failure);  // a worker's pipeline failed: stop, unacked
     }
     const auto triggered = waitset.wait(wake_every);
     if (triggered.contains(stop_)) {
@@ -274,7 +291,8 @@ void Daemon::run() {
   while (const std::size_t n = take_and_submit(keep_alive)) {
     drained += n;
   }
-  workers_.join();  // the workers finish their queues (rethrows a failure)
+  workers_.join();    // the workers finish their queues (rethrows a failure)
+  committer_.join();  // and the store commits what they handed it (rethrows a failure)
   update_reader_metrics();
   waitset.detach(stop_);
   waitset.detach(states_.read_condition());

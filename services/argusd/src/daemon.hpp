@@ -2,10 +2,12 @@
 // The argusd main loop: one waitset thread (the caller of run()) takes OrbitState and ElementSet
 // samples from DDS and hands each to the pipeline worker that owns its object
 // (pipeline::PipelineWorkers: per-object order, objects in parallel, bounded queues). Each
-// worker runs its batch through its pipeline, commits the batch's reports, tracks, residuals and
-// events to the store in one transaction, and only then publishes reports and events (what is
-// published is durable). When the queues are full the reader thread waits, DDS holds the samples
-// (KEEP_ALL readers) and reliable producers are held back: nothing is dropped.
+// worker runs its batch through its pipeline and hands the batch's reports, tracks, residuals and
+// events to the committer thread (store::GroupCommitter), which commits whatever the workers
+// handed it meanwhile in one transaction, and only then publishes reports and events and counts
+// the ODs accepted (what is published or counted is durable). When the queues are full the
+// reader thread waits, DDS holds the samples (KEEP_ALL readers) and reliable producers are held
+// back: nothing is dropped.
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -18,6 +20,7 @@
 #include "argus/bus/endpoints.hpp"
 #include "argus/bus/waitset.hpp"
 #include "argus/pipeline/pipeline_workers.hpp"
+#include "argus/store/group_commit.hpp"
 #include "argus/store/store.hpp"
 #include "daemon_config.hpp"
 #include "daemon_metrics.hpp"
@@ -53,10 +56,13 @@ class Daemon {
   // while their queues are full. Returns the number of samples taken.
   std::size_t take_and_submit(const ServiceKeepAlive& keep_alive);
   void submit(pipeline::PipelineInput input, const ServiceKeepAlive& keep_alive);
-  // A worker's batch (on that worker's thread): into one store batch, committed and published.
+  // A worker's batch (on that worker's thread): into one store batch, handed to the committer.
   void store_worker_output(pipeline::WorkerOutput&& output);
-  // Commits one batch, then logs and publishes its events and reports. Any thread.
+  // Commits one batch on the calling thread, then note_committed (before the workers start).
   void commit_and_publish(const store::StoreBatch& batch);
+  // After a batch's transaction is durable (the committer's thread, or the caller of
+  // commit_and_publish): commit metrics, then logs and publishes its events and reports.
+  void note_committed(const store::StoreBatch& batch, double commit_seconds);
   void count_rejection(const std::string& reason);
   // DDS loss and hold-back counts of the OD readers into the metrics; warns of new losses.
   void update_reader_metrics();
@@ -77,6 +83,10 @@ class Daemon {
   std::atomic<bool> ready_{false};
   DaemonCounters counters_;
   DaemonMetrics metrics_;
+  // Commits the workers' batches (and then publishes them) on a thread of its own, merging what
+  // waits into one transaction; after the members its callbacks use, before the workers that
+  // submit to it.
+  store::GroupCommitter committer_;
   // Last: its threads call back into the members above, so it stops (is destroyed) first.
   pipeline::PipelineWorkers workers_;
 };

@@ -29,7 +29,9 @@ class DaemonMetrics {
   DaemonMetrics& operator=(const DaemonMetrics&) = delete;
 
   void state_received() { states_received_.Increment(); }
-  void state_accepted() { states_accepted_.Increment(); }
+  void states_accepted(std::uint64_t count) {
+    states_accepted_.Increment(static_cast<double>(count));
+  }
   // An input refused before or by the pipeline; `reason` is the TrackEvent reason code.
   void state_rejected(const std::string& reason);
   void jump_detected() { jumps_.Increment(); }
