@@ -1,11 +1,16 @@
 #include "postgres_store.hpp"
 
+#include <algorithm>
 #include <array>
+#include <charconv>
+#include <cmath>
 #include <limits>
 #include <mutex>
 #include <pqxx/pqxx>
 #include <random>
 #include <thread>
+#include <tuple>
+#include <unordered_set>
 
 #include "argus/io/report_jsonl.hpp"
 #include "argus/io/state_jsonl.hpp"
@@ -187,6 +192,80 @@ std::string new_commit_token() {
 // A nullable text parameter: libpqxx sends a null `const char*` as SQL NULL.
 const char* nullable(const std::optional<std::string>& text) {
   return text ? text->c_str() : nullptr;
+}
+
+// One column of a multi-row statement: a PostgreSQL array literal (array value input, PostgreSQL
+// docs section 8.15.2), every element double-quoted with backslash escapes, NULL unquoted. The
+// server casts it to the column's array type ($n::bigint[], ...) and unnest() makes rows of it.
+class ArrayParameter {
+ public:
+  void add(std::string_view text) {
+    separate();
+    literal_ += '"';
+    for (const char c : text) {
+      if (c == '"' || c == '\\') {
+        literal_ += '\\';
+      }
+      literal_ += c;
+    }
+    literal_ += '"';
+  }
+  void add(std::int64_t value) {
+    separate();
+    literal_ += std::to_string(value);
+  }
+  // Shortest text that reads back to the same double (std::to_chars), and PostgreSQL's names
+  // for the non-finite values.
+  void add(double value) {
+    separate();
+    if (std::isnan(value)) {
+      literal_ += "NaN";
+    } else if (std::isinf(value)) {
+      literal_ += value > 0 ? "Infinity" : "-Infinity";
+    } else {
+      std::array<char, 32> buffer{};
+      const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+      literal_.append(buffer.data(), result.ptr);
+    }
+  }
+  void add(bool value) {
+    separate();
+    literal_ += value ? 't' : 'f';
+  }
+  void add_null() {
+    separate();
+    literal_ += "NULL";
+  }
+  bool empty() const { return size_ == 0; }
+  std::size_t size() const { return size_; }
+  std::string text() const { return "{" + literal_ + "}"; }
+
+ private:
+  void separate() {
+    if (size_++ > 0) {
+      literal_ += ',';
+    }
+  }
+  std::string literal_;
+  std::size_t size_ = 0;
+};
+
+// The indices of `records` to upsert, in order: for each key only its last record, which is what
+// upserting them one by one would leave (and ON CONFLICT DO UPDATE may not touch a row twice in
+// one statement).
+template <typename Record, typename Key>
+std::vector<std::size_t> last_of_each_key(const std::vector<Record>& records, Key&& key_of) {
+  std::vector<std::size_t> kept;
+  kept.reserve(records.size());
+  std::unordered_set<std::string> seen;
+  seen.reserve(records.size());
+  for (std::size_t i = records.size(); i-- > 0;) {
+    if (seen.insert(key_of(records[i])).second) {
+      kept.push_back(i);
+    }
+  }
+  std::reverse(kept.begin(), kept.end());
+  return kept;
 }
 
 class PostgresStore final : public Store {
@@ -459,10 +538,19 @@ class PostgresStore final : public Store {
   }
 
   void prepare_statements() {
+    // One statement per table and commit: each column travels as one array parameter, unnested
+    // into rows on the server (ArrayParameter), instead of a round trip per row. Rows keep the
+    // batch's order (WITH ORDINALITY), which is the order the events' ids are assigned in; the
+    // upserts get each key once (deduplicated, last wins, as row-by-row upserts would leave it).
     connection_->prepare(kUpsertReport, R"sql(
 INSERT INTO reports (report_id, object_id, detected_before_tai_ns, detected_after_tai_ns, model,
                      dv_total_mps, confirmed, report_json)
-VALUES ($1, $2, $3, $4, $5, $6, $7, $8)
+SELECT report_id, object_id, detected_before, detected_after, model, dv, confirmed, report_json
+FROM unnest($1::text[], $2::text[], $3::bigint[], $4::bigint[], $5::text[],
+            $6::double precision[], $7::boolean[], $8::text[]) WITH ORDINALITY
+     AS row (report_id, object_id, detected_before, detected_after, model, dv, confirmed,
+             report_json, n)
+ORDER BY n
 ON CONFLICT (report_id) DO UPDATE SET
   object_id = excluded.object_id,
   detected_before_tai_ns = excluded.detected_before_tai_ns,
@@ -475,7 +563,13 @@ ON CONFLICT (report_id) DO UPDATE SET
     connection_->prepare(kUpsertTrack, R"sql(
 INSERT INTO tracks (object_id, last_od_json, accepted_count, pipeline_state_json, updated_at,
                     pipeline_state_version, pending_epoch_tai_ns)
-VALUES ($1, $2, $3, $4, now(), $5, $6::bigint)
+SELECT object_id, last_od_json, accepted_count, pipeline_state_json, now(),
+       pipeline_state_version, pending_epoch_tai_ns
+FROM unnest($1::text[], $2::text[], $3::bigint[], $4::text[], $5::integer[], $6::bigint[])
+     WITH ORDINALITY
+     AS row (object_id, last_od_json, accepted_count, pipeline_state_json,
+             pipeline_state_version, pending_epoch_tai_ns, n)
+ORDER BY n
 ON CONFLICT (object_id) DO UPDATE SET
   last_od_json = excluded.last_od_json,
   accepted_count = excluded.accepted_count,
@@ -486,13 +580,24 @@ ON CONFLICT (object_id) DO UPDATE SET
 )sql");
     connection_->prepare(kInsertEvent, R"sql(
 INSERT INTO events (object_id, epoch_tai_ns, kind, reason, detail, source, json)
-VALUES ($1, $2::bigint, $3, $4, $5, $6, $7)
+SELECT object_id, epoch_tai_ns, kind, reason, detail, source, json
+FROM unnest($1::text[], $2::bigint[], $3::text[], $4::text[], $5::text[], $6::text[],
+            $7::text[]) WITH ORDINALITY
+     AS row (object_id, epoch_tai_ns, kind, reason, detail, source, json, n)
+ORDER BY n
 )sql");
     connection_->prepare(kUpsertResidual, R"sql(
 INSERT INTO residuals (object_id, epoch_tai_ns, previous_epoch_tai_ns, comparison, test,
                        distance_sigma, threshold_sigma, position_residual_m,
                        velocity_residual_mps, verdict)
-VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10)
+SELECT object_id, epoch_tai_ns, previous_epoch_tai_ns, comparison, test, distance_sigma,
+       threshold_sigma, position_residual_m, velocity_residual_mps, verdict
+FROM unnest($1::text[], $2::bigint[], $3::bigint[], $4::text[], $5::text[],
+            $6::double precision[], $7::double precision[], $8::double precision[],
+            $9::double precision[], $10::text[]) WITH ORDINALITY
+     AS row (object_id, epoch_tai_ns, previous_epoch_tai_ns, comparison, test, distance_sigma,
+             threshold_sigma, position_residual_m, velocity_residual_mps, verdict, n)
+ORDER BY n
 ON CONFLICT (object_id, epoch_tai_ns, previous_epoch_tai_ns, comparison) DO UPDATE SET
   test = excluded.test,
   distance_sigma = excluded.distance_sigma,
@@ -545,7 +650,9 @@ LIMIT $6::bigint
           connect();
         }
         operation(retrying);
-        if (retrying) ++reconnections_;
+        if (retrying) {
+          ++reconnections_;
+        }
         return;
       } catch (const pqxx::broken_connection& e) {
         last_error = e.what();
@@ -561,8 +668,12 @@ LIMIT $6::bigint
       connection_.reset();
       retrying = true;
       if (std::chrono::steady_clock::now() + backoff > deadline) {
-        fail(what + ": connection lost and not re-established within " +
-             std::to_string(options_.reconnect_timeout.count()) + " ms: " + last_error);
+        std::string message = what;
+        message += ": connection lost and not re-established within ";
+        message += std::to_string(options_.reconnect_timeout.count());
+        message += " ms: ";
+        message += last_error;
+        fail(message);
       }
       std::this_thread::sleep_for(backoff);
       backoff = std::min(backoff * 2, std::chrono::milliseconds(2000));
@@ -616,77 +727,138 @@ LIMIT $6::bigint
   }
 
   void write_reports(pqxx::work& tx, const std::vector<io::ManeuverReport>& reports) {
-    for (const io::ManeuverReport& r : reports) {
-      write_record("report_id '" + r.report_id + "'", [&] {
-        refuse_unstorable_key(r.report_id, "report id");
-        refuse_unstorable_key(r.object_id, "object id");
-        tx.exec_prepared0(kUpsertReport, r.report_id, r.object_id, r.detected_before.tai_ns(),
-                          r.detected_after.tai_ns(), r.model, r.dv_total_mps, r.confirmed,
-                          storable_text(io::format_report_line(r)));
-      });
+    std::array<ArrayParameter, 8> columns;
+    for (const std::size_t i :
+         last_of_each_key(reports, [](const io::ManeuverReport& r) { return r.report_id; })) {
+      const io::ManeuverReport& r = reports[i];
+      write_record([&] { return "report_id '" + r.report_id + "'"; },
+                   [&] {
+                     refuse_unstorable_key(r.report_id, "report id");
+                     refuse_unstorable_key(r.object_id, "object id");
+                     std::string json = storable_text(io::format_report_line(r));
+                     columns[0].add(r.report_id);
+                     columns[1].add(r.object_id);
+                     columns[2].add(r.detected_before.tai_ns());
+                     columns[3].add(r.detected_after.tai_ns());
+                     columns[4].add(r.model);
+                     columns[5].add(r.dv_total_mps);
+                     columns[6].add(r.confirmed);
+                     columns[7].add(json);
+                   });
     }
+    execute_rows(tx, kUpsertReport, "reports", columns);
   }
 
   void write_tracks(pqxx::work& tx, const std::vector<TrackRecord>& tracks) {
-    for (const TrackRecord& t : tracks) {
-      write_record("object_id '" + t.object_id + "'", [&] {
-        refuse_unstorable_key(t.object_id, "object id");
-        if (t.pipeline_state_version < 0) {
-          throw StoreError("negative pipeline_state_version");
-        }
-        const std::optional<std::string> pending_epoch =
-            t.pending_epoch ? std::optional<std::string>(std::to_string(t.pending_epoch->tai_ns()))
-                            : std::nullopt;
-        tx.exec_prepared0(kUpsertTrack, t.object_id,
-                          storable_text(io::format_state_line(t.last_od)),
-                          to_sql_count(t.accepted_count, "track '" + t.object_id + "'"),
-                          storable_text(t.pipeline_state_json), t.pipeline_state_version,
-                          nullable(pending_epoch));
-      });
+    std::array<ArrayParameter, 6> columns;
+    for (const std::size_t i :
+         last_of_each_key(tracks, [](const TrackRecord& t) { return t.object_id; })) {
+      const TrackRecord& t = tracks[i];
+      write_record([&] { return "object_id '" + t.object_id + "'"; },
+                   [&] {
+                     refuse_unstorable_key(t.object_id, "object id");
+                     if (t.pipeline_state_version < 0) {
+                       throw StoreError("negative pipeline_state_version");
+                     }
+                     const std::int64_t count =
+                         to_sql_count(t.accepted_count, "track '" + t.object_id + "'");
+                     std::string last_od = storable_text(io::format_state_line(t.last_od));
+                     std::string state = storable_text(t.pipeline_state_json);
+                     columns[0].add(t.object_id);
+                     columns[1].add(last_od);
+                     columns[2].add(count);
+                     columns[3].add(state);
+                     columns[4].add(static_cast<std::int64_t>(t.pipeline_state_version));
+                     if (t.pending_epoch) {
+                       columns[5].add(t.pending_epoch->tai_ns());
+                     } else {
+                       columns[5].add_null();
+                     }
+                   });
     }
+    execute_rows(tx, kUpsertTrack, "tracks", columns);
   }
 
   void write_events(pqxx::work& tx, const std::vector<io::TrackEvent>& events) {
+    std::array<ArrayParameter, 7> columns;
     for (const io::TrackEvent& e : events) {
-      write_record("event '" + e.kind + "' of object '" + e.object_id + "'", [&] {
-        const std::optional<std::string> epoch =
-            e.epoch ? std::optional<std::string>(std::to_string(e.epoch->tai_ns())) : std::nullopt;
-        tx.exec_prepared0(kInsertEvent, storable_text(e.object_id), nullable(epoch),
-                          storable_text(e.kind), storable_text(e.reason), storable_text(e.detail),
-                          storable_text(e.source), column_json(io::event_to_json(e)));
-      });
+      write_record([&] { return "event '" + e.kind + "' of object '" + e.object_id + "'"; },
+                   [&] {
+                     std::string json = column_json(io::event_to_json(e));
+                     columns[0].add(storable_text(e.object_id));
+                     if (e.epoch) {
+                       columns[1].add(e.epoch->tai_ns());
+                     } else {
+                       columns[1].add_null();
+                     }
+                     columns[2].add(storable_text(e.kind));
+                     columns[3].add(storable_text(e.reason));
+                     columns[4].add(storable_text(e.detail));
+                     columns[5].add(storable_text(e.source));
+                     columns[6].add(json);
+                   });
     }
+    execute_rows(tx, kInsertEvent, "events", columns);
   }
 
   void write_residuals(pqxx::work& tx, const std::vector<ResidualRecord>& residuals) {
-    for (const ResidualRecord& r : residuals) {
-      write_record("residual of object '" + r.object_id + "' at " + r.epoch.to_utc_iso(), [&] {
-        refuse_unstorable_key(r.object_id, "object id");
-        refuse_unstorable_key(r.comparison, "comparison");
-        tx.exec_prepared0(kUpsertResidual, r.object_id, r.epoch.tai_ns(), r.previous_epoch.tai_ns(),
-                          r.comparison, storable_text(r.test), r.distance_sigma, r.threshold_sigma,
-                          r.position_residual_m, r.velocity_residual_mps, storable_text(r.verdict));
-      });
+    std::array<ArrayParameter, 10> columns;
+    for (const std::size_t i : last_of_each_key(residuals, [](const ResidualRecord& r) {
+           return r.object_id + '\n' + std::to_string(r.epoch.tai_ns()) + '\n' +
+                  std::to_string(r.previous_epoch.tai_ns()) + '\n' + r.comparison;
+         })) {
+      const ResidualRecord& r = residuals[i];
+      write_record(
+          [&] { return "residual of object '" + r.object_id + "' at " + r.epoch.to_utc_iso(); },
+          [&] {
+            refuse_unstorable_key(r.object_id, "object id");
+            refuse_unstorable_key(r.comparison, "comparison");
+            columns[0].add(r.object_id);
+            columns[1].add(r.epoch.tai_ns());
+            columns[2].add(r.previous_epoch.tai_ns());
+            columns[3].add(r.comparison);
+            columns[4].add(storable_text(r.test));
+            columns[5].add(r.distance_sigma);
+            columns[6].add(r.threshold_sigma);
+            columns[7].add(r.position_residual_m);
+            columns[8].add(r.velocity_residual_mps);
+            columns[9].add(storable_text(r.verdict));
+          });
     }
+    execute_rows(tx, kUpsertResidual, "residuals", columns);
   }
 
-  // Runs `write` (one statement for one record), adding which record it was to a refusal. A
-  // broken connection passes through untouched, for with_reconnect to handle.
-  template <typename Write>
-  void write_record(const std::string& record, Write&& write) {
+  // One prepared statement for all rows of a table; an SQL refusal names the table (the
+  // records' own checks have run in write_record, with their names).
+  template <std::size_t N>
+  void execute_rows(pqxx::work& tx, const char* statement, const char* table,
+                    const std::array<ArrayParameter, N>& columns) {
+    if (columns[0].empty()) {
+      return;
+    }
     try {
-      write();
+      std::apply([&](const auto&... column) { tx.exec_prepared0(statement, column.text()...); },
+                 columns);
     } catch (const pqxx::broken_connection&) {
       throw;
     } catch (const pqxx::in_doubt_error&) {
       throw;
     } catch (const pqxx::sql_error& e) {
-      fail("commit: " + std::string(e.what()) + " (SQLSTATE " + e.sqlstate() + ") [" + record +
-           "]");
+      fail("commit: " + std::string(e.what()) + " (SQLSTATE " + e.sqlstate() + ") [" +
+           std::to_string(columns[0].size()) + " rows of " + table + "]");
+    }
+  }
+
+  // Runs `write` (the checks and encoding of one record, into the column arrays), adding which
+  // record it was (`record()`, built only then) to a refusal.
+  template <typename Name, typename Write>
+  void write_record(Name&& record, Write&& write) {
+    try {
+      write();
     } catch (const StoreError& e) {
-      fail("commit: " + std::string(e.what()) + " [" + record + "]");
+      fail("commit: " + std::string(e.what()) + " [" + record() + "]");
     } catch (const std::exception& e) {  // from a codec
-      fail("commit: encode: " + std::string(e.what()) + " [" + record + "]");
+      fail("commit: encode: " + std::string(e.what()) + " [" + record() + "]");
     }
   }
 

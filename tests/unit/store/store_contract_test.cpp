@@ -620,6 +620,97 @@ TEST_P(StoreRollback, ResidualWithNegativeNormIsRefused) {
   expect_rolled_back(bad, "position_residual_m is negative");
 }
 
+// One batch may hold the same key more than once (argusd's committer merges the batches of
+// consecutive pipeline steps): what stays is the last record of each key, as if they had been
+// upserted one by one, and every event is appended.
+TEST_P(StoreContract, ABatchWithAKeyTwiceKeepsItsLastRecord) {
+  auto store = open();
+  StoreBatch batch;
+  batch.reports = {make_report("r1", "90001", 2, "impulsive-1", 0.5),
+                   make_report("r2", "90002", 2, "impulsive-1", 0.7),
+                   make_report("r1", "90001", 2, "impulsive-2", 0.9)};
+  TrackRecord first;
+  first.object_id = "90001";
+  first.last_od = make_state("90001", at_hours(1));
+  first.accepted_count = 1;
+  TrackRecord second = first;
+  second.last_od = make_state("90001", at_hours(7));
+  second.accepted_count = 2;
+  second.pending_epoch = at_hours(7);
+  batch.tracks = {first, second};
+  batch.residuals = {make_residual("90001", 12, 9.0, "jump-pending"),
+                     make_residual("90001", 12, 9.5, "maneuver-confirmed")};
+  store->commit(batch);
+  const auto reports = store->query_reports({});
+  ASSERT_EQ(ids_of(reports), (std::vector<std::string>{"r1", "r2"}));
+  EXPECT_EQ(reports[0].model, "impulsive-2");
+  EXPECT_EQ(reports[0].dv_total_mps, 0.9);
+  const auto track = store->track("90001");
+  ASSERT_TRUE(track);
+  EXPECT_EQ(track->accepted_count, 2u);
+  EXPECT_EQ(track->last_od.state.epoch, at_hours(7));
+  EXPECT_EQ(track->pending_epoch, at_hours(7));
+  const auto residuals = store->residuals("90001", std::nullopt, std::nullopt, 0);
+  ASSERT_EQ(residuals.size(), 1u);
+  EXPECT_EQ(residuals[0].verdict, "maneuver-confirmed");
+  EXPECT_EQ(residuals[0].distance_sigma, 9.5);
+}
+
+// Texts that mean something to the encodings between Argus and the database (quotes,
+// backslashes, braces, commas, the word NULL, non-ASCII, control characters) come back as they
+// went in, and 500 events of one batch keep their order.
+TEST_P(StoreContract, AwkwardTextsAndManyEventsRoundTrip) {
+  const std::vector<std::string> texts = {"say \"NULL\"",
+                                          "NULL",
+                                          "{a,b}",
+                                          "back\\slash\\",
+                                          "",
+                                          " ",
+                                          "tab\there\nnewline",
+                                          "\xCE\xB1\xCE\xB2 \xE2\x86\x92 \xF0\x9F\x9B\xB0",
+                                          "comma, then \"quote\", then {brace}"};
+  StoreBatch batch;
+  for (std::size_t i = 0; i < 500; ++i) {
+    io::TrackEvent e;
+    e.object_id = "9000" + std::to_string(i % 3);
+    e.kind = "rejected";
+    e.reason = texts[i % texts.size()];
+    e.detail = std::to_string(i) + " " + texts[(i + 1) % texts.size()];
+    e.source = texts[(i + 2) % texts.size()];
+    batch.events.push_back(e);
+  }
+  TrackRecord track;
+  track.object_id = "obj \"quoted\" {1,2} \\";
+  track.last_od = make_state(track.object_id, at_hours(1));
+  track.last_od.source = texts[0] + texts[3];
+  track.pipeline_state_json = R"({"note":"a \"b\" \\ {c,d}","n":[1,2]})";
+  track.pipeline_state_version = 3;
+  batch.tracks = {track};
+  batch.reports = {
+      make_report("id \"with\" {braces}, NULL", track.object_id, 2, "impulsive-1", 0.25)};
+  {
+    auto store = open();
+    store->commit(batch);
+  }
+  auto store = open();
+  const auto events = store->events(std::nullopt, 0);
+  ASSERT_EQ(events.size(), 500u);
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    EXPECT_EQ(events[i].object_id, batch.events[i].object_id) << i;
+    EXPECT_EQ(events[i].reason, batch.events[i].reason) << i;
+    EXPECT_EQ(events[i].detail, batch.events[i].detail) << i;
+    EXPECT_EQ(events[i].source, batch.events[i].source) << i;
+  }
+  const auto stored = store->track(track.object_id);
+  ASSERT_TRUE(stored);
+  EXPECT_EQ(stored->pipeline_state_json, track.pipeline_state_json);
+  EXPECT_EQ(stored->pipeline_state_version, 3);
+  EXPECT_EQ(stored->last_od.source, track.last_od.source);
+  const auto report = store->report(batch.reports[0].report_id);
+  ASSERT_TRUE(report);
+  EXPECT_EQ(io::report_to_json(*report), io::report_to_json(batch.reports[0]));
+}
+
 TEST_P(StoreContract, EmptyBatchTouchesNothing) {
   auto store = open();
   store->commit({});
