@@ -311,6 +311,7 @@ if [ -n "${ARGUS_BENCH_POSTGRES_URL:-}" ]; then
   pg_drop=$server
   e2e postgresql "${server%/*}/$pg_db"
   pg_rate=$e2e_rate
+  pg_predicted_rate=$e2e_predicted_rate
   pg_where=$e2e_where
 fi
 
@@ -364,6 +365,8 @@ printf '%-62s %18s   %s\n' "   maneuver reports on quiet objects (false alarms)"
 if [ -n "$pg_rate" ]; then
   printf '%-62s %18s   %s\n' "c) end to end, PostgreSQL (all ODs)" "$pg_rate ODs/s" \
     ">= 5000 ODs/s: $(verdict "$pg_rate" 5000)"
+  printf '%-62s %18s   %s\n' "   ODs that needed a prediction (not a track's first)" \
+    "$pg_predicted_rate ODs/s" ">= 5000 ODs/s: $(verdict "$pg_predicted_rate" 5000)"
   printf '%-62s %18s   %s\n' "   where the time went" "" "$pg_where"
 fi
 printf '%-62s %18s   %s\n' "d) maneuver: confirming OD published -> report received, p99" \
