@@ -63,7 +63,7 @@ maneuver::ModelChoice estimate(const std::vector<io::StateRecord>& records, doub
   iss.drag_m2kg = 1.3 * 1439.7 / 454862.0;
   const auto model = astro::make_force_model(astro::ForceModelPreset::Leo, iss);
   const astro::Propagator propagator(model);
-  const auto guesses = maneuver::first_guesses(propagator, before.state, after.front().state);
+  const auto guesses = maneuver::estimation_starts(propagator, before.state, after.front().state);
   auto choice = maneuver::choose_maneuver_model(model, before, after, guesses);
   table +=
       fmt::format("ODs every {:.0f} min ({:.0f} m, {:.0f} mm/s), prior {}, {} post ODs to {}\n",

@@ -3,8 +3,9 @@
 // maneuvers of each model (impulsive-1, impulsive-2, lowthrust-1), ODs drawn from their
 // covariance with a fixed seed, and the estimation path of the pipeline
 // (CatalogPipeline::refine_estimate): seed 001's first guesses from the prior OD and the first post
-// OD (maneuver::first_guesses), then choose_maneuver_model on every post OD with the pipeline's
-// options (burns between the prior and the first post OD). The chosen model is counted against
+// OD and the extra low-thrust starting points (maneuver::estimation_starts), then
+// choose_maneuver_model on every post OD with the pipeline's options (burns between the prior
+// and the first post OD). The chosen model is counted against
 // the truth, per model and per setting.
 //
 // Why the data can tell the models apart here, although both post ODs follow every burn (so they
@@ -29,15 +30,18 @@
 // next one confirming the jump, as the pipeline's confirmation step passes them (jump OD, then
 // the confirming OD).
 //
-// Asserted: impulsive-1 and impulsive-2 right in >= 80 % of the trials. Printed only, because
-// measured below 80 % (0.77 for thrust in the along-track / cross-track plane, 0.40-0.53 for
-// any direction): lowthrust-1. What limits it is the starting point, not the data or the
-// criterion: refined from the true burn instead of seed 001's guess, the lowthrust-1 fit would
-// have won in about 90-97 % (T/N) and 87-93 % (any direction) of the trials (measured while
-// writing this test); from the guess the refinement mostly stops at its iteration limit in
-// another basin (a burn at the wrong revolution, or, for radial thrust, which eqs. (8)-(12) do
-// not model, a guess at the impulsive limit). The remaining few per cent are the BIC's own
-// rate: one extra parameter passes its ln(n) penalty by chance about 9 % of the time.
+// Asserted: impulsive-1, impulsive-2 and lowthrust-1 with thrust in the along-track /
+// cross-track plane (seed 001's model) right in >= 80 % of the trials. From seed 001's guess
+// alone lowthrust-1 was right in 0.77 of them (both settings): the refinement mostly stopped at
+// its iteration limit in another basin (a burn at the wrong revolution, or, for radial thrust,
+// which eqs. (8)-(12) do not model, a guess at the impulsive limit), while refined from the true
+// burn it would have won in about 90-97 % of the trials (measured while writing this test).
+// maneuver::lowthrust1_restarts adds starting points in those basins: now 0.93 and 0.80 (T/N),
+// 0.63 and 0.77 for thrust in any direction (printed only: below 80 %, where the
+// misses go to impulsive-1 and impulsive-2, whose fits the noise cannot tell from a long burn's;
+// the BIC's own rate, one extra parameter passing its ln(n) penalty by chance, is ~9 %).
+// impulsive-2 truths went from 0.90 to 0.80 at 1 cm/s for the same reason the other way: the
+// better lowthrust-1 fits now compete, and the choice is flagged ambiguous there.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -157,7 +161,7 @@ Tally run(const Setting& setting, ManeuverModel truth_model, Thrust thrust, int 
       after.push_back(noisy(propagate_through_maneuver(force_model, propagator.settings(), prior,
                                                        truth, kT0.plus_seconds(offset_s))));
     }
-    const auto guesses = first_guesses(propagator, before.state, after.front().state);
+    const auto guesses = estimation_starts(propagator, before.state, after.front().state);
     const ModelChoice choice = choose_maneuver_model(force_model, before, after, guesses, options);
     ++tally.chosen[static_cast<std::size_t>(choice.chosen().model)];
     if (choice.ambiguous) ++tally.ambiguous;
@@ -191,7 +195,7 @@ TEST(ModelChoiceValidation, TwoBurnAndLowThrustGetTheRightModel) {
   const std::vector<Row> rows = {
       {ManeuverModel::Impulsive1, Thrust::AnyDirection, "impulsive-1", {0.8, 0.8}},
       {ManeuverModel::Impulsive2, Thrust::AnyDirection, "impulsive-2", {0.8, 0.8}},
-      {ManeuverModel::LowThrust1, Thrust::TangentialNormal, "lowthrust-1 T/N", {}},
+      {ManeuverModel::LowThrust1, Thrust::TangentialNormal, "lowthrust-1 T/N", {0.8, 0.8}},
       {ManeuverModel::LowThrust1, Thrust::AnyDirection, "lowthrust-1 any", {}},
   };
   const int trials = 30;

@@ -1,6 +1,6 @@
 // Maneuver estimation time per maneuver, single thread (issue 5 targets: impulsive-1 refinement
 // p95 < 20 ms, lowthrust-1 < 200 ms, full model selection < 500 ms), with seed 001's analytic
-// first guesses beside it.
+// first guesses beside it, and the pipeline's whole estimation path (BM_PipelineEstimation).
 //
 // Scenario: a ~500 km near-circular LEO orbit (i = 51.6 deg); the prior OD, the burn(s), and two
 // post ODs at 1.7 and 2.2 orbits (10 m / 1 cm/s OD noise, a different fixed-seed draw per
@@ -207,6 +207,26 @@ void BM_ModelSelection(benchmark::State& state) {
   });
 }
 
+// What the pipeline runs per maneuver (CatalogPipeline::refine_estimate): the starting points of
+// every model (seed 001's first guesses and the lowthrust-1 restarts, estimation_starts), each
+// refined, and the BIC choice among them. BM_ModelSelection above refines one perturbed truth
+// per model instead, so the restarts' cost shows here.
+void BM_PipelineEstimation(benchmark::State& state) {
+  const auto model = force_model(static_cast<int>(state.range(0)));
+  const auto cases = make_cases(model, ManeuverModel::LowThrust1, 8);
+  const argus::astro::Propagator propagator(model);
+  argus::maneuver::ModelChoiceOptions options;
+  options.refine.integrator = propagator.settings();
+  timed_loop(state, [&](std::size_t i) {
+    const Case& k = cases[i % cases.size()];
+    const auto starts =
+        argus::maneuver::estimation_starts(propagator, k.before.state, k.after.front().state);
+    state.counters["starts"] = static_cast<double>(starts.size());
+    benchmark::DoNotOptimize(
+        argus::maneuver::choose_maneuver_model(model, k.before, k.after, starts, options));
+  });
+}
+
 // Argument: 0 = J2 force model, 1 = Leo preset.
 BENCHMARK(BM_FirstGuesses)
     ->Arg(0)
@@ -231,13 +251,13 @@ BENCHMARK_CAPTURE(BM_Refine, lowthrust1, ManeuverModel::LowThrust1)
     ->UseManualTime()
     ->Iterations(20)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ModelSelection)
-    ->Arg(0)
-    ->Arg(1)
-    ->ArgName("leo_preset")
-    ->UseManualTime()
-    ->Iterations(10)
-    ->Unit(benchmark::kMillisecond);
+// The whole choice per maneuver, under J2 and the Leo preset, 10 samples.
+void model_choice_runs(benchmark::internal::Benchmark* b) {
+  b->Arg(0)->Arg(1)->ArgName("leo_preset")->UseManualTime()->Iterations(10);
+  b->Unit(benchmark::kMillisecond);
+}
+BENCHMARK(BM_ModelSelection)->Apply(model_choice_runs);
+BENCHMARK(BM_PipelineEstimation)->Apply(model_choice_runs);
 
 }  // namespace
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 
@@ -510,6 +511,65 @@ std::vector<ManeuverHypothesis> first_guesses(const astro::Propagator& propagato
               at_burn_end(propagator, before, after, first_guess_lowthrust2(arc, after, options),
                           first_guess_lowthrust2, options),
               first_guess_lowthrust2, options)};
+}
+
+std::vector<ManeuverHypothesis> estimation_starts(const astro::Propagator& propagator,
+                                                  const astro::CartesianState& before,
+                                                  const astro::CartesianState& after,
+                                                  const FirstGuessOptions& options) {
+  std::vector<ManeuverHypothesis> starts = first_guesses(propagator, before, after, options);
+  std::vector<ManeuverHypothesis> more = lowthrust1_restarts(starts, before, after);
+  starts.insert(starts.end(), std::make_move_iterator(more.begin()),
+                std::make_move_iterator(more.end()));
+  return starts;
+}
+
+std::vector<ManeuverHypothesis> lowthrust1_restarts(const std::vector<ManeuverHypothesis>& guesses,
+                                                    const astro::CartesianState& before,
+                                                    const astro::CartesianState& after) {
+  const double span_s = after.epoch.seconds_since(before.epoch);
+  const double period_s = orbit_period_s(before);
+  std::vector<ManeuverHypothesis> out;
+  if (!(span_s > 0.0) || !(period_s > 0.0)) {
+    return out;
+  }
+  // A burn of `duration_s` starting `start_s` after the prior OD, moved inside the interval.
+  auto add = [&](double start_s, double duration_s, const Eigen::Vector3d& dv_rtn_mps,
+                 const std::string& method) {
+    duration_s = std::min(duration_s, span_s);
+    start_s = std::clamp(start_s, 0.0, span_s - duration_s);
+    if (!(duration_s > 0.0) || !dv_rtn_mps.allFinite() || dv_rtn_mps.norm() == 0.0) {
+      return;
+    }
+    ManeuverHypothesis h;
+    h.model = ManeuverModel::LowThrust1;
+    h.burns.push_back({before.epoch.plus_seconds(start_s), duration_s, dv_rtn_mps});
+    h.method = method;
+    out.push_back(std::move(h));
+  };
+  for (const ManeuverHypothesis& guess : guesses) {
+    if (guess.burns.empty()) {
+      continue;
+    }
+    const BurnHypothesis& burn = guess.burns.front();
+    const double start_s = burn.start.seconds_since(before.epoch);
+    if (guess.model == ManeuverModel::Impulsive1) {
+      for (const double fraction : {0.25, 0.5}) {
+        const double duration_s = fraction * period_s;
+        add(start_s - 0.5 * duration_s, duration_s, burn.dv_rtn_mps,
+            fmt::format("orbit-intersection impulse spread over {} revolution", fraction));
+      }
+    } else if (guess.model == ManeuverModel::LowThrust1) {
+      for (const double shift : {-1.0, 1.0}) {
+        const double shifted_s = start_s + shift * period_s;
+        if (shifted_s >= 0.0 && shifted_s + burn.duration_s <= span_s) {
+          add(shifted_s, burn.duration_s, burn.dv_rtn_mps,
+              guess.method + fmt::format(", ignition {:+.0f} revolution", shift));
+        }
+      }
+    }
+  }
+  return out;
 }
 
 }  // namespace argus::maneuver

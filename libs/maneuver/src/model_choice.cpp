@@ -29,6 +29,7 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
   for (const ManeuverHypothesis& initial : initial_hypotheses) {
     ModelFit fit;
     fit.model = initial.model;
+    fit.start_method = initial.method;
     try {
       fit.refinement = refine_maneuver(base_model, before, after, initial, options.refine);
     } catch (const std::exception& error) {
@@ -82,6 +83,25 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
       }
     }
     std::rotate(choice.fits.begin(), simplest, simplest + 1);
+  }
+  // A fit whose Jacobian is rank-deficient although the ODs could determine its parameters in
+  // number (no covariance, not a flat family) has not shown that the data need its extra
+  // parameters: what it gains on chi-square is noise it can follow along a direction the data
+  // do not fix (seen with lowthrust-1 from a spread-impulse start, lowthrust1_restarts, against a
+  // plain along-track impulse: a radial thrust component and 0.39 of BIC). Within bic_ambiguity
+  // of it, a simpler fit with a covariance is chosen instead; the choice stays ambiguous.
+  auto rank_deficient = [](const ModelFit& f) {
+    return !f.refinement.underdetermined && !f.refinement.covariance;
+  };
+  if (rank_deficient(choice.fits.front())) {
+    for (auto it = choice.fits.begin() + 1; it != choice.fits.end(); ++it) {
+      if (it->bic - choice.fits.front().bic < options.bic_ambiguity && !rank_deficient(*it) &&
+          !it->refinement.underdetermined &&
+          parameter_count(it->model) < parameter_count(choice.fits.front().model)) {
+        std::rotate(choice.fits.begin(), it, it + 1);
+        break;
+      }
+    }
   }
   const ModelFit& best = choice.fits.front();
   choice.ambiguous = best.refinement.ambiguous;

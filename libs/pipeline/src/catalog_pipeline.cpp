@@ -541,10 +541,10 @@ void CatalogPipeline::refine_estimate(io::ManeuverReport& report, const TrackOd&
     for (const TrackOd* od : after) {
       posterior.push_back({od->od.state, detector_.od_covariance(sample_of(od->od))});
     }
-    // First guesses from the pair the detector saw (seed 001 works on two states); the
-    // refinement then uses every post-maneuver OD.
+    // First guesses from the pair the detector saw (seed 001 works on two states), and more
+    // starting points for long burns; the refinement then uses every post-maneuver OD.
     const auto guesses =
-        maneuver::first_guesses(propagator, before.od.state, after.front()->od.state);
+        maneuver::estimation_starts(propagator, before.od.state, after.front()->od.state);
     maneuver::ModelChoiceOptions options;
     options.refine.integrator = propagator.settings();
     const maneuver::ModelChoice choice = maneuver::choose_maneuver_model(
@@ -552,18 +552,12 @@ void CatalogPipeline::refine_estimate(io::ManeuverReport& report, const TrackOd&
     const maneuver::ModelFit& fit = choice.chosen();
     const maneuver::RefinementResult& refined = fit.refinement;
 
-    std::string first_guess_method;
-    for (const auto& guess : guesses) {
-      if (guess.model == fit.model) {
-        first_guess_method = guess.method;
-      }
-    }
     report.model = std::string(maneuver::to_string(fit.model));
     report.burns = maneuver::to_report_burns(refined.hypothesis, refined.sigmas);
     report.dv_total_mps = refined.hypothesis.dv_total_mps();
     report.fit.chi2_after = refined.chi2;
     report.fit.iterations = refined.iterations;
-    report.fit.method = "ceres refinement from " + first_guess_method;
+    report.fit.method = "ceres refinement from " + fit.start_method;
     report.alternatives = choice.alternatives();
     report.post_state =
         io::PostState{astro::Frame::GCRF, refined.post_state, refined.post_covariance};

@@ -312,5 +312,56 @@ TEST(FirstGuesses, OutsideTheNearCircularDomainFallsBack) {
   EXPECT_THROW(first_guesses(p, after, before), std::invalid_argument);
 }
 
+// The extra lowthrust-1 starting points (lowthrust1_restarts): the impulse spread over a
+// quarter and a half revolution around its epoch with its direction, seed 001's burn one
+// revolution earlier and later where that stays inside the interval, all inside [t0, t1]; and
+// estimation_starts is first_guesses followed by them.
+TEST(FirstGuesses, LowThrustRestartsStayInsideTheIntervalAndKeepTheBurn) {
+  const auto p = two_body();
+  const auto before = circular_orbit();
+  const double period_s = 2.0 * kPi * std::sqrt(kRadius_m * kRadius_m * kRadius_m / kMu);
+  const double span_s = 3.0 * 3600.0;
+  ManeuverHypothesis impulse;
+  impulse.model = ManeuverModel::Impulsive1;
+  // Near the start: the spread burns must be moved to begin at t0.
+  impulse.burns.push_back({before.epoch.plus_seconds(300.0), 0.0, {0.1, 1.0, -0.2}});
+  ManeuverHypothesis seed;
+  seed.model = ManeuverModel::LowThrust1;
+  seed.method = "seed";
+  // Ignition at 1.2 revolutions: one revolution earlier fits, one later (3.2 rev > 3 h) not.
+  seed.burns.push_back({before.epoch.plus_seconds(1.2 * period_s), 900.0, {0.0, 1.5, 0.3}});
+  const auto after_epoch = before.epoch.plus_seconds(span_s);
+  astro::CartesianState after = before;
+  after.epoch = after_epoch;
+  const auto restarts = lowthrust1_restarts({impulse, seed}, before, after);
+  ASSERT_EQ(restarts.size(), 3U);
+  for (const auto& r : restarts) {
+    EXPECT_EQ(r.model, ManeuverModel::LowThrust1);
+    ASSERT_EQ(r.burns.size(), 1U);
+    EXPECT_GE(r.burns[0].start.seconds_since(before.epoch), 0.0) << r.method;
+    EXPECT_LE(r.burns[0].end().seconds_since(before.epoch), span_s + 1e-6) << r.method;
+    EXPECT_FALSE(r.method.empty());
+  }
+  EXPECT_NEAR(restarts[0].burns[0].duration_s, 0.25 * period_s, 1e-6);
+  EXPECT_NEAR(restarts[1].burns[0].duration_s, 0.5 * period_s, 1e-6);
+  EXPECT_EQ(restarts[0].burns[0].start, before.epoch);  // clamped to t0
+  EXPECT_EQ(restarts[0].burns[0].dv_rtn_mps, impulse.burns[0].dv_rtn_mps);
+  EXPECT_NEAR(restarts[2].burns[0].start.seconds_since(before.epoch), 0.2 * period_s, 1e-3);
+  EXPECT_EQ(restarts[2].burns[0].duration_s, 900.0);
+  EXPECT_EQ(restarts[2].burns[0].dv_rtn_mps, seed.burns[0].dv_rtn_mps);
+
+  const auto really_after =
+      p.propagate_to(with_impulse(p, before, 2500.0, {0.0, 1.0, 0.0}), after_epoch);
+  const auto guesses = first_guesses(p, before, really_after);
+  const auto starts = estimation_starts(p, before, really_after);
+  ASSERT_GT(starts.size(), guesses.size());
+  for (std::size_t i = 0; i < guesses.size(); ++i) {
+    EXPECT_EQ(starts[i].method, guesses[i].method);
+  }
+  for (std::size_t i = guesses.size(); i < starts.size(); ++i) {
+    EXPECT_EQ(starts[i].model, ManeuverModel::LowThrust1);
+  }
+}
+
 }  // namespace
 }  // namespace argus::maneuver

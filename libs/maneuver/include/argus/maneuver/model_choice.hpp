@@ -13,6 +13,7 @@
 // models whose BIC differ by less than ModelChoiceOptions::bic_ambiguity are reported as not
 // distinguishable (Kass & Raftery 1995: a difference below 2 is "not worth more than a bare
 // mention").
+#include <string>
 #include <vector>
 
 #include "argus/io/records.hpp"
@@ -29,6 +30,9 @@ struct ModelFit {
   ManeuverModel model = ManeuverModel::Impulsive1;
   RefinementResult refinement;
   double bic = 0.0;
+  // The method of the starting point this fit was refined from (ManeuverHypothesis::method):
+  // a model may have several (first_guess.hpp, estimation_starts); the best one is kept.
+  std::string start_method;
 };
 
 struct ModelChoice {
