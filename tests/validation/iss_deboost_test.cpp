@@ -63,8 +63,9 @@ maneuver::ModelChoice estimate(const std::vector<io::StateRecord>& records, doub
   iss.drag_m2kg = 1.3 * 1439.7 / 454862.0;
   const auto model = astro::make_force_model(astro::ForceModelPreset::Leo, iss);
   const astro::Propagator propagator(model);
-  const auto guesses = maneuver::estimation_starts(propagator, before.state, after.front().state);
-  auto choice = maneuver::choose_maneuver_model(model, before, after, guesses);
+  const auto guesses = maneuver::first_guesses(propagator, before.state, after.front().state);
+  const auto restarts = maneuver::lowthrust1_restarts(guesses, before.state, after.front().state);
+  auto choice = maneuver::choose_maneuver_model(model, before, after, guesses, restarts, {});
   table +=
       fmt::format("ODs every {:.0f} min ({:.0f} m, {:.0f} mm/s), prior {}, {} post ODs to {}\n",
                   period_s / 60.0, sigma_m, sigma_m, before.state.epoch.to_utc_iso(0), after.size(),

@@ -3,7 +3,7 @@
 // maneuvers of each model (impulsive-1, impulsive-2, lowthrust-1), ODs drawn from their
 // covariance with a fixed seed, and the estimation path of the pipeline
 // (CatalogPipeline::refine_estimate): seed 001's first guesses from the prior OD and the first post
-// OD and the extra low-thrust starting points (maneuver::estimation_starts), then
+// OD and the extra low-thrust starting points (maneuver::lowthrust1_restarts), then
 // choose_maneuver_model on every post OD with the pipeline's options (burns between the prior
 // and the first post OD). The chosen model is counted against
 // the truth, per model and per setting.
@@ -161,8 +161,10 @@ Tally run(const Setting& setting, ManeuverModel truth_model, Thrust thrust, int 
       after.push_back(noisy(propagate_through_maneuver(force_model, propagator.settings(), prior,
                                                        truth, kT0.plus_seconds(offset_s))));
     }
-    const auto guesses = estimation_starts(propagator, before.state, after.front().state);
-    const ModelChoice choice = choose_maneuver_model(force_model, before, after, guesses, options);
+    const auto guesses = first_guesses(propagator, before.state, after.front().state);
+    const auto restarts = lowthrust1_restarts(guesses, before.state, after.front().state);
+    const ModelChoice choice =
+        choose_maneuver_model(force_model, before, after, guesses, restarts, options);
     ++tally.chosen[static_cast<std::size_t>(choice.chosen().model)];
     if (choice.ambiguous) ++tally.ambiguous;
     ++tally.trials;

@@ -208,9 +208,9 @@ void BM_ModelSelection(benchmark::State& state) {
 }
 
 // What the pipeline runs per maneuver (CatalogPipeline::refine_estimate): the starting points of
-// every model (seed 001's first guesses and the lowthrust-1 restarts, estimation_starts), each
-// refined, and the BIC choice among them. BM_ModelSelection above refines one perturbed truth
-// per model instead, so the restarts' cost shows here.
+// every model (seed 001's first guesses; the lowthrust-1 restarts where its fit did not
+// converge), each refined, and the BIC choice among them. BM_ModelSelection above refines one
+// perturbed truth per model instead, so the restarts' cost shows here.
 void BM_PipelineEstimation(benchmark::State& state) {
   const auto model = force_model(static_cast<int>(state.range(0)));
   const auto cases = make_cases(model, ManeuverModel::LowThrust1, 8);
@@ -219,11 +219,12 @@ void BM_PipelineEstimation(benchmark::State& state) {
   options.refine.integrator = propagator.settings();
   timed_loop(state, [&](std::size_t i) {
     const Case& k = cases[i % cases.size()];
-    const auto starts =
-        argus::maneuver::estimation_starts(propagator, k.before.state, k.after.front().state);
-    state.counters["starts"] = static_cast<double>(starts.size());
-    benchmark::DoNotOptimize(
-        argus::maneuver::choose_maneuver_model(model, k.before, k.after, starts, options));
+    const auto guesses =
+        argus::maneuver::first_guesses(propagator, k.before.state, k.after.front().state);
+    const auto restarts =
+        argus::maneuver::lowthrust1_restarts(guesses, k.before.state, k.after.front().state);
+    benchmark::DoNotOptimize(argus::maneuver::choose_maneuver_model(model, k.before, k.after,
+                                                                    guesses, restarts, options));
   });
 }
 

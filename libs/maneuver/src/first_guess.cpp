@@ -513,17 +513,6 @@ std::vector<ManeuverHypothesis> first_guesses(const astro::Propagator& propagato
               first_guess_lowthrust2, options)};
 }
 
-std::vector<ManeuverHypothesis> estimation_starts(const astro::Propagator& propagator,
-                                                  const astro::CartesianState& before,
-                                                  const astro::CartesianState& after,
-                                                  const FirstGuessOptions& options) {
-  std::vector<ManeuverHypothesis> starts = first_guesses(propagator, before, after, options);
-  std::vector<ManeuverHypothesis> more = lowthrust1_restarts(starts, before, after);
-  starts.insert(starts.end(), std::make_move_iterator(more.begin()),
-                std::make_move_iterator(more.end()));
-  return starts;
-}
-
 std::vector<ManeuverHypothesis> lowthrust1_restarts(const std::vector<ManeuverHypothesis>& guesses,
                                                     const astro::CartesianState& before,
                                                     const astro::CartesianState& after) {

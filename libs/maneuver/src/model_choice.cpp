@@ -8,6 +8,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "argus/maneuver/chi_square.hpp"
+
 namespace argus::maneuver {
 
 std::vector<io::ModelAlternative> ModelChoice::alternatives() const {
@@ -24,9 +26,47 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
                                   const std::vector<OrbitDetermination>& after,
                                   const std::vector<ManeuverHypothesis>& initial_hypotheses,
                                   const ModelChoiceOptions& options) {
+  return choose_maneuver_model(base_model, before, after, initial_hypotheses, {}, options);
+}
+
+ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>& base_model,
+                                  const OrbitDetermination& before,
+                                  const std::vector<OrbitDetermination>& after,
+                                  const std::vector<ManeuverHypothesis>& initial_hypotheses,
+                                  const std::vector<ManeuverHypothesis>& restarts,
+                                  const ModelChoiceOptions& options) {
   ModelChoice choice;
   const double n_residuals = 6.0 * (1.0 + static_cast<double>(after.size()));
+  std::vector<const ManeuverHypothesis*> starts;
+  starts.reserve(initial_hypotheses.size() + restarts.size());
   for (const ManeuverHypothesis& initial : initial_hypotheses) {
+    starts.push_back(&initial);
+  }
+  const std::size_t first_restart = starts.size();
+  for (const ManeuverHypothesis& restart : restarts) {
+    starts.push_back(&restart);
+  }
+  for (std::size_t s = 0; s < starts.size(); ++s) {
+    const ManeuverHypothesis& initial = *starts[s];
+    if (s >= first_restart) {
+      const auto fitted = std::find_if(choice.fits.begin(), choice.fits.end(),
+                                       [&](const ModelFit& f) { return f.model == initial.model; });
+      if (fitted != choice.fits.end() && fitted->refinement.status == RefineStatus::Converged &&
+          fitted->refinement.covariance) {
+        continue;  // already at a determined minimum
+      }
+      const bool impulse_explains =
+          std::any_of(choice.fits.begin(), choice.fits.end(), [&](const ModelFit& f) {
+            const int dof = f.refinement.degrees_of_freedom;
+            return f.model == ManeuverModel::Impulsive1 && dof > 0 &&
+                   options.restart_unless_impulse_p > 0.0 &&
+                   f.refinement.chi2 <=
+                       chi_square_quantile_upper(options.restart_unless_impulse_p, dof);
+          });
+      if (impulse_explains) {
+        continue;
+      }
+    }
     ModelFit fit;
     fit.model = initial.model;
     fit.start_method = initial.method;

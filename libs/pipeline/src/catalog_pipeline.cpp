@@ -544,11 +544,13 @@ void CatalogPipeline::refine_estimate(io::ManeuverReport& report, const TrackOd&
     // First guesses from the pair the detector saw (seed 001 works on two states), and more
     // starting points for long burns; the refinement then uses every post-maneuver OD.
     const auto guesses =
-        maneuver::estimation_starts(propagator, before.od.state, after.front()->od.state);
+        maneuver::first_guesses(propagator, before.od.state, after.front()->od.state);
+    const auto restarts =
+        maneuver::lowthrust1_restarts(guesses, before.od.state, after.front()->od.state);
     maneuver::ModelChoiceOptions options;
     options.refine.integrator = propagator.settings();
     const maneuver::ModelChoice choice = maneuver::choose_maneuver_model(
-        propagator.shared_force_model(), prior, posterior, guesses, options);
+        propagator.shared_force_model(), prior, posterior, guesses, restarts, options);
     const maneuver::ModelFit& fit = choice.chosen();
     const maneuver::RefinementResult& refined = fit.refinement;
 

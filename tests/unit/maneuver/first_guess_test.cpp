@@ -314,10 +314,8 @@ TEST(FirstGuesses, OutsideTheNearCircularDomainFallsBack) {
 
 // The extra lowthrust-1 starting points (lowthrust1_restarts): the impulse spread over a
 // quarter and a half revolution around its epoch with its direction, seed 001's burn one
-// revolution earlier and later where that stays inside the interval, all inside [t0, t1]; and
-// estimation_starts is first_guesses followed by them.
+// revolution earlier and later where that stays inside the interval, all inside [t0, t1].
 TEST(FirstGuesses, LowThrustRestartsStayInsideTheIntervalAndKeepTheBurn) {
-  const auto p = two_body();
   const auto before = circular_orbit();
   const double period_s = 2.0 * kPi * std::sqrt(kRadius_m * kRadius_m * kRadius_m / kMu);
   const double span_s = 3.0 * 3600.0;
@@ -349,18 +347,6 @@ TEST(FirstGuesses, LowThrustRestartsStayInsideTheIntervalAndKeepTheBurn) {
   EXPECT_NEAR(restarts[2].burns[0].start.seconds_since(before.epoch), 0.2 * period_s, 1e-3);
   EXPECT_EQ(restarts[2].burns[0].duration_s, 900.0);
   EXPECT_EQ(restarts[2].burns[0].dv_rtn_mps, seed.burns[0].dv_rtn_mps);
-
-  const auto really_after =
-      p.propagate_to(with_impulse(p, before, 2500.0, {0.0, 1.0, 0.0}), after_epoch);
-  const auto guesses = first_guesses(p, before, really_after);
-  const auto starts = estimation_starts(p, before, really_after);
-  ASSERT_GT(starts.size(), guesses.size());
-  for (std::size_t i = 0; i < guesses.size(); ++i) {
-    EXPECT_EQ(starts[i].method, guesses[i].method);
-  }
-  for (std::size_t i = guesses.size(); i < starts.size(); ++i) {
-    EXPECT_EQ(starts[i].model, ManeuverModel::LowThrust1);
-  }
 }
 
 }  // namespace

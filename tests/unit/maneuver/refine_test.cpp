@@ -491,6 +491,47 @@ TEST(ModelChoice, PrefersOneImpulseWhenItExplainsTheJump) {
   EXPECT_EQ(choice.alternatives().front().model, "impulsive-2");
 }
 
+// Restarts (choose_maneuver_model's `restarts`): not refined when one impulse already explains
+// the ODs (restart_unless_impulse_p), refined when told never to skip, and the best fit of the
+// model over all its starts is kept, saying which start it came from.
+TEST(ModelChoice, RestartsRunOnlyWhenNoImpulseExplainsTheOds) {
+  const ManeuverHypothesis truth = impulses({{1500.0, {0.0, 1.0, 0.3}}});
+  std::mt19937_64 rng(7);
+  const Scenario s = make_scenario(orbit_state(6878e3, 0.9), truth, {4000.0, 6500.0},
+                                   od_covariance(10.0, 0.01), &rng);
+  // A poor lowthrust-1 start (far from any burn that fits), and a restart near the impulse.
+  ManeuverHypothesis poor = finite_burns({{100.0, 300.0, {3e-3, 0.0, 0.0}}});
+  poor.method = "poor start";
+  ManeuverHypothesis restart =
+      finite_burns({{1350.0, 300.0, Eigen::Vector3d{0.0, 1.0, 0.3} / 300.0}});
+  restart.method = "restart";
+  ModelChoiceOptions options;
+  options.refine = options_for(s);
+  const std::vector<ManeuverHypothesis> initial = {truth, poor};
+  const ModelChoice skipped =
+      choose_maneuver_model(s.force_model, s.before, s.after, initial, {restart}, options);
+  auto low_thrust_fit = [](const ModelChoice& c) {
+    for (const ModelFit& f : c.fits) {
+      if (f.model == ManeuverModel::LowThrust1) return f;
+    }
+    return ModelFit{};
+  };
+  EXPECT_EQ(skipped.chosen().model, ManeuverModel::Impulsive1);
+  const ModelFit skipped_fit = low_thrust_fit(skipped);
+  // The impulse explains the ODs, so only the converged-or-not poor start was refined.
+  EXPECT_EQ(skipped_fit.start_method, "poor start");
+  options.restart_unless_impulse_p = 0.0;  // never skip
+  const ModelChoice restarted =
+      choose_maneuver_model(s.force_model, s.before, s.after, initial, {restart}, options);
+  const ModelFit restarted_fit = low_thrust_fit(restarted);
+  // The poor start did not reach a determined minimum, so the restart was refined, and its
+  // better fit is the one kept.
+  EXPECT_FALSE(skipped_fit.refinement.status == RefineStatus::Converged &&
+               skipped_fit.refinement.covariance.has_value());
+  EXPECT_EQ(restarted_fit.start_method, "restart");
+  EXPECT_LT(restarted_fit.bic, skipped_fit.bic);
+}
+
 // --- report conversion ----------------------------------------------------------------------
 
 TEST(ReportBurns, CarriesBurnsAndSigmas) {

@@ -253,21 +253,10 @@ std::vector<ManeuverHypothesis> first_guesses(const astro::Propagator& propagato
 //   epoch, its dv direction kept (radial part included);
 // * seed 001's lowthrust-1 guess shifted by one revolution either way.
 // Each is clamped to [before.epoch, after.epoch] (the refinement's bounds) and skipped when it
-// does not fit there. model_choice keeps the best fit of each model over its starting points.
+// does not fit there. For choose_maneuver_model's `restarts`, which refines them only when
+// the lowthrust-1 fit from `guesses` did not converge to a determined solution.
 std::vector<ManeuverHypothesis> lowthrust1_restarts(const std::vector<ManeuverHypothesis>& guesses,
                                                     const astro::CartesianState& before,
                                                     const astro::CartesianState& after);
-
-// What the pipeline refines from (CatalogPipeline::refine_estimate): first_guesses, then
-// lowthrust1_restarts of them. Measured on tests/validation/model_choice_validation_test.cpp's
-// simulated long burns (30 trials a row; 10 m and 1 cm/s, 10 m and 2 mm/s OD noise), the right
-// model: thrust along/cross-track 0.77, 0.77 from first_guesses alone, 0.93, 0.80 with the
-// restarts; thrust in any direction 0.40, 0.53 -> 0.63, 0.77; impulsive-2 truths 0.90 -> 0.80 at
-// 1 cm/s (better low-thrust fits now compete where the noise hides the difference; the choice is
-// flagged ambiguous there), unchanged elsewhere.
-std::vector<ManeuverHypothesis> estimation_starts(const astro::Propagator& propagator,
-                                                  const astro::CartesianState& before,
-                                                  const astro::CartesianState& after,
-                                                  const FirstGuessOptions& options = {});
 
 }  // namespace argus::maneuver

@@ -24,6 +24,14 @@ namespace argus::maneuver {
 struct ModelChoiceOptions {
   RefineOptions refine{};
   double bic_ambiguity = 2.0;
+  // Restarts (choose_maneuver_model's `restarts`) are skipped when one impulse already explains
+  // the ODs: its fit's chi-square has an upper-tail probability above this for its degrees of
+  // freedom. A richer model can then win the BIC only by a small margin, and each restart costs
+  // a refinement that mostly ends at the iteration limit: on the e2e bench's maneuvers (1 m/s
+  // impulses, Leo preset) the restarts took the report latency from p50 0.37 s to 1.5 s, and
+  // with this at 0.3 back to 0.39 s, while model_choice_validation_test's table stayed the same
+  // (at 0.01 it lost 1-2 trials in three of its rows). 0: never skip.
+  double restart_unless_impulse_p = 0.3;
 };
 
 struct ModelFit {
@@ -31,7 +39,7 @@ struct ModelFit {
   RefinementResult refinement;
   double bic = 0.0;
   // The method of the starting point this fit was refined from (ManeuverHypothesis::method):
-  // a model may have several (first_guess.hpp, estimation_starts); the best one is kept.
+  // a model may have several (first_guess.hpp, lowthrust1_restarts); the best one is kept.
   std::string start_method;
 };
 
@@ -60,6 +68,18 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
                                   const std::vector<OrbitDetermination>& after,
                                   const std::vector<ManeuverHypothesis>& initial_hypotheses,
                                   const ModelChoiceOptions& options = {});
+// The same, then each of `restarts` (e.g. lowthrust1_restarts) refined only when the best fit of
+// its model so far did not converge to a determined solution (status other than Converged, or
+// no covariance), and no one-impulse fit already explains the ODs (restart_unless_impulse_p): a
+// refinement that converged with a covariance is at a well-determined minimum, and the
+// restarts, which cost a refinement each, are for those that stopped elsewhere. What the
+// pipeline runs (CatalogPipeline::refine_estimate).
+ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>& base_model,
+                                  const OrbitDetermination& before,
+                                  const std::vector<OrbitDetermination>& after,
+                                  const std::vector<ManeuverHypothesis>& initial_hypotheses,
+                                  const std::vector<ManeuverHypothesis>& restarts,
+                                  const ModelChoiceOptions& options);
 
 // The report's burns (DESIGN.md): start, duration_s, dv_rtn_mps (a finite burn's whole delta-v
 // along its RTN thrust direction), accel_mps2 and the 1-sigma block. `sigmas` may be empty (no
