@@ -41,7 +41,9 @@ astro::Matrix6d od_covariance(double sigma_position_m, double sigma_velocity_mps
 astro::Vector6d draw(const astro::Matrix6d& covariance, std::mt19937_64& rng) {
   std::normal_distribution<double> normal(0.0, 1.0);
   astro::Vector6d u;
-  for (int i = 0; i < 6; ++i) u[i] = normal(rng);
+  for (int i = 0; i < 6; ++i) {
+    u[i] = normal(rng);
+  }
   return Eigen::LLT<astro::Matrix6d>(covariance).matrixL() * u;
 }
 
@@ -90,15 +92,18 @@ RefineOptions options_for(const Scenario& s) {
   return options;
 }
 
-ManeuverHypothesis impulses(std::vector<std::pair<double, Eigen::Vector3d>> burns) {
+ManeuverHypothesis impulses(const std::vector<std::pair<double, Eigen::Vector3d>>& burns) {
   ManeuverHypothesis h;
   h.model = burns.size() == 1 ? ManeuverModel::Impulsive1 : ManeuverModel::Impulsive2;
-  for (const auto& [offset_s, dv] : burns) h.burns.push_back({kT0.plus_seconds(offset_s), 0.0, dv});
+  for (const auto& [offset_s, dv] : burns) {
+    h.burns.push_back({kT0.plus_seconds(offset_s), 0.0, dv});
+  }
   h.method = "truth";
   return h;
 }
 
-ManeuverHypothesis finite_burns(std::vector<std::tuple<double, double, Eigen::Vector3d>> burns) {
+ManeuverHypothesis finite_burns(
+    const std::vector<std::tuple<double, double, Eigen::Vector3d>>& burns) {
   ManeuverHypothesis h;
   h.model = burns.size() == 1 ? ManeuverModel::LowThrust1 : ManeuverModel::LowThrust2;
   for (const auto& [start_s, duration_s, accel] : burns) {
@@ -114,7 +119,9 @@ void expect_partials_match_differences(const Scenario& s, const std::vector<doub
   const QuadratureSettings quadrature;
   const Eigen::VectorXd p = burn_parameters(s.truth, kT0);
   std::vector<astro::Epoch> epochs;
-  for (const auto& od : s.after) epochs.push_back(od.state.epoch);
+  for (const auto& od : s.after) {
+    epochs.push_back(od.state.epoch);
+  }
   const PredictionWithPartials analytic = predict_with_partials(
       s.force_model, s.settings, quadrature, s.before.state, s.truth.model, p, epochs, true);
   // The states without partials are the same trajectory.
@@ -323,7 +330,9 @@ TEST(Refine, SigmasAreCalibratedInASmallMonteCarlo) {
     }
   }
   double sum2 = 0.0;
-  for (const double e : normalised) sum2 += e * e;
+  for (const double e : normalised) {
+    sum2 += e * e;
+  }
   const double spread = std::sqrt(sum2 / static_cast<double>(normalised.size()));
   EXPECT_GT(spread, 0.7);
   EXPECT_LT(spread, 1.5);
@@ -339,8 +348,9 @@ TEST(Refine, FlagsThePoorlyObservableEpochOfAnAlongTrackImpulse) {
       refine_maneuver(s.force_model, s.before, s.after, truth, options_for(s));
   EXPECT_TRUE(r.ambiguous);
   bool noted = false;
-  for (const auto& note : r.hypothesis.notes)
+  for (const auto& note : r.hypothesis.notes) {
     noted = noted || note.find("epoch") != std::string::npos;
+  }
   EXPECT_TRUE(noted);
   if (r.sigmas[0].start_s) {
     EXPECT_GT(*r.sigmas[0].start_s, 60.0);
@@ -397,7 +407,9 @@ TEST(ModelChoice, PicksTwoImpulsesForATwoBurnTruth) {
   EXPECT_TRUE(choice.ambiguous);
   const auto alternatives = choice.alternatives();
   ASSERT_EQ(alternatives.size(), 2U);
-  for (const auto& alternative : alternatives) EXPECT_GT(alternative.chi2, 100.0);
+  for (const auto& alternative : alternatives) {
+    EXPECT_GT(alternative.chi2, 100.0);
+  }
 }
 
 TEST(ModelChoice, OfTwoExactTwoBurnFitsPrefersTheImpulses) {
@@ -512,7 +524,9 @@ TEST(ModelChoice, RestartsRunOnlyWhenNoImpulseExplainsTheOds) {
       choose_maneuver_model(s.force_model, s.before, s.after, initial, {restart}, options);
   auto low_thrust_fit = [](const ModelChoice& c) {
     for (const ModelFit& f : c.fits) {
-      if (f.model == ManeuverModel::LowThrust1) return f;
+      if (f.model == ManeuverModel::LowThrust1) {
+        return f;
+      }
     }
     return ModelFit{};
   };
