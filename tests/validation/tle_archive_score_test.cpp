@@ -10,12 +10,13 @@
 // tools/bench/tle_score_bench, which prints the per-satellite table.
 //
 // The bounds are the slice figures measured when the per-object robust test landed (recall 1.0
-// on all four slices; false alarms 6 CryoSat-2, 0 Jason-2, 3 SARAL, 0 Fengyun-2F: a slice starts
-// with an empty noise window, so its first weeks run on the fixed sigmas and its false-alarm
-// rate is above the full histories'), with a margin of one maneuver and one false alarm, so
-// that a regression of the detector fails here.
+// on all four slices; false alarms 6 CryoSat-2 (0 since a settling chain is one report), 0
+// Jason-2, 3 SARAL, 0 Fengyun-2F: a slice starts with an empty noise window, so its first weeks
+// run on the fixed sigmas and its false-alarm rate is above the full histories'), with a margin
+// of one maneuver and one false alarm, so that a regression of the detector fails here.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -32,16 +33,23 @@ const std::string kDir = std::string(ARGUS_TEST_DATA_DIR) + "/tle-maneuvers/";
 struct SliceScore {
   maneuver::DetectionScore score;
   std::size_t element_sets = 0;
+  std::size_t settling_reports = 0;  // reports of a settling chain (detection.settling)
 };
 
 SliceScore run_slice(const std::string& tle_file,
-                     const std::vector<maneuver::LabelledManeuver>& labels) {
-  pipeline::CatalogPipeline pipeline{pipeline::PipelineConfig{}};
+                     const std::vector<maneuver::LabelledManeuver>& labels,
+                     const pipeline::PipelineConfig& config = {}) {
+  pipeline::CatalogPipeline pipeline{config};
   std::vector<astro::Epoch> epochs;
   std::vector<maneuver::ScoredDetection> detections;
-  auto take = [&detections](const pipeline::StepResult& step) {
+  std::size_t settling_reports = 0;
+  auto take = [&detections, &settling_reports](const pipeline::StepResult& step) {
     for (const auto& report : step.reports) {
       detections.push_back({report.detected_before, report.detected_after});
+      const auto detection = report.extensions.find("detection");
+      if (detection != report.extensions.end() && detection->contains("settling")) {
+        settling_reports += 1;
+      }
     }
   };
   auto reader = io::open_archive(kDir + tle_file);
@@ -59,6 +67,7 @@ SliceScore run_slice(const std::string& tle_file,
   }
   SliceScore result;
   result.element_sets = epochs.size();
+  result.settling_reports = settling_reports;
   result.score = maneuver::score_detections(epochs, labels, detections);
   return result;
 }
@@ -77,7 +86,28 @@ TEST(TleArchiveScore, CryoSat2) {
   EXPECT_EQ(slice.element_sets, 182u);
   EXPECT_EQ(slice.score.labels_counted, 3u);
   EXPECT_GE(slice.score.labels_matched, 2u);
-  EXPECT_LE(slice.score.false_alarms, 7u);
+  EXPECT_LE(slice.score.false_alarms, 1u);
+}
+
+// TleJumpSettings::settling_days: the first sets after a burn straddle it, so a burn moved the
+// mean elements over two or three pairs and was reported twice, the second report two gaps late
+// (a false alarm). One report per settling chain keeps every detection and drops those. On this
+// slice (measured): false alarms 6 -> 0, the same three labels found, 4 chain reports.
+TEST(TleArchiveScore, CryoSat2SettlingChainIsOneManeuver) {
+  const auto labels = ids_labels("cs2man.txt");
+  pipeline::PipelineConfig pair_by_pair;
+  pair_by_pair.tle.settling_days = 0.0;
+  const auto before = run_slice("CryoSat-2.tle", labels, pair_by_pair);
+  const auto now = run_slice("CryoSat-2.tle", labels);
+  std::printf(
+      "CryoSat-2 slice: false alarms %zu pair by pair, %zu with settling chains (%zu chain "
+      "reports); labels found %zu, %zu\n",
+      before.score.false_alarms, now.score.false_alarms, now.settling_reports,
+      before.score.labels_matched, now.score.labels_matched);
+  EXPECT_EQ(before.settling_reports, 0u);
+  EXPECT_GE(now.settling_reports, 1u);
+  EXPECT_LT(now.score.false_alarms, before.score.false_alarms);
+  EXPECT_EQ(now.score.labels_matched, before.score.labels_matched);
 }
 
 TEST(TleArchiveScore, Jason2OrbitChangeCampaign) {

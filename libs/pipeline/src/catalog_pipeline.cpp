@@ -747,6 +747,11 @@ StepResult CatalogPipeline::resolve_pending(Track& track, TrackOd od) {
   Decision old_track = test_pair(old_head, od, "old-track", track);
   const bool continues_jump = !post_jump.test.is_jump;
   const bool continues_old = !old_track.test.is_jump;
+  // A chain of TLE jumps (TleJumpSettings::settling_days) has shown that the old orbit ended:
+  // its last set is never an outlier of the old track, even when a set then agrees with the old
+  // orbit again (two burns that nearly cancel in the mean elements, Jason-2 2018-04-09/11).
+  const bool settling = pending.report.extensions["detection"].contains("settling");
+  const bool tle_pair = post_jump.tle.has_value() && old_track.tle.has_value();
 
   if (continues_jump && (!continues_old || post_jump.test.chi2 <= old_track.test.chi2)) {
     // A maneuver: the jump OD and this one agree on the new orbit.
@@ -764,7 +769,7 @@ StepResult CatalogPipeline::resolve_pending(Track& track, TrackOd od) {
     result.reports.push_back(std::move(report));
     advance_head(track, std::move(pending.jump));
     advance_head(track, std::move(od));
-  } else if (continues_old) {
+  } else if (continues_old && !settling) {
     // The jump OD was an outlier: the old track goes on, the jump OD is set aside.
     old_track.verdict = "consistent";
     post_jump.verdict = "outlier";
@@ -778,15 +783,34 @@ StepResult CatalogPipeline::resolve_pending(Track& track, TrackOd od) {
         pending.jump.origin));
     remember_tle_pair(track, old_track);
     advance_head(track, std::move(od));
-  } else if (post_jump.tle && old_track.tle) {
+  } else if (tle_pair && !continues_old &&
+             od.od.state.epoch.seconds_since(old_head.od.state.epoch) <=
+                 config_.tle.settling_days * 86400.0) {
+    // The catalog's fit still settling after one burn (TleJumpSettings::settling_days): the
+    // old orbit has ended and this set moved on from the jump set, so the pending maneuver now
+    // reaches to this set. The head stays the last set before the jump; the jump set, a part of
+    // the maneuver, counts as accepted but heads nothing (the next set is compared with this one).
+    old_track.verdict = "not-continued";
+    post_jump.verdict = "jump-settling";
+    const nlohmann::json previous =
+        settling ? pending.report.extensions["detection"]["settling"]
+                 : nlohmann::json{{"sets", 1},
+                                  {"first_jump_epoch", pending.jump.od.state.epoch.to_utc_iso(6)}};
+    io::ManeuverReport report = estimate_maneuver(old_head, od, old_track);
+    report.extensions["detection"]["settling"] = {
+        {"sets", previous.value("sets", 1) + 1},
+        {"first_jump_epoch", previous.value("first_jump_epoch", std::string())}};
+    track.accepted_count += 1;
+    track.pending = PendingJump{std::move(od), std::move(report)};
+  } else if (tle_pair) {
     // TLEs of one catalog number: a set that continues neither orbit is not a cross-tag but the
     // orbit moving on: the first sets after a burn are often fitted across it, and a campaign
     // burns on consecutive days (Jason-2's orbit changes, CryoSat-2's 2010 acquisition). The old
     // orbit has ended, so the pending jump is reported as a maneuver, and the new set's jump from
-    // the jump set is held pending in turn (a fit still settling is reported one set after its
-    // burn, within the one-gap margin the TLE literature scores with).
-    old_track.verdict = "not-continued";
-    post_jump.verdict = "jump-pending";
+    // the jump set is held pending in turn. Past settling_days, a chain is reported the same way;
+    // a chain whose set agrees with the old orbit again is reported and the track goes on.
+    old_track.verdict = continues_old ? "consistent" : "not-continued";
+    post_jump.verdict = continues_old ? "maneuver-returned" : "jump-pending";
     io::ManeuverReport report = std::move(pending.report);
     finish_estimate(report, old_head, {&pending.jump});
     report.confirmed = true;
@@ -797,9 +821,14 @@ StepResult CatalogPipeline::resolve_pending(Track& track, TrackOd od) {
         {"distance", post_jump.test.distance},
         {"old_track_distance", old_track.test.distance}};
     result.reports.push_back(std::move(report));
-    io::ManeuverReport next_report = estimate_maneuver(pending.jump, od, post_jump);
-    advance_head(track, std::move(pending.jump));
-    track.pending = PendingJump{std::move(od), std::move(next_report)};
+    if (continues_old) {
+      advance_head(track, std::move(pending.jump));
+      advance_head(track, std::move(od));
+    } else {
+      io::ManeuverReport next_report = estimate_maneuver(pending.jump, od, post_jump);
+      advance_head(track, std::move(pending.jump));
+      track.pending = PendingJump{std::move(od), std::move(next_report)};
+    }
   } else {
     // Neither orbit explains the next OD: the ODs are not of one object (cross-tag), or the
     // object moved again. The track restarts at the new OD.

@@ -163,7 +163,15 @@ void parse_tle_adaptive(const YAML::Node& node, maneuver::TleAdaptiveSettings& a
 }
 
 void parse_tle(const YAML::Node& node, maneuver::TleJumpSettings& tle) {
-  check_keys(node, {"false_alarm_probability", "near_earth", "deep_space", "adaptive"}, ".tle");
+  check_keys(node,
+             {"false_alarm_probability", "near_earth", "deep_space", "adaptive", "settling_days"},
+             ".tle");
+  if (node["settling_days"]) {
+    tle.settling_days = number(node["settling_days"], "tle.settling_days");
+    if (tle.settling_days < 0.0) {
+      throw std::invalid_argument("pipeline.tle.settling_days: must be >= 0");
+    }
+  }
   if (node["adaptive"]) {
     parse_tle_adaptive(node["adaptive"], tle.adaptive);
   }

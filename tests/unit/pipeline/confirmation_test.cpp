@@ -1,15 +1,19 @@
 // Pending jumps and their confirmation by the next OD: maneuver, outlier, cross-tag, timeout,
 // end of input; duplicates and out-of-order ODs; the track's stored state across a restart.
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 #include "argus/astro/frames.hpp"
 #include "argus/astro/sgp4.hpp"
 #include "argus/io/tle.hpp"
 #include "argus/maneuver/tle_delta_v.hpp"
 #include "argus/pipeline/catalog_pipeline.hpp"
+#include "argus/pipeline/config.hpp"
 
 namespace argus::pipeline {
 namespace {
@@ -357,6 +361,19 @@ TEST(PipelineConfigYaml, TheExampleConfigParsesToTheDefaults) {
     EXPECT_EQ(sigmas->inclination_deg, d.inclination_deg);
   }
   EXPECT_EQ(config.tle.false_alarm_probability, defaults.tle.false_alarm_probability);
+  EXPECT_EQ(config.tle.settling_days, defaults.tle.settling_days);
+}
+
+TEST(PipelineConfigYaml, TleSettlingDaysIsReadAndANegativeOneRefused) {
+  EXPECT_EQ(parse_pipeline_config(YAML::Load("tle: {settling_days: 0}")).tle.settling_days, 0.0);
+  EXPECT_EQ(parse_pipeline_config(YAML::Load("tle: {settling_days: 2.5}")).tle.settling_days, 2.5);
+  try {
+    parse_pipeline_config(YAML::Load("tle: {settling_days: -1}"));
+    ADD_FAILURE() << "a negative settling_days was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("pipeline.tle.settling_days"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace
