@@ -24,11 +24,13 @@
 //   --list prints every label and detection of one satellite with its verdict.
 #include <fmt/format.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -55,9 +57,14 @@ struct Satellite {
   enum class Labels { Ids, FengyunYaml } labels;
 };
 
-// The labels, and per label the number of burns its record lists (0 when the list gives none).
+// The labels, and per label the number of burns its record lists (0 when the list gives none)
+// and the net dv of its burns, |sum of the burns' dv vectors| in the record's local frame (unset
+// when the list gives none): what the orbit keeps of the record, which is all an element set can
+// show. A pair of burns that cancel (Jason-2 2018-19: +-2.3 m/s cross-track 5.6 h apart, the same
+// argument of latitude) has a large summed |dv| and a net dv near 0.
 std::vector<LabelledManeuver> read_labels(const std::string& dir, const Satellite& satellite,
-                                          std::vector<std::size_t>& burns_per_label) {
+                                          std::vector<std::size_t>& burns_per_label,
+                                          std::vector<std::optional<double>>& net_dv_per_label) {
   const std::string path = dir + "/" + satellite.label_file;
   std::ifstream in(path);
   if (!in) {
@@ -68,14 +75,22 @@ std::vector<LabelledManeuver> read_labels(const std::string& dir, const Satellit
     const auto records =
         argus::maneuver::read_ids_maneuver_file(in, path, argus::maneuver::IdsDayCount::ZeroBased);
     burns_per_label.clear();
+    net_dv_per_label.clear();
     for (const auto& record : records) {
       burns_per_label.push_back(record.burns.size());
+      Eigen::Vector3d net = Eigen::Vector3d::Zero();
+      for (const auto& burn : record.burns) {
+        net += burn.dv_mps;
+      }
+      net_dv_per_label.push_back(record.burns.empty() ? std::nullopt
+                                                      : std::optional<double>(net.norm()));
     }
     return argus::maneuver::to_labels(records, path);
   }
   auto labels = argus::maneuver::read_maneuver_timestamps_yaml(
       in, argus::maneuver::LabelTimeScale::ChinaStandardTimeAsUtc, path);
   burns_per_label.assign(labels.size(), 0);
+  net_dv_per_label.assign(labels.size(), std::nullopt);
   return labels;
 }
 
@@ -166,6 +181,7 @@ struct SatelliteData {
   std::vector<argus::astro::Epoch> epochs;
   std::vector<LabelledManeuver> labels;
   std::vector<std::size_t> burns_per_label;
+  std::vector<std::optional<double>> net_dv_per_label;
   std::vector<SemiMajorAxisStep> steps;
   double robust_scale_m = 0.0;  // 1.4826 MAD of |da| about its median
   double median_m = 0.0;
@@ -314,7 +330,7 @@ int main(int argc, char** argv) {
       for (const auto& tle : data.tles) {
         data.epochs.push_back(tle.epoch());
       }
-      data.labels = read_labels(dir, satellite, data.burns_per_label);
+      data.labels = read_labels(dir, satellite, data.burns_per_label, data.net_dv_per_label);
       if (satellite.labels == Satellite::Labels::Ids) {
         for (auto& label : data.labels) {
           label.start = label.start.plus_seconds(label_shift_days * 86400.0);
@@ -352,7 +368,9 @@ int main(int argc, char** argv) {
 
     fmt::print(
         "TLE maneuver detection against operator lists ({}), match: labelled gap +-1,\n"
-        "recall over labels >= 0.02 m/s (all for Fengyun), TLE false-alarm p = {:g}\n",
+        "recall over labels >= 0.02 m/s (all for Fengyun), TLE false-alarm p = {:g};\n"
+        "'argus net': the same detections, recall over the labels whose burns' net dv (|sum of\n"
+        "the dv vectors|, what the orbit keeps) is >= 0.02 m/s\n",
         dir, config.tle.false_alarm_probability);
     fmt::print("{:<11} {:<9} {:>5} {:>5} {:>6} {:>6} {:>6} {:>7} {:>6} {:>5} {:>7}\n", "satellite",
                "method", "ODs", "years", "labels", "detect", "found", "det-ok", "recall", "FA",
@@ -367,6 +385,15 @@ int main(int argc, char** argv) {
       print_row(data.satellite.name, "argus", score.element_sets, score);
       if (data.satellite.labels == Satellite::Labels::Ids) {
         dv_by_satellite.emplace_back(data.satellite.name, dv_windows(data, run, score));
+      }
+      if (data.satellite.labels == Satellite::Labels::Ids) {
+        // The same detections, recall over the labels whose net dv is >= 0.02 m/s.
+        auto net_labels = data.labels;
+        for (std::size_t l = 0; l < net_labels.size(); ++l) {
+          net_labels[l].dv_mps = data.net_dv_per_label[l];
+        }
+        print_row("", "argus net", score.element_sets,
+                  argus::maneuver::score_detections(data.epochs, net_labels, run.detections));
       }
       print_row("", fmt::format("da>{:.1f}s", baseline_k), baseline.element_sets, baseline);
       fmt::print(
