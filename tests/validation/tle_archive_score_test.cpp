@@ -23,6 +23,7 @@
 
 #include "argus/io/archive.hpp"
 #include "argus/maneuver/detection_score.hpp"
+#include "argus/maneuver/tle_delta_v.hpp"
 #include "argus/pipeline/catalog_pipeline.hpp"
 
 namespace argus {
@@ -34,6 +35,7 @@ struct SliceScore {
   maneuver::DetectionScore score;
   std::size_t element_sets = 0;
   std::size_t settling_reports = 0;  // reports of a settling chain (detection.settling)
+  std::vector<io::ManeuverReport> reports;
 };
 
 SliceScore run_slice(const std::string& tle_file,
@@ -43,8 +45,10 @@ SliceScore run_slice(const std::string& tle_file,
   std::vector<astro::Epoch> epochs;
   std::vector<maneuver::ScoredDetection> detections;
   std::size_t settling_reports = 0;
-  auto take = [&detections, &settling_reports](const pipeline::StepResult& step) {
+  std::vector<io::ManeuverReport> reports;
+  auto take = [&detections, &settling_reports, &reports](const pipeline::StepResult& step) {
     for (const auto& report : step.reports) {
+      reports.push_back(report);
       detections.push_back({report.detected_before, report.detected_after});
       const auto detection = report.extensions.find("detection");
       if (detection != report.extensions.end() && detection->contains("settling")) {
@@ -68,6 +72,7 @@ SliceScore run_slice(const std::string& tle_file,
   SliceScore result;
   result.element_sets = epochs.size();
   result.settling_reports = settling_reports;
+  result.reports = std::move(reports);
   result.score = maneuver::score_detections(epochs, labels, detections);
   return result;
 }
@@ -118,6 +123,37 @@ TEST(TleArchiveScore, Jason2OrbitChangeCampaign) {
   EXPECT_EQ(slice.score.labels_counted, 5u);
   EXPECT_GE(slice.score.labels_matched, 4u);
   EXPECT_LE(slice.score.false_alarms, 1u);
+}
+
+// The campaign's four records (ja2man.txt, 2016 days 276, 277, 285, 287) are pairs of equal
+// along-track burns 1.5 revolutions apart, -9.05 m/s then +9.33 m/s in all: they change a and
+// leave the frozen eccentricity alone, which one burn cannot (tle_tangential_pair). Measured:
+// 9.34 m/s in two burns, then 7.06 m/s in two and 2.32 m/s in one (a settling set): 18.72 m/s
+// against the operator's 18.39.
+TEST(TleArchiveScore, Jason2CampaignPairsAreGivenTwoBurns) {
+  const auto labels = ids_labels("ja2man.txt");
+  const auto slice = run_slice("Jason-2.tle", labels);
+  const astro::Epoch start = astro::Epoch::from_utc_iso("2016-10-01T00:00:00Z");
+  const astro::Epoch end = astro::Epoch::from_utc_iso("2016-10-20T00:00:00Z");
+  std::size_t pairs = 0;
+  double total_mps = 0.0;
+  for (const auto& report : slice.reports) {
+    if (report.detected_after < start || report.detected_before > end) {
+      continue;
+    }
+    total_mps += report.dv_total_mps;
+    if (report.burns.size() == 2) {
+      pairs += 1;
+      EXPECT_EQ(report.model, "impulsive-2");
+      EXPECT_EQ(report.fit.method, maneuver::kTleTangentialPairMethod);
+      // One sign: the pair shares the change of a.
+      EXPECT_GT(report.burns[0].dv_rtn_mps.y() * report.burns[1].dv_rtn_mps.y(), 0.0);
+    }
+  }
+  std::printf("Jason-2 2016-10 campaign: %zu two-burn reports, %.2f m/s in all (operator 18.39)\n",
+              pairs, total_mps);
+  EXPECT_GE(pairs, 2u);
+  EXPECT_NEAR(total_mps, 9.0545 + 9.3324, 0.05 * (9.0545 + 9.3324));
 }
 
 TEST(TleArchiveScore, SaralCommissioning) {

@@ -57,14 +57,16 @@ struct Satellite {
   enum class Labels { Ids, FengyunYaml } labels;
 };
 
-// The labels, and per label the number of burns its record lists (0 when the list gives none)
+// The labels, and per label the number of burns of >= 1 mm/s its record lists (0 when the list
+// gives none)
 // and the net dv of its burns, |sum of the burns' dv vectors| in the record's local frame (unset
 // when the list gives none): what the orbit keeps of the record, which is all an element set can
 // show. A pair of burns that cancel (Jason-2 2018-19: +-2.3 m/s cross-track 5.6 h apart, the same
 // argument of latitude) has a large summed |dv| and a net dv near 0.
 std::vector<LabelledManeuver> read_labels(const std::string& dir, const Satellite& satellite,
                                           std::vector<std::size_t>& burns_per_label,
-                                          std::vector<std::optional<double>>& net_dv_per_label) {
+                                          std::vector<std::optional<double>>& net_dv_per_label,
+                                          std::vector<double>& burn_span_s_per_label) {
   const std::string path = dir + "/" + satellite.label_file;
   std::ifstream in(path);
   if (!in) {
@@ -76,12 +78,23 @@ std::vector<LabelledManeuver> read_labels(const std::string& dir, const Satellit
         argus::maneuver::read_ids_maneuver_file(in, path, argus::maneuver::IdsDayCount::ZeroBased);
     burns_per_label.clear();
     net_dv_per_label.clear();
+    burn_span_s_per_label.clear();
     for (const auto& record : records) {
-      burns_per_label.push_back(record.burns.size());
+      // Burns of at least 1 mm/s: some records pad with zero-dv entries (SARAL 2016-07-05).
+      std::size_t real_burns = 0;
       Eigen::Vector3d net = Eigen::Vector3d::Zero();
+      std::optional<argus::astro::Epoch> first;
+      std::optional<argus::astro::Epoch> last;
       for (const auto& burn : record.burns) {
         net += burn.dv_mps;
+        if (burn.dv_mps.norm() >= 1e-3) {
+          real_burns += 1;
+          if (!first || burn.median < *first) first = burn.median;
+          if (!last || *last < burn.median) last = burn.median;
+        }
       }
+      burns_per_label.push_back(real_burns);
+      burn_span_s_per_label.push_back(first ? last->seconds_since(*first) : 0.0);
       net_dv_per_label.push_back(record.burns.empty() ? std::nullopt
                                                       : std::optional<double>(net.norm()));
     }
@@ -91,6 +104,7 @@ std::vector<LabelledManeuver> read_labels(const std::string& dir, const Satellit
       in, argus::maneuver::LabelTimeScale::ChinaStandardTimeAsUtc, path);
   burns_per_label.assign(labels.size(), 0);
   net_dv_per_label.assign(labels.size(), std::nullopt);
+  burn_span_s_per_label.assign(labels.size(), 0.0);
   return labels;
 }
 
@@ -182,6 +196,9 @@ struct SatelliteData {
   std::vector<LabelledManeuver> labels;
   std::vector<std::size_t> burns_per_label;
   std::vector<std::optional<double>> net_dv_per_label;
+  // Per label, whether its first and last burn are a whole number of revolutions apart (within
+  // 0.15): the same argument of latitude, where the mean elements see one burn of the sum.
+  std::vector<bool> burns_in_phase;
   std::vector<SemiMajorAxisStep> steps;
   double robust_scale_m = 0.0;  // 1.4826 MAD of |da| about its median
   double median_m = 0.0;
@@ -215,8 +232,11 @@ struct DvWindow {
   double operator_dv_mps = 0.0;
   double estimated_dv_mps = 0.0;
   std::size_t labels = 0;
-  std::size_t operator_burns = 0;   // burns the operator's records list
-  std::size_t estimated_burns = 0;  // burns the reports give
+  std::size_t operator_burns = 0;      // burns (>= 1 mm/s) the operator's records list
+  bool all_records_multi_burn = true;  // every label's record lists >= 2 such burns
+  bool any_record_in_phase = false;    // some record's burns are whole revolutions apart
+  double operator_net_dv_mps = 0.0;    // sum of the records' net dv
+  std::size_t estimated_burns = 0;     // burns the reports give
   double relative_error() const { return (estimated_dv_mps - operator_dv_mps) / operator_dv_mps; }
 };
 
@@ -243,6 +263,10 @@ std::vector<DvWindow> dv_windows(const SatelliteData& data, const Run& run,
     it->second.operator_dv_mps += *label.dv_mps;
     it->second.labels += 1;
     it->second.operator_burns += data.burns_per_label[l];
+    it->second.all_records_multi_burn =
+        it->second.all_records_multi_burn && data.burns_per_label[l] >= 2;
+    it->second.operator_net_dv_mps += data.net_dv_per_label[l].value_or(0.0);
+    it->second.any_record_in_phase = it->second.any_record_in_phase || data.burns_in_phase[l];
   }
   for (std::size_t d = 0; d < run.detections.size(); ++d) {
     const auto it = windows.find(find(n_labels + d));
@@ -279,7 +303,7 @@ void print_dv_row(const std::string& name, const std::vector<DvWindow>& windows)
       continue;
     }
     errors.push_back(w.relative_error());
-    if (w.operator_burns >= 2 && w.labels == 1) {
+    if (w.all_records_multi_burn && !w.any_record_in_phase && w.operator_net_dv_mps >= 0.02) {
       ++multi_burn;
       multi_burn_given += w.estimated_burns >= 2 ? 1 : 0;
     }
@@ -330,7 +354,20 @@ int main(int argc, char** argv) {
       for (const auto& tle : data.tles) {
         data.epochs.push_back(tle.epoch());
       }
-      data.labels = read_labels(dir, satellite, data.burns_per_label, data.net_dv_per_label);
+      std::vector<double> burn_span_s;
+      data.labels =
+          read_labels(dir, satellite, data.burns_per_label, data.net_dv_per_label, burn_span_s);
+      for (std::size_t l = 0; l < data.labels.size(); ++l) {
+        // The mean motion of the last set before the label (the first set if none).
+        const auto later =
+            std::upper_bound(data.epochs.begin(), data.epochs.end(), data.labels[l].start);
+        const std::size_t i = later == data.epochs.begin()
+                                  ? 0
+                                  : static_cast<std::size_t>(later - data.epochs.begin()) - 1;
+        const double revolutions = burn_span_s[l] * data.tles[i].mean_motion_revpd / 86400.0;
+        data.burns_in_phase.push_back(data.burns_per_label[l] >= 2 &&
+                                      std::abs(revolutions - std::round(revolutions)) <= 0.15);
+      }
       if (satellite.labels == Satellite::Labels::Ids) {
         for (auto& label : data.labels) {
           label.start = label.start.plus_seconds(label_shift_days * 86400.0);
@@ -427,8 +464,9 @@ int main(int argc, char** argv) {
     fmt::print(
         "\nEstimated dv against the operator's (issue 5), windows of operator dv >= {} m/s\n"
         "(labels and reports the matching rule connects; relative error = estimated / operator "
-        "- 1;\n target: median |error| <= 10 %; multi-burn: one-record windows with >= 2 operator "
-        "burns, given >= 2)\n",
+        "- 1;\n target: median |error| <= 10 %; multi-burn: windows whose every record lists >= 2 "
+        "burns of\n >= 1 mm/s, not a whole number of revolutions apart, net dv >= 0.02 m/s (a pair "
+        "the mean\n elements can tell from one burn), given >= 2 burns)\n",
         kMinCompareDv_mps);
     fmt::print("{:<11} {:>7} {:>6} {:>11} {:>11} {:>10} {:>10} {:>11}\n", "satellite", "windows",
                "no rep", "median|e|", "median e", "p25 e", "p75 e", "multi-burn");

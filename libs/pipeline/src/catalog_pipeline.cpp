@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "argus/entry/reentry_prediction.hpp"
 #include "argus/io/fnv1a.hpp"
@@ -461,6 +462,64 @@ void CatalogPipeline::remember_tle_pair(Track& track, const Decision& consistent
   }
 }
 
+namespace {
+
+// The two burns of tle_tangential_pair between two element sets, or none when one burn explains
+// them. Burn 1 goes where the argument of latitude is u1 nearest the orbit-intersection epoch
+// (the previous set through SGP4 says where the object is; near-circular: u advances at the
+// mean motion), burn 2 half a revolution later (earlier when that leaves the pair's gap); the
+// normal dv (from the inclination change) goes with burn 1.
+std::vector<io::Burn> tle_tangential_burns(const io::Tle& before, const io::Tle& after,
+                                           double mean_a_m, double semi_major_axis_jump_m,
+                                           double normal_mps, astro::Epoch near,
+                                           astro::Epoch gap_start, astro::Epoch gap_end) {
+  auto eccentricity_vector = [](const io::Tle& tle) {
+    const double w = tle.arg_perigee_deg * std::numbers::pi / 180.0;
+    return Eigen::Vector2d(tle.eccentricity * std::cos(w), tle.eccentricity * std::sin(w));
+  };
+  const auto pair = maneuver::tle_tangential_pair(
+      mean_a_m, semi_major_axis_jump_m, eccentricity_vector(after) - eccentricity_vector(before));
+  if (!pair) {
+    return {};
+  }
+  const astro::Sgp4 previous(io::to_sgp4_elements(before));
+  const astro::Sgp4State at_near = previous.propagate(near.seconds_since(before.epoch()) / 60.0);
+  if (!at_near.ok()) {
+    return {};
+  }
+  const Eigen::Vector3d r = at_near.position_km;
+  const Eigen::Vector3d h = r.cross(at_near.velocity_kms);
+  Eigen::Vector3d node = Eigen::Vector3d::UnitZ().cross(h);
+  if (node.norm() < 1e-9 * h.norm()) {
+    node = Eigen::Vector3d::UnitX();  // equatorial: u from the x axis
+  }
+  const Eigen::Vector3d p = node.normalized();
+  const Eigen::Vector3d q = h.normalized().cross(p);
+  const double u_near = std::atan2(r.dot(q), r.dot(p));
+  const double mean_motion_radps = previous.elements().mean_motion_radpmin / 60.0;
+  const double half_revolution_s = std::numbers::pi / mean_motion_radps;
+  const double du =
+      std::remainder(pair->first_argument_of_latitude_rad - u_near, 2.0 * std::numbers::pi);
+  const astro::Epoch first = near.plus_seconds(du / mean_motion_radps);
+  astro::Epoch second = first.plus_seconds(half_revolution_s);
+  if (second > gap_end && first.plus_seconds(-half_revolution_s) >= gap_start) {
+    second = first.plus_seconds(-half_revolution_s);
+  }
+  io::Burn burn1;
+  burn1.start = first;
+  burn1.dv_rtn_mps = Eigen::Vector3d(0.0, pair->first_mps, normal_mps);
+  io::Burn burn2;
+  burn2.start = second;
+  burn2.dv_rtn_mps = Eigen::Vector3d(0.0, pair->second_mps, 0.0);
+  std::vector<io::Burn> burns{burn1, burn2};
+  if (second < first) {
+    std::swap(burns[0], burns[1]);
+  }
+  return burns;
+}
+
+}  // namespace
+
 io::ManeuverReport CatalogPipeline::estimate_maneuver(const TrackOd& before, const TrackOd& after,
                                                       const Decision& decision) const {
   const astro::Propagator& propagator = detector_.propagator_for(sample_of(before.od));
@@ -471,6 +530,7 @@ io::ManeuverReport CatalogPipeline::estimate_maneuver(const TrackOd& before, con
   // (tle_delta_v.hpp), which averages the noise out.
   const double intersection_dv_mps = impulse.dv_mps();
   const bool mean_element_dv = decision.tle && before.tle && !decision.tle->sgp4_failed;
+  std::vector<io::Burn> tangential_pair;
   if (mean_element_dv) {
     const astro::Sgp4 previous(io::to_sgp4_elements(*before.tle));
     const double mean_a_m =
@@ -478,6 +538,11 @@ io::ManeuverReport CatalogPipeline::estimate_maneuver(const TrackOd& before, con
     impulse.dv_rtn_mps = maneuver::tle_delta_v(mean_a_m, decision.tle->semi_major_axis_jump_m,
                                                decision.tle->inclination_jump_deg)
                              .dv_rtn_mps();
+    if (after.tle) {
+      tangential_pair = tle_tangential_burns(
+          *before.tle, *after.tle, mean_a_m, decision.tle->semi_major_axis_jump_m,
+          impulse.dv_rtn_mps.z(), impulse.epoch, before.od.state.epoch, after.od.state.epoch);
+    }
   }
   const astro::Matrix6d residual_covariance =
       detector_.predict(sample_of(before.od), after.od.state.epoch).covariance +
@@ -504,6 +569,17 @@ io::ManeuverReport CatalogPipeline::estimate_maneuver(const TrackOd& before, con
   report.fit.iterations = 0;
   report.fit.method =
       mean_element_dv ? maneuver::kTleMeanElementMethod : maneuver::kOrbitIntersectionMethod;
+  if (!tangential_pair.empty()) {
+    // The eccentricity change says two burns (tle_tangential_pair); chi2_after stays the one
+    // impulse's, a bound on what the pair leaves.
+    report.model = "impulsive-2";
+    report.burns = tangential_pair;
+    report.dv_total_mps = 0.0;
+    for (const io::Burn& b : report.burns) {
+      report.dv_total_mps += b.dv_rtn_mps.norm();
+    }
+    report.fit.method = maneuver::kTleTangentialPairMethod;
+  }
   report.post_state = io::PostState{astro::Frame::GCRF, after.od.state, after.od.covariance};
   report.confirmed = false;
   nlohmann::json detection = decision_json(decision);
