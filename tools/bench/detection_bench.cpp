@@ -1,6 +1,8 @@
 // Jump detection: the detection curve (rate against burn size) on a simulated LEO catalog, and
 // the throughput of the two tests: OD pairs per second with the full LEO model (EGM96 12x12,
-// drag, Sun, Moon) and the STM over a 12 h gap, and TLE pairs per second in SGP4 space.
+// drag, Sun, Moon) and the STM over a 12 h gap, and TLE pairs per second in SGP4 space. Also
+// what argusd computes per OD in tools/bench/e2e_bench.sh (6 h gaps, the pipeline's integrator
+// settings), whole and split into its two propagations.
 //
 // The curve: objects on 7000 km orbits, ODs every 6 h with 10 m / 2 mm/s noise drawn from the
 // reported covariance, one along-track burn each between two ODs, through the pipeline with
@@ -14,10 +16,13 @@
 #include <vector>
 
 #include "argus/astro/elements.hpp"
+#include "argus/astro/force_model.hpp"
 #include "argus/astro/frames.hpp"
+#include "argus/astro/propagator.hpp"
 #include "argus/maneuver/jump_test.hpp"
 #include "argus/maneuver/tle_jump.hpp"
 #include "argus/pipeline/catalog_pipeline.hpp"
+#include "argus/pipeline/config.hpp"
 
 namespace {
 
@@ -111,6 +116,46 @@ void BM_OdPairFullLeo12h(benchmark::State& bench) {
       benchmark::Counter(static_cast<double>(bench.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_OdPairFullLeo12h)->Unit(benchmark::kMillisecond);
+
+// What argusd computes per OD of e2e_bench.sh's catalog: one OD pair 6 h apart with the
+// pipeline's integrator settings (pipeline_integrator_defaults), whole (predict + test) and in
+// its two propagations: the state with the full LEO model, the STM with point mass + J2
+// (StatisticalTestSettings::approximate_stm, maneuver::approximate_stm_integrator).
+enum class PredictionPart { Whole, State, Stm };
+void BM_OdPairPipelineLeo6h(benchmark::State& bench, PredictionPart part) {
+  const maneuver::StatisticalTestSettings settings;
+  const astro::IntegratorSettings integrator = pipeline::pipeline_integrator_defaults();
+  const maneuver::JumpDetector detector(settings, integrator);
+  const astro::Propagator stm_propagator(astro::make_force_model(astro::ForceModelPreset::J2),
+                                         maneuver::approximate_stm_integrator(integrator));
+  const auto start = leo_orbit(astro::Epoch::from_utc_iso("2026-03-01T00:00:00Z"), 30.0, 0.0);
+  astro::Matrix6d covariance = astro::Matrix6d::Zero();
+  covariance.diagonal() << 100.0, 100.0, 100.0, 1e-6, 1e-6, 1e-6;
+  const maneuver::OdSample first{start, covariance, {}, {}};
+  const astro::Epoch to = start.epoch.plus_seconds(6 * 3600.0);
+  const astro::Propagator& propagator = detector.propagator_for(first);
+  const maneuver::OdSample second{propagator.propagate_to(start, to), covariance, {}, {}};
+  for (auto _ : bench) {
+    switch (part) {
+      case PredictionPart::Whole:
+        benchmark::DoNotOptimize(detector.test(first, second));
+        break;
+      case PredictionPart::State:
+        benchmark::DoNotOptimize(propagator.propagate_to(start, to));
+        break;
+      case PredictionPart::Stm:
+        benchmark::DoNotOptimize(stm_propagator.propagate_with_stm(start, to));
+        break;
+    }
+  }
+  bench.counters["od_pairs_per_s"] =
+      benchmark::Counter(static_cast<double>(bench.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK_CAPTURE(BM_OdPairPipelineLeo6h, whole, PredictionPart::Whole)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_OdPairPipelineLeo6h, state, PredictionPart::State)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_OdPairPipelineLeo6h, stm, PredictionPart::Stm)->Unit(benchmark::kMicrosecond);
 
 // One TLE pair a day apart: both SGP4 initialisations, two propagations, the three statistics.
 void BM_TlePair(benchmark::State& bench) {
