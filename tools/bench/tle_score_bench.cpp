@@ -54,7 +54,7 @@ struct Satellite {
   std::string name;
   std::string tle_file;
   std::string label_file;
-  enum class Labels { Ids, FengyunYaml } labels;
+  enum class Labels { Ids, FengyunYaml } labels = Labels::Ids;
 };
 
 // The labels, and per label the number of burns of >= 1 mm/s its record lists (0 when the list
@@ -89,8 +89,12 @@ std::vector<LabelledManeuver> read_labels(const std::string& dir, const Satellit
         net += burn.dv_mps;
         if (burn.dv_mps.norm() >= 1e-3) {
           real_burns += 1;
-          if (!first || burn.median < *first) first = burn.median;
-          if (!last || *last < burn.median) last = burn.median;
+          if (!first || burn.median < *first) {
+            first = burn.median;
+          }
+          if (!last || *last < burn.median) {
+            last = burn.median;
+          }
         }
       }
       burns_per_label.push_back(real_burns);
@@ -244,13 +248,19 @@ std::vector<DvWindow> dv_windows(const SatelliteData& data, const Run& run,
                                  const DetectionScore& score) {
   const std::size_t n_labels = data.labels.size();
   std::vector<std::size_t> parent(n_labels + run.detections.size());
-  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  for (std::size_t i = 0; i < parent.size(); ++i) {
+    parent[i] = i;
+  }
   auto find = [&parent](std::size_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    while (parent[i] != i) {
+      i = parent[i] = parent[parent[i]];
+    }
     return i;
   };
   for (std::size_t d = 0; d < run.detections.size(); ++d) {
-    for (const std::size_t l : score.labels_of_detection[d]) parent[find(n_labels + d)] = find(l);
+    for (const std::size_t l : score.labels_of_detection[d]) {
+      parent[find(n_labels + d)] = find(l);
+    }
   }
   std::map<std::size_t, DvWindow> windows;
   for (std::size_t l = 0; l < n_labels; ++l) {
@@ -259,7 +269,9 @@ std::vector<DvWindow> dv_windows(const SatelliteData& data, const Run& run,
       continue;
     }
     auto [it, fresh] = windows.try_emplace(find(l));
-    if (fresh || label.start < it->second.first_label) it->second.first_label = label.start;
+    if (fresh || label.start < it->second.first_label) {
+      it->second.first_label = label.start;
+    }
     it->second.operator_dv_mps += *label.dv_mps;
     it->second.labels += 1;
     it->second.operator_burns += data.burns_per_label[l];
@@ -270,13 +282,17 @@ std::vector<DvWindow> dv_windows(const SatelliteData& data, const Run& run,
   }
   for (std::size_t d = 0; d < run.detections.size(); ++d) {
     const auto it = windows.find(find(n_labels + d));
-    if (it == windows.end()) continue;
+    if (it == windows.end()) {
+      continue;
+    }
     it->second.estimated_dv_mps += run.dv_mps[d];
     it->second.estimated_burns += run.burns[d];
   }
   std::vector<DvWindow> out;
   for (const auto& [root, window] : windows) {
-    if (window.operator_dv_mps >= kMinCompareDv_mps) out.push_back(window);
+    if (window.operator_dv_mps >= kMinCompareDv_mps) {
+      out.push_back(window);
+    }
   }
   std::sort(out.begin(), out.end(),
             [](const auto& a, const auto& b) { return a.first_label < b.first_label; });
@@ -284,9 +300,11 @@ std::vector<DvWindow> dv_windows(const SatelliteData& data, const Run& run,
 }
 
 double quantile(std::vector<double> values, double q) {
-  if (values.empty()) return 0.0;
+  if (values.empty()) {
+    return 0.0;
+  }
   std::sort(values.begin(), values.end());
-  const auto i = static_cast<std::size_t>(q * static_cast<double>(values.size() - 1) + 0.5);
+  const auto i = static_cast<std::size_t>(std::lround(q * static_cast<double>(values.size() - 1)));
   return values[std::min(i, values.size() - 1)];
 }
 
@@ -309,7 +327,10 @@ void print_dv_row(const std::string& name, const std::vector<DvWindow>& windows)
     }
   }
   std::vector<double> magnitudes;
-  for (const double e : errors) magnitudes.push_back(std::abs(e));
+  magnitudes.reserve(errors.size());
+  for (const double e : errors) {
+    magnitudes.push_back(std::abs(e));
+  }
   fmt::print("{:<11} {:>7} {:>6} {:>9.1f} % {:>9.1f} % {:>8.1f} % {:>8.1f} % {:>6}/{:<4}\n", name,
              windows.size(), missed, 100.0 * quantile(magnitudes, 0.5),
              100.0 * quantile(errors, 0.5), 100.0 * quantile(errors, 0.25),
@@ -388,7 +409,8 @@ int main(int argc, char** argv) {
 
     // The baseline's one k: the smallest on a grid whose pooled false alarms are <= 1/sat-yr.
     double baseline_k = 0.0;
-    for (double k = 1.0; k <= 200.0; k *= 1.02) {
+    for (int step = 0; step <= 267; ++step) {  // k = 1.02^step, 1 .. 198.6 (<= 200)
+      const double k = std::pow(1.02, step);
       double false_alarms = 0.0;
       double years = 0.0;
       for (const auto& data : all) {

@@ -88,7 +88,7 @@ class ArchiveMerger {
  private:
   struct Head {
     ArchiveItem item;
-    std::size_t reader;
+    std::size_t reader = 0;
   };
   void refill(std::size_t reader);
   std::vector<std::unique_ptr<ArchiveReader>> readers_;
