@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "argus/astro/elements.hpp"
 #include "argus/entry/reentry_prediction.hpp"
 #include "argus/io/fnv1a.hpp"
 #include "argus/io/json_writer.hpp"
@@ -487,15 +488,11 @@ std::vector<io::Burn> tle_tangential_burns(const io::Tle& before, const io::Tle&
   if (!at_near.ok()) {
     return {};
   }
-  const Eigen::Vector3d r = at_near.position_km;
-  const Eigen::Vector3d h = r.cross(at_near.velocity_kms);
-  Eigen::Vector3d node = Eigen::Vector3d::UnitZ().cross(h);
-  if (node.norm() < 1e-9 * h.norm()) {
-    node = Eigen::Vector3d::UnitX();  // equatorial: u from the x axis
-  }
-  const Eigen::Vector3d p = node.normalized();
-  const Eigen::Vector3d q = h.normalized().cross(p);
-  const double u_near = std::atan2(r.dot(q), r.dot(p));
+  astro::Vector6d state_m;
+  state_m << at_near.position_km * 1e3, at_near.velocity_kms * 1e3;
+  const astro::KeplerianElements osculating =
+      astro::keplerian_from_cartesian(state_m, astro::sgp4_wgs72::kMu_km3s2 * 1e9);
+  const double u_near = osculating.arg_periapsis_rad + osculating.true_anomaly_rad;
   const double mean_motion_radps = previous.elements().mean_motion_radpmin / 60.0;
   const double half_revolution_s = std::numbers::pi / mean_motion_radps;
   const double du =
