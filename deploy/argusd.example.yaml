@@ -114,7 +114,7 @@ pipeline:
       gap_exponent: 0              # > 0: the sigmas grow as gap^exponent (off: lost Jason-2 burns)
       sigma_floor_fraction: 0.05   # of the fixed sigmas
       position_threshold_scale: 3  # the SGP4-space position test flags at this x its threshold
-    # Sets that go on jumping within this many days of the last set before a jump are one
+    # Sets that go on jumping within this many days of the first set that jumped are one
     # maneuver whose catalog fit is still settling: one report spanning them, dv the whole
     # change (0: a report per jumping pair). Holds such a report until the orbit settles.
     settling_days: 4

@@ -810,6 +810,22 @@ StepResult CatalogPipeline::check_against_history(Track& track, const TrackOd& o
   return result;
 }
 
+namespace {
+
+// Where a TLE settling chain's window (TleJumpSettings::settling_days) begins: the chain's first
+// jump set. Read from the pending report's detection.settling, which the store keeps with the
+// pending jump, so that a restarted daemon times the chain the same way.
+astro::Epoch settling_window_start(const PendingJump& pending) {
+  const auto& detection = pending.report.extensions.at("detection");
+  if (detection.contains("settling")) {
+    return astro::Epoch::from_utc_iso(
+        detection["settling"].value("first_jump_epoch", std::string()));
+  }
+  return pending.jump.od.state.epoch;
+}
+
+}  // namespace
+
 StepResult CatalogPipeline::resolve_pending(Track& track, TrackOd od) {
   StepResult result;
   result.accepted = true;
@@ -857,7 +873,7 @@ StepResult CatalogPipeline::resolve_pending(Track& track, TrackOd od) {
     remember_tle_pair(track, old_track);
     advance_head(track, std::move(od));
   } else if (tle_pair && !continues_old &&
-             od.od.state.epoch.seconds_since(old_head.od.state.epoch) <=
+             od.od.state.epoch.seconds_since(settling_window_start(pending)) <=
                  config_.tle.settling_days * 86400.0) {
     // The catalog's fit still settling after one burn (TleJumpSettings::settling_days): the
     // old orbit has ended and this set moved on from the jump set, so the pending maneuver now

@@ -1,5 +1,6 @@
 // Pending jumps and their confirmation by the next OD: maneuver, outlier, cross-tag, timeout,
 // end of input; duplicates and out-of-order ODs; the track's stored state across a restart.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -7,6 +8,8 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "argus/astro/frames.hpp"
 #include "argus/astro/sgp4.hpp"
@@ -326,6 +329,68 @@ TEST(TleTracks, ConsecutiveElementSetsAreComparedInSgp4Space) {
   EXPECT_NEAR(report.burns[0].dv_rtn_mps.z(), expected_mps, 0.01 * expected_mps);
   EXPECT_NEAR(report.dv_total_mps, expected_mps, 0.02 * expected_mps);
   EXPECT_TRUE(report.extensions.at("detection").contains("orbit_intersection_dv_mps"));
+}
+
+// A settling chain (TleJumpSettings::settling_days) is timed from its first jump set, not from
+// the last set before the jump: the burn lies somewhere in the gap before the jump set, and the
+// catalog's fits straddle it for days after that set whatever the gap was (Fengyun-2F
+// 2015-01-19 -> 22 -> 23: a 3-day gap, then the fit still moving, was two reports).
+TEST(TleTracks, ASettlingChainIsTimedFromItsFirstJumpSet) {
+  const io::TleParseOptions no_checksum{false};
+  const auto base = io::parse_tle(
+      "1 25544U 98067A   24001.50000000  .00000000  00000-0  00000-0 0  9990",
+      "2 25544  51.6416 200.0000 0005000  90.0000 270.0000 15.50000000 10000", no_checksum);
+  // Only the mean-element tests decide here: no drag (B* = 0, ndot = 0), so the mean a and i of
+  // a set are its epoch's, and the SGP4-space position test is switched off by huge sigmas
+  // (the sets below keep the mean anomaly of the base set, so their positions are arbitrary).
+  PipelineConfig config;
+  config.tle.near_earth.position_rtn_m = Eigen::Vector3d::Constant(1e12);
+  config.refine_estimates = false;
+  // A set at day-of-year `day` with its mean a raised by `raised_m` (a ~ n^(-2/3)).
+  auto set_at = [&base](double day, double raised_m) {
+    auto tle = base;
+    tle.epoch_day_of_year = day;
+    const double a_m = astro::Sgp4(io::to_sgp4_elements(base)).semi_major_axis_er() *
+                       astro::sgp4_wgs72::kEarthRadius_km * 1e3;
+    tle.mean_motion_revpd = base.mean_motion_revpd * std::pow(1.0 + raised_m / a_m, -1.5);
+    return tle;
+  };
+  // Quiet sets a day apart up to day 3.5; the first jump set 2.5 days later (+1 km), a second
+  // jump 2 days after it (+1 km more: it continues neither orbit, 4.5 days after the last quiet
+  // set but 2 after the first jump set), then a set that continues it.
+  auto run = [&](const PipelineConfig& pipeline_config) {
+    CatalogPipeline pipeline(pipeline_config);
+    std::vector<io::ManeuverReport> reports;
+    int line = 1;
+    for (const auto& [day, raised_m] : std::vector<std::pair<double, double>>{
+             {1.5, 0.0}, {2.5, 0.0}, {3.5, 0.0}, {6.0, 1000.0}, {8.0, 2000.0}, {9.0, 2000.0}}) {
+      const auto step = pipeline.ingest_tle(set_at(day, raised_m), fmt::format("s.tle:{}", line));
+      line += 3;
+      EXPECT_TRUE(step.accepted);
+      reports.insert(reports.end(), step.reports.begin(), step.reports.end());
+    }
+    for (const auto& step : pipeline.finish()) {
+      reports.insert(reports.end(), step.reports.begin(), step.reports.end());
+    }
+    return reports;
+  };
+  const auto chained = run(config);
+  ASSERT_EQ(chained.size(), 1u);
+  const auto& report = chained[0];
+  EXPECT_TRUE(report.confirmed);
+  EXPECT_EQ(report.detected_before, set_at(3.5, 0.0).epoch());
+  EXPECT_EQ(report.detected_after, set_at(8.0, 0.0).epoch());
+  const auto& settling = report.extensions.at("detection").at("settling");
+  EXPECT_EQ(settling.at("sets"), 2);
+  // The whole change: 2 km of mean a, dv = (v / 2) da / a (tle_delta_v.hpp), ~1.1 m/s.
+  const double a_m = astro::Sgp4(io::to_sgp4_elements(base)).semi_major_axis_er() *
+                     astro::sgp4_wgs72::kEarthRadius_km * 1e3;
+  const double v_mps = std::sqrt(astro::sgp4_wgs72::kMu_km3s2 * 1e9 / a_m);
+  EXPECT_NEAR(report.dv_total_mps, 0.5 * v_mps * 2000.0 / a_m, 0.02);
+  // With a window shorter than the second jump's 2 days, the two jumps are two reports.
+  PipelineConfig short_window = config;
+  short_window.tle.settling_days = 1.5;
+  EXPECT_EQ(run(short_window).size(), 2u);
 }
 
 }  // namespace

@@ -98,18 +98,24 @@ struct TleJumpSettings {
       {2000.0, 5000.0, 2000.0}, {500.0, 3000.0, 500.0}, 300.0, 100.0, 0.005, 0.002};
   TleAdaptiveSettings adaptive;
   // A jump whose next set continues neither the old orbit nor the jump set's, within this many
-  // days of the last set before the jump, is one maneuver still settling in the catalog's fit,
+  // days of the chain's first jump set, is one maneuver still settling in the catalog's fit,
   // not a second one (0: every such set is a new jump). Why: the catalog fits each set to days of
   // observations, so the first sets after a burn straddle it and the mean elements reach the new
   // orbit over two or three sets (CryoSat-2, 2010-12-17: the mean a rose 4, 8.5, 8 and 2 m in
   // four consecutive pairs); reported pair by pair, such a burn was reported twice, the second
   // time two gaps after it (a false alarm by the literature's rule). The chain's one report spans
-  // the pre-jump set to the last set of the chain, and its dv is the whole change. Measured on
-  // the four histories (tools/bench/tle_score_bench), 0 -> 4 days: false alarms per
-  // satellite-year CryoSat-2 1.77 -> 0.80, Fengyun-2F 1.72 -> 1.40, SARAL 0.84 -> 0.95, Jason-2
-  // 0.36 (same), recall the same on all four; the median |error| of the operator dv, Jason-2
-  // 49 -> 3 %, SARAL 116 -> 35 %, CryoSat-2 0.9 -> 0.7 %. 3 days left CryoSat-2 at 1.05; 6 days
-  // gave 0.80, 1.29, 0.74, 0.36 but holds a report up to 6 days.
+  // the pre-jump set to the last set of the chain, and its dv is the whole change. Timed from the
+  // first jump set, not from the last set before the jump: the burn lies anywhere in the gap
+  // before the jump set, and the fits go on straddling it for days after that set however long
+  // the gap was (Fengyun-2F 2015-01-19 -> 22 -> 23: a 3-day gap, then a set still moving, was two
+  // reports when the window began at 01-19). Measured on the four histories
+  // (tools/bench/tle_score_bench), false alarms per satellite-year CryoSat-2 / Fengyun-2F / SARAL
+  // / Jason-2: pair by pair 1.77 / 1.72 / 0.84 / 0.36; 4 days from the pre-jump set 0.80 / 1.40 /
+  // 0.95 / 0.36; 4 days from the first jump set 0.80 / 1.29 / 0.84 / 0.36, recall the same in
+  // all three; the median |error| of the operator dv over the three IDS satellites 3.1 -> 2.4 %.
+  // From the first jump set, 3 days gave 0.80 / 1.29 / 0.95 / 0.36, 5 and 6 days SARAL 0.74 and
+  // CryoSat-2 0.72 at 6, but hold a report that much longer. The pending timeout
+  // (PipelineConfig::pending_timeout_s) still bounds each link of a chain.
   double settling_days = 4.0;
 };
 
