@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "argus/astro/elements.hpp"
@@ -465,11 +466,46 @@ void CatalogPipeline::remember_tle_pair(Track& track, const Decision& consistent
 
 namespace {
 
+// Of the epochs `epoch` + k `period_s` (k whole), the one inside [start, end] nearest `target`;
+// when none is (a window shorter than a period can miss a phase), the window's edge nearest the
+// candidates.
+astro::Epoch nearest_repeat_in_window(astro::Epoch epoch, double period_s, astro::Epoch start,
+                                      astro::Epoch end, astro::Epoch target) {
+  const auto nearest_k = static_cast<long>(std::lround(target.seconds_since(epoch) / period_s));
+  std::optional<astro::Epoch> best_inside;
+  astro::Epoch nearest_edge = start;
+  double nearest_edge_distance_s = std::numeric_limits<double>::infinity();
+  // A TLE gap spans a few revolutions at most (a day of LEO, ~1 of GEO): look that far around.
+  const long reach = 2 + static_cast<long>(end.seconds_since(start) / period_s);
+  for (long k = nearest_k - reach; k <= nearest_k + reach; ++k) {
+    const astro::Epoch candidate = epoch.plus_seconds(static_cast<double>(k) * period_s);
+    if (candidate >= start && candidate <= end) {
+      if (!best_inside || std::abs(candidate.seconds_since(target)) <
+                              std::abs(best_inside->seconds_since(target))) {
+        best_inside = candidate;
+      }
+      continue;
+    }
+    const bool before = candidate < start;
+    const double distance_s =
+        before ? start.seconds_since(candidate) : candidate.seconds_since(end);
+    if (distance_s < nearest_edge_distance_s) {
+      nearest_edge = before ? start : end;
+      nearest_edge_distance_s = distance_s;
+    }
+  }
+  return best_inside ? *best_inside : nearest_edge;
+}
+
 // The two burns of tle_tangential_pair between two element sets, or none when one burn explains
-// them. Burn 1 goes where the argument of latitude is u1 nearest the orbit-intersection epoch
-// (the previous set through SGP4 says where the object is; near-circular: u advances at the
-// mean motion), burn 2 half a revolution later (earlier when that leaves the pair's gap); the
-// normal dv (from the inclination change) goes with burn 1.
+// them. Burn 1 goes where the argument of latitude is u1 (the previous set through SGP4 says
+// where the object is; near-circular: u advances at the mean motion), at the revolution inside
+// the pair's gap nearest the orbit-intersection epoch; burn 2 where u is u1 + pi, half a
+// revolution after burn 1 when that is inside the gap, else at the revolution inside it nearest
+// that, or at the gap's edge when the gap (shorter than a revolution) misses that phase. The
+// mean elements fix where on the orbit the burns were, not in which revolution, and a
+// burn outside the gap would contradict the element sets that bound it (a GEO gap is about one
+// revolution long). The normal dv (from the inclination change) goes with burn 1.
 std::vector<io::Burn> tle_tangential_burns(const io::Tle& before, const io::Tle& after,
                                            double mean_a_m, double semi_major_axis_jump_m,
                                            double normal_mps, astro::Epoch near,
@@ -497,11 +533,12 @@ std::vector<io::Burn> tle_tangential_burns(const io::Tle& before, const io::Tle&
   const double half_revolution_s = std::numbers::pi / mean_motion_radps;
   const double du =
       std::remainder(pair->first_argument_of_latitude_rad - u_near, 2.0 * std::numbers::pi);
-  const astro::Epoch first = near.plus_seconds(du / mean_motion_radps);
-  astro::Epoch second = first.plus_seconds(half_revolution_s);
-  if (second > gap_end && first.plus_seconds(-half_revolution_s) >= gap_start) {
-    second = first.plus_seconds(-half_revolution_s);
-  }
+  const double revolution_s = 2.0 * half_revolution_s;
+  const astro::Epoch first = nearest_repeat_in_window(near.plus_seconds(du / mean_motion_radps),
+                                                      revolution_s, gap_start, gap_end, near);
+  const astro::Epoch after_first = first.plus_seconds(half_revolution_s);
+  const astro::Epoch second =
+      nearest_repeat_in_window(after_first, revolution_s, gap_start, gap_end, after_first);
   io::Burn burn1;
   burn1.start = first;
   burn1.dv_rtn_mps = Eigen::Vector3d(0.0, pair->first_mps, normal_mps);

@@ -393,6 +393,63 @@ TEST(TleTracks, ASettlingChainIsTimedFromItsFirstJumpSet) {
   EXPECT_EQ(run(short_window).size(), 2u);
 }
 
+// The two tangential burns of a TLE pair (tle_tangential_pair) lie inside the gap of the two sets
+// that bound them, whatever the phase: a geostationary gap of 22.8 h is shorter than one
+// revolution, so "half a revolution from the orbit-intersection epoch" may leave it (Fengyun-2F
+// 2017-07-15: a burn 9.7 h before the gap's first set).
+TEST(TleTracks, TheBurnsOfATangentialPairLieInsideTheirGap) {
+  const io::TleParseOptions no_checksum{false};
+  const auto base = io::parse_tle(
+      "1 38049U 12002A   24001.50000000  .00000000  00000-0  00000-0 0  9990",
+      "2 38049   2.5000 100.0000 0005000  90.0000 270.0000  1.00270000 10000", no_checksum);
+  PipelineConfig config;  // as ASettlingChainIsTimedFromItsFirstJumpSet: mean elements decide
+  config.tle.deep_space.position_rtn_m = Eigen::Vector3d::Constant(1e12);
+  config.refine_estimates = false;
+  const double a_m = astro::Sgp4(io::to_sgp4_elements(base)).semi_major_axis_er() *
+                     astro::sgp4_wgs72::kEarthRadius_km * 1e3;
+  int pairs = 0;
+  for (int phase = 0; phase < 8; ++phase) {
+    auto quiet = base;
+    quiet.arg_perigee_deg = 45.0 * phase;
+    quiet.mean_anomaly_deg = std::fmod(270.0 + 40.0 * phase, 360.0);
+    // +20 km of mean a, and the eccentricity vector turned by 11 deg: |de| = 9.6e-5, a fifth of
+    // |da| / a = 4.7e-4, so one burn cannot explain the sets and two burns are reported.
+    auto raised = quiet;
+    raised.mean_motion_revpd = quiet.mean_motion_revpd * std::pow(1.0 + 20e3 / a_m, -1.5);
+    raised.arg_perigee_deg = quiet.arg_perigee_deg + 11.0;
+    CatalogPipeline pipeline(config);
+    std::vector<io::ManeuverReport> reports;
+    int line = 1;
+    for (const auto& [day, tle] : std::vector<std::pair<double, io::Tle>>{
+             {1.5, quiet}, {2.5, quiet}, {3.5, quiet}, {4.45, raised}, {5.45, raised}}) {
+      auto set = tle;
+      set.epoch_day_of_year = day;
+      const auto step = pipeline.ingest_tle(set, fmt::format("geo.tle:{}", line));
+      line += 3;
+      reports.insert(reports.end(), step.reports.begin(), step.reports.end());
+    }
+    ASSERT_EQ(reports.size(), 1u) << "phase " << phase;
+    const auto& report = reports[0];
+    EXPECT_EQ(report.model, "impulsive-2") << "phase " << phase;
+    pairs += report.burns.size() == 2 ? 1 : 0;
+    for (const auto& burn : report.burns) {
+      EXPECT_GE(burn.start, report.detected_before) << "phase " << phase;
+      EXPECT_LE(burn.start, report.detected_after) << "phase " << phase;
+    }
+    if (report.burns.size() == 2) {
+      // Half a revolution apart, where the eccentricity change put them on the orbit; closer by
+      // at most the part of the revolution the gap misses, when burn 2 had to go to its edge.
+      const double period_s = 86400.0 / quiet.mean_motion_revpd;
+      const double missed_s =
+          period_s - report.detected_after.seconds_since(report.detected_before);
+      const double separation_s = report.burns[1].start.seconds_since(report.burns[0].start);
+      EXPECT_GT(separation_s, 0.5 * period_s - missed_s - 1.0) << "phase " << phase;
+      EXPECT_LT(separation_s, 0.5 * period_s + 1.0) << "phase " << phase;
+    }
+  }
+  EXPECT_EQ(pairs, 8);
+}
+
 }  // namespace
 }  // namespace argus::pipeline
 
