@@ -8,7 +8,10 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <optional>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "argus/astro/elements.hpp"
 #include "argus/astro/frames.hpp"
@@ -513,6 +516,48 @@ std::vector<ManeuverHypothesis> first_guesses(const astro::Propagator& propagato
               first_guess_lowthrust2, options)};
 }
 
+namespace {
+
+// A lowthrust-1 start of `duration_s` beginning `start_s` after `before`, moved inside the
+// interval [0, span_s]; none when it cannot be (no duration, no dv).
+std::optional<ManeuverHypothesis> long_burn_start(const astro::CartesianState& before,
+                                                  double span_s, double start_s, double duration_s,
+                                                  const Eigen::Vector3d& dv_rtn_mps,
+                                                  std::string method) {
+  duration_s = std::min(duration_s, span_s);
+  start_s = std::clamp(start_s, 0.0, span_s - duration_s);
+  if (!(duration_s > 0.0) || !dv_rtn_mps.allFinite() || dv_rtn_mps.norm() == 0.0) {
+    return std::nullopt;
+  }
+  ManeuverHypothesis h;
+  h.model = ManeuverModel::LowThrust1;
+  h.burns.push_back({before.epoch.plus_seconds(start_s), duration_s, dv_rtn_mps});
+  h.method = std::move(method);
+  return h;
+}
+
+// The one burn of a one-impulse hypothesis, with its epoch after `before`, the interval's span
+// and the orbit's period; none when the hypothesis is not one burn or the interval is empty.
+struct ImpulseInInterval {
+  BurnHypothesis burn;
+  double epoch_s = 0.0;
+  double span_s = 0.0;
+  double period_s = 0.0;
+};
+std::optional<ImpulseInInterval> impulse_in_interval(const ManeuverHypothesis& impulse,
+                                                     const astro::CartesianState& before,
+                                                     const astro::CartesianState& after) {
+  const double span_s = after.epoch.seconds_since(before.epoch);
+  const double period_s = orbit_period_s(before);
+  if (impulse.burns.size() != 1 || !(span_s > 0.0) || !(period_s > 0.0)) {
+    return std::nullopt;
+  }
+  const BurnHypothesis& burn = impulse.burns.front();
+  return ImpulseInInterval{burn, burn.start.seconds_since(before.epoch), span_s, period_s};
+}
+
+}  // namespace
+
 std::vector<ManeuverHypothesis> lowthrust1_restarts(const std::vector<ManeuverHypothesis>& guesses,
                                                     const astro::CartesianState& before,
                                                     const astro::CartesianState& after) {
@@ -522,19 +567,12 @@ std::vector<ManeuverHypothesis> lowthrust1_restarts(const std::vector<ManeuverHy
   if (!(span_s > 0.0) || !(period_s > 0.0)) {
     return out;
   }
-  // A burn of `duration_s` starting `start_s` after the prior OD, moved inside the interval.
   auto add = [&](double start_s, double duration_s, const Eigen::Vector3d& dv_rtn_mps,
-                 const std::string& method) {
-    duration_s = std::min(duration_s, span_s);
-    start_s = std::clamp(start_s, 0.0, span_s - duration_s);
-    if (!(duration_s > 0.0) || !dv_rtn_mps.allFinite() || dv_rtn_mps.norm() == 0.0) {
-      return;
+                 std::string method) {
+    if (auto h =
+            long_burn_start(before, span_s, start_s, duration_s, dv_rtn_mps, std::move(method))) {
+      out.push_back(std::move(*h));
     }
-    ManeuverHypothesis h;
-    h.model = ManeuverModel::LowThrust1;
-    h.burns.push_back({before.epoch.plus_seconds(start_s), duration_s, dv_rtn_mps});
-    h.method = method;
-    out.push_back(std::move(h));
   };
   for (const ManeuverHypothesis& guess : guesses) {
     if (guess.burns.empty()) {
@@ -556,6 +594,58 @@ std::vector<ManeuverHypothesis> lowthrust1_restarts(const std::vector<ManeuverHy
               guess.method + fmt::format(", ignition {:+.0f} revolution", shift));
         }
       }
+    }
+  }
+  return out;
+}
+
+std::vector<ManeuverHypothesis> impulse_revolution_restarts(const ManeuverHypothesis& impulse,
+                                                            const astro::CartesianState& before,
+                                                            const astro::CartesianState& after) {
+  std::vector<ManeuverHypothesis> out;
+  const auto in_interval = impulse_in_interval(impulse, before, after);
+  if (!in_interval) {
+    return out;
+  }
+  const auto& [burn, epoch_s, span_s, period_s] = *in_interval;
+  for (const double shift : {-1.0, -0.5, 0.5, 1.0}) {
+    const double moved_s = epoch_s + shift * period_s;
+    if (moved_s < 0.0 || moved_s > span_s) {
+      continue;
+    }
+    Eigen::Vector3d dv_rtn_mps = burn.dv_rtn_mps;
+    if (std::abs(shift) == 0.5) {
+      dv_rtn_mps.x() = -dv_rtn_mps.x();
+      dv_rtn_mps.z() = -dv_rtn_mps.z();
+    }
+    ManeuverHypothesis h;
+    h.model = ManeuverModel::Impulsive1;
+    h.burns.push_back({before.epoch.plus_seconds(moved_s), 0.0, dv_rtn_mps});
+    h.method = fmt::format("refined impulse moved by {:+} revolution", shift);
+    out.push_back(std::move(h));
+  }
+  return out;
+}
+
+std::vector<ManeuverHypothesis> impulse_spread_restarts(const ManeuverHypothesis& impulse,
+                                                        const astro::CartesianState& before,
+                                                        const astro::CartesianState& after) {
+  std::vector<ManeuverHypothesis> out;
+  const auto in_interval = impulse_in_interval(impulse, before, after);
+  if (!in_interval) {
+    return out;
+  }
+  const auto& [burn, epoch_s, span_s, period_s] = *in_interval;
+  for (const double fraction : {0.2, 0.35, 0.5}) {
+    const double duration_s = std::min(fraction * period_s, span_s);
+    const double dphi = kTwoPi * duration_s / period_s;
+    const double arc_scale = dphi / (2.0 * std::sin(0.5 * dphi));
+    const Eigen::Vector3d dv_rtn_mps(arc_scale * burn.dv_rtn_mps.x(), burn.dv_rtn_mps.y(),
+                                     arc_scale * burn.dv_rtn_mps.z());
+    if (auto h =
+            long_burn_start(before, span_s, epoch_s - 0.5 * duration_s, duration_s, dv_rtn_mps,
+                            fmt::format("refined impulse spread over {} revolution", fraction))) {
+      out.push_back(std::move(*h));
     }
   }
   return out;

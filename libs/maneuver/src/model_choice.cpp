@@ -6,9 +6,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "argus/maneuver/chi_square.hpp"
+#include "argus/maneuver/first_guess.hpp"
 
 namespace argus::maneuver {
 
@@ -46,27 +48,8 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
   for (const ManeuverHypothesis& restart : restarts) {
     starts.push_back(&restart);
   }
-  for (std::size_t s = 0; s < starts.size(); ++s) {
-    const ManeuverHypothesis& initial = *starts[s];
-    if (s >= first_restart) {
-      const auto fitted = std::find_if(choice.fits.begin(), choice.fits.end(),
-                                       [&](const ModelFit& f) { return f.model == initial.model; });
-      if (fitted != choice.fits.end() && fitted->refinement.status == RefineStatus::Converged &&
-          fitted->refinement.covariance) {
-        continue;  // already at a determined minimum
-      }
-      const bool impulse_explains =
-          std::any_of(choice.fits.begin(), choice.fits.end(), [&](const ModelFit& f) {
-            const int dof = f.refinement.degrees_of_freedom;
-            return f.model == ManeuverModel::Impulsive1 && dof > 0 &&
-                   options.restart_unless_impulse_p > 0.0 &&
-                   f.refinement.chi2 <=
-                       chi_square_quantile_upper(options.restart_unless_impulse_p, dof);
-          });
-      if (impulse_explains) {
-        continue;
-      }
-    }
+  // The refined fit of one starting point, scored; none (and a note) when it failed.
+  auto refine_and_score = [&](const ManeuverHypothesis& initial) -> std::optional<ModelFit> {
     ModelFit fit;
     fit.model = initial.model;
     fit.start_method = initial.method;
@@ -75,25 +58,75 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
     } catch (const std::exception& error) {
       choice.notes.push_back(fmt::format("{} from {} failed: {}", to_string(initial.model),
                                          initial.method, error.what()));
-      continue;
+      return std::nullopt;
     }
     if (fit.refinement.status == RefineStatus::Failed) {
       choice.notes.push_back(fmt::format("{} from {} failed to converge: {}",
                                          to_string(initial.model), initial.method,
                                          fit.refinement.termination));
-      continue;
+      return std::nullopt;
     }
     // The penalty counts the parameters the data determine (the rank of the fit): a two-burn
     // model whose extra parameters are a flat family of exact fits is not charged for them.
     const int k_burn = fit.refinement.residual_count - 6 - fit.refinement.degrees_of_freedom;
     fit.bic = fit.refinement.chi2 + (6.0 + k_burn) * std::log(n_residuals);
-    // One fit per model: the best of its starting points.
-    const auto same = std::find_if(choice.fits.begin(), choice.fits.end(),
-                                   [&](const ModelFit& f) { return f.model == fit.model; });
+    return fit;
+  };
+  auto fit_of = [&choice](ManeuverModel model) {
+    return std::find_if(choice.fits.begin(), choice.fits.end(),
+                        [model](const ModelFit& f) { return f.model == model; });
+  };
+  // One fit per model: the best of its starting points.
+  auto keep_best = [&](ModelFit fit) {
+    const auto same = fit_of(fit.model);
     if (same == choice.fits.end()) {
       choice.fits.push_back(std::move(fit));
     } else if (fit.bic < same->bic) {
       *same = std::move(fit);
+    }
+  };
+  auto determined = [&](ManeuverModel model) {
+    const auto fitted = fit_of(model);
+    return fitted != choice.fits.end() && fitted->refinement.status == RefineStatus::Converged &&
+           fitted->refinement.covariance.has_value();
+  };
+  auto impulse_explains = [&]() {
+    const auto impulse = fit_of(ManeuverModel::Impulsive1);
+    if (impulse == choice.fits.end() || !(options.restart_unless_impulse_p > 0.0)) {
+      return false;
+    }
+    const int dof = impulse->refinement.degrees_of_freedom;
+    return dof > 0 && impulse->refinement.chi2 <=
+                          chi_square_quantile_upper(options.restart_unless_impulse_p, dof);
+  };
+  for (std::size_t s = 0; s < starts.size(); ++s) {
+    const ManeuverHypothesis& initial = *starts[s];
+    if (s >= first_restart && (determined(initial.model) || impulse_explains())) {
+      continue;  // already at a determined minimum, or one impulse explains the ODs
+    }
+    if (auto fit = refine_and_score(initial)) {
+      keep_best(std::move(*fit));
+    }
+  }
+  // A second round from the refined impulse (first_guess.hpp, impulse_revolution_restarts and
+  // impulse_spread_restarts), under the restarts' conditions, judged once before it: a moved
+  // impulse that then explains the ODs does not stop the spread starts (in the validation table a
+  // long burn was found from them although the moved impulse passed restart_unless_impulse_p).
+  if (options.refined_impulse_restarts && fit_of(ManeuverModel::Impulsive1) != choice.fits.end() &&
+      !determined(ManeuverModel::LowThrust1) && !impulse_explains()) {
+    for (const ManeuverHypothesis& moved :
+         impulse_revolution_restarts(fit_of(ManeuverModel::Impulsive1)->refinement.hypothesis,
+                                     before.state, after.front().state)) {
+      if (auto fit = refine_and_score(moved)) {
+        keep_best(std::move(*fit));
+      }
+    }
+    for (const ManeuverHypothesis& spread :
+         impulse_spread_restarts(fit_of(ManeuverModel::Impulsive1)->refinement.hypothesis,
+                                 before.state, after.front().state)) {
+      if (auto fit = refine_and_score(spread)) {
+        keep_best(std::move(*fit));
+      }
     }
   }
   if (choice.fits.empty()) {
@@ -110,13 +143,14 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
   // model with fewer nominal parameters is chosen: impulsive-2 is lowthrust-2's limit of short
   // burns, and when the data cannot tell them apart the simpler (nested) model is the one a
   // reader can act on (parsimony, as behind the BIC itself: Schwarz 1978).
-  auto determined = [](const ModelFit& f) {
+  auto determined_count = [](const ModelFit& f) {
     return f.refinement.residual_count - 6 - f.refinement.degrees_of_freedom;
   };
   if (choice.fits.front().refinement.underdetermined) {
     auto simplest = choice.fits.begin();
     for (auto it = choice.fits.begin() + 1; it != choice.fits.end(); ++it) {
-      if (it->refinement.underdetermined && determined(*it) == determined(choice.fits.front()) &&
+      if (it->refinement.underdetermined &&
+          determined_count(*it) == determined_count(choice.fits.front()) &&
           it->bic - choice.fits.front().bic < options.bic_ambiguity &&
           parameter_count(it->model) < parameter_count(simplest->model)) {
         simplest = it;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "argus/astro/elements.hpp"
 #include "argus/astro/forces/thrust.hpp"
@@ -347,6 +348,138 @@ TEST(FirstGuesses, LowThrustRestartsStayInsideTheIntervalAndKeepTheBurn) {
   EXPECT_NEAR(restarts[2].burns[0].start.seconds_since(before.epoch), 0.2 * period_s, 1e-3);
   EXPECT_EQ(restarts[2].burns[0].duration_s, 900.0);
   EXPECT_EQ(restarts[2].burns[0].dv_rtn_mps, seed.burns[0].dv_rtn_mps);
+}
+
+// What an orbit keeps of a maneuver, two-body: the unit angular momentum (the plane) and the
+// eccentricity vector.
+struct PlaneAndEccentricity {
+  Eigen::Vector3d normal;
+  Eigen::Vector3d eccentricity;
+};
+PlaneAndEccentricity plane_and_eccentricity(const astro::CartesianState& s) {
+  const Eigen::Vector3d& r = s.position_m;
+  const Eigen::Vector3d& v = s.velocity_mps;
+  const Eigen::Vector3d h = r.cross(v);
+  return {h.normalized(), ((v.squaredNorm() - kMu / r.norm()) * r - r.dot(v) * v) / kMu};
+}
+
+ManeuverHypothesis one_impulse(const astro::CartesianState& before, double after_s,
+                               const Eigen::Vector3d& dv_rtn_mps) {
+  ManeuverHypothesis h;
+  h.model = ManeuverModel::Impulsive1;
+  h.burns.push_back({before.epoch.plus_seconds(after_s), 0.0, dv_rtn_mps});
+  return h;
+}
+
+// impulse_revolution_restarts: a whole revolution on, the same orbit; half a revolution on, with
+// the radial and cross-track components reversed, the same plane and the same eccentricity
+// change of the radial part (Gauss's equations, near-circular), so the start is where a
+// refinement stuck at the wrong half revolution should have been.
+TEST(FirstGuesses, ImpulseRevolutionRestartsKeepThePlaneAndTheRadialEccentricityChange) {
+  const auto before = circular_orbit();
+  const auto propagator = two_body();
+  const double period_s = 2.0 * kPi * std::sqrt(kRadius_m * kRadius_m * kRadius_m / kMu);
+  const double span_s = 6.0 * 3600.0;
+  astro::CartesianState after = before;
+  after.epoch = before.epoch.plus_seconds(span_s);
+  // 0.8 revolution in: one revolution earlier is before t0, so three moves remain.
+  const double epoch_s = 0.8 * period_s;
+  const auto impulse = one_impulse(before, epoch_s, {0.3, 0.0, -0.5});
+  const auto moved = impulse_revolution_restarts(impulse, before, after);
+  ASSERT_EQ(moved.size(), 3U);
+  const auto model = astro::make_force_model(astro::ForceModelPreset::TwoBody);
+  const auto reference = plane_and_eccentricity(
+      propagate_through_maneuver(model, propagator.settings(), before, impulse, after.epoch));
+  const auto unburned = plane_and_eccentricity(propagator.propagate_to(before, after.epoch));
+  const double plane_change = std::acos(reference.normal.dot(unburned.normal));
+  const double eccentricity_change = (reference.eccentricity - unburned.eccentricity).norm();
+  ASSERT_GT(plane_change, 5e-5);
+  ASSERT_GT(eccentricity_change, 2e-5);  // dv_R / v for a radial impulse
+  const std::vector<double> shifts{-0.5, 0.5, 1.0};
+  for (std::size_t i = 0; i < moved.size(); ++i) {
+    const auto& m = moved[i];
+    EXPECT_EQ(m.model, ManeuverModel::Impulsive1);
+    ASSERT_EQ(m.burns.size(), 1U);
+    EXPECT_NEAR(m.burns[0].start.seconds_since(before.epoch), epoch_s + shifts[i] * period_s, 1e-6);
+    const auto state = plane_and_eccentricity(
+        propagate_through_maneuver(model, propagator.settings(), before, m, after.epoch));
+    // Second order in dv / v (~7e-5): well below a percent of the changes.
+    EXPECT_LT(std::acos(std::min(1.0, state.normal.dot(reference.normal))), 0.01 * plane_change)
+        << m.method;
+    EXPECT_LT((state.eccentricity - reference.eccentricity).norm(), 0.01 * eccentricity_change)
+        << m.method;
+  }
+}
+
+// impulse_spread_restarts: burns of 0.2, 0.35 and 0.5 revolution centred on the impulse. Their
+// radial and cross-track parts, scaled up by dphi / (2 sin(dphi / 2)), change the plane and the
+// eccentricity vector as the impulse does; their along-track part, kept, changes a by all of
+// itself and the eccentricity vector by 2 sin(dphi / 2) / dphi of the impulse's (seed 001, eq.
+// (4)): what tells a long burn from an impulse, left to the refinement. First order in dv / v,
+// so to a few percent.
+TEST(FirstGuesses, ImpulseSpreadRestartsReproduceTheImpulsesOrbitChange) {
+  const auto before = circular_orbit();
+  const auto propagator = two_body();
+  const auto model = astro::make_force_model(astro::ForceModelPreset::TwoBody);
+  const double period_s = 2.0 * kPi * std::sqrt(kRadius_m * kRadius_m * kRadius_m / kMu);
+  const double span_s = 6.0 * 3600.0;
+  astro::CartesianState after = before;
+  after.epoch = before.epoch.plus_seconds(span_s);
+  const auto unburned_state = propagator.propagate_to(before, after.epoch);
+  const auto unburned = plane_and_eccentricity(unburned_state);
+  auto semi_major_axis = [](const astro::CartesianState& s) {
+    return 1.0 / (2.0 / s.position_m.norm() - s.velocity_mps.squaredNorm() / kMu);
+  };
+  struct Change {
+    Eigen::Vector3d normal;
+    Eigen::Vector3d eccentricity;
+    double semi_major_axis_m;
+  };
+  auto change_of = [&](const ManeuverHypothesis& h) {
+    const auto state =
+        propagate_through_maneuver(model, propagator.settings(), before, h, after.epoch);
+    const auto orbit = plane_and_eccentricity(state);
+    return Change{orbit.normal - unburned.normal, orbit.eccentricity - unburned.eccentricity,
+                  semi_major_axis(state) - semi_major_axis(unburned_state)};
+  };
+  const std::vector<double> fractions{0.2, 0.35, 0.5};
+  // Radial and cross-track: the plane and the eccentricity vector move as with the impulse.
+  const auto out_of_plane = one_impulse(before, 2.0 * period_s, {0.3, 0.0, 0.4});
+  const Change impulse_change = change_of(out_of_plane);
+  const auto spread = impulse_spread_restarts(out_of_plane, before, after);
+  ASSERT_EQ(spread.size(), 3U);
+  for (std::size_t i = 0; i < spread.size(); ++i) {
+    const auto& s = spread[i];
+    EXPECT_EQ(s.model, ManeuverModel::LowThrust1);
+    ASSERT_EQ(s.burns.size(), 1U);
+    EXPECT_NEAR(s.burns[0].duration_s, fractions[i] * period_s, 1e-6);
+    EXPECT_NEAR(s.burns[0].start.seconds_since(before.epoch) + 0.5 * s.burns[0].duration_s,
+                2.0 * period_s, 1e-6);
+    const Change c = change_of(s);
+    EXPECT_LT((c.normal - impulse_change.normal).norm(), 0.03 * impulse_change.normal.norm())
+        << s.method;
+    EXPECT_LT((c.eccentricity - impulse_change.eccentricity).norm(),
+              0.03 * impulse_change.eccentricity.norm())
+        << s.method;
+  }
+  // Along-track: all of a, the arc's share of the eccentricity change.
+  const auto along_track = one_impulse(before, 2.0 * period_s, {0.0, 0.5, 0.0});
+  const Change tangential_change = change_of(along_track);
+  const auto tangential_spread = impulse_spread_restarts(along_track, before, after);
+  ASSERT_EQ(tangential_spread.size(), 3U);
+  for (std::size_t i = 0; i < tangential_spread.size(); ++i) {
+    const auto& s = tangential_spread[i];
+    EXPECT_EQ(s.burns[0].dv_rtn_mps, along_track.burns[0].dv_rtn_mps);
+    const double dphi = 2.0 * kPi * fractions[i];
+    const double arc_share = 2.0 * std::sin(0.5 * dphi) / dphi;
+    const Change c = change_of(s);
+    EXPECT_NEAR(c.semi_major_axis_m, tangential_change.semi_major_axis_m,
+                0.03 * std::abs(tangential_change.semi_major_axis_m))
+        << s.method;
+    EXPECT_LT((c.eccentricity - arc_share * tangential_change.eccentricity).norm(),
+              0.03 * tangential_change.eccentricity.norm())
+        << s.method;
+  }
 }
 
 }  // namespace

@@ -259,4 +259,33 @@ std::vector<ManeuverHypothesis> lowthrust1_restarts(const std::vector<ManeuverHy
                                                     const astro::CartesianState& before,
                                                     const astro::CartesianState& after);
 
+// Starting points from a refined one-impulse fit (`impulse`, impulsive-1), for when that fit does
+// not explain the ODs and the lowthrust-1 fit did not converge to a determined solution
+// (choose_maneuver_model, ModelChoiceOptions::refined_impulse_restarts). Seen in
+// tests/validation/model_choice_validation_test.cpp: a long burn with a radial or cross-track
+// part is fitted by an impulse at the wrong half revolution (chi-square in the hundreds), and the
+// lowthrust-1 refinement from seed 001's guess collapses to the impulsive limit.
+//
+// The impulse moved by -1, -1/2, +1/2 and +1 revolution, kept inside [before.epoch,
+// after.epoch]. Half a revolution on, the radial and cross-track unit vectors have turned by pi
+// against the orbit's fixed directions, so those components change sign: the same change of the
+// orbit plane and the same radial part of the eccentricity-vector change (Gauss's equations for
+// a near-circular orbit, e.g. Vallado, Fundamentals of Astrodynamics and Applications, 4th ed.,
+// sec. 9.3); a whole revolution on, the same impulse (an along-track impulse's epoch is fixed
+// only modulo a revolution by two ODs).
+std::vector<ManeuverHypothesis> impulse_revolution_restarts(const ManeuverHypothesis& impulse,
+                                                            const astro::CartesianState& before,
+                                                            const astro::CartesianState& after);
+
+// The impulse spread into lowthrust-1 burns of 0.2, 0.35 and 0.5 revolution centred on its epoch
+// (clamped into [before.epoch, after.epoch]), the radial and cross-track components scaled by
+// dphi / (2 sin(dphi / 2)), dphi the burn's arc: a burn over an arc changes the eccentricity
+// vector and the plane by 2 sin(dphi / 2) / dphi of what the same impulse at its centre does
+// (seed 001, eq. (4) for the in-plane part, the same average of cos u and sin u for the
+// cross-track part), while its along-track part changes a by all of it, so the start reproduces
+// the impulse's effect on the orbit.
+std::vector<ManeuverHypothesis> impulse_spread_restarts(const ManeuverHypothesis& impulse,
+                                                        const astro::CartesianState& before,
+                                                        const astro::CartesianState& after);
+
 }  // namespace argus::maneuver

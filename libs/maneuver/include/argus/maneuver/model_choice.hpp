@@ -32,6 +32,17 @@ struct ModelChoiceOptions {
   // with this at 0.3 back to 0.39 s, while model_choice_validation_test's table stayed the same
   // (at 0.01 it lost 1-2 trials in three of its rows). 0: never skip.
   double restart_unless_impulse_p = 0.3;
+  // After the starts and restarts, when the lowthrust-1 fit is still not at a determined minimum
+  // and no impulse explains the ODs: the refined impulse moved by half and whole revolutions
+  // (impulse_revolution_restarts, the best impulse kept), then spread into long burns
+  // (impulse_spread_restarts). Measured on model_choice_validation_test's table (60 trials per
+  // setting, seeds 500 and 900): impulsive-1 truths right in 3-5 % more of the trials in all four
+  // cells (an impulse fit stuck at the wrong half revolution, chi-square in the hundreds, now
+  // found); low-thrust truths within two trials either way per cell (the four cells' fractions
+  // summed: T/N -0.05, any direction +0.04; without the spread starts -0.11 and -0.12: the better
+  // impulse fits alone tie more long burns). Up to seven more refinements, only for maneuvers
+  // that no impulse explains.
+  bool refined_impulse_restarts = true;
 };
 
 struct ModelFit {
