@@ -41,8 +41,8 @@
 // the trials; and the shortest, weakest burns of the range look impulsive. Thrust with a radial
 // part looks impulsive more often: a radial burn over an arc changes the eccentricity vector as
 // a smaller radial impulse at its centre does, so only second-order terms tell them apart; hence
-// 0.69 over both settings for thrust in any direction (printed), against 0.82 with it in the
-// T/N plane, while its identifiable trials are found as often (0.90 and 0.87).
+// 0.75 over both settings for thrust in any direction (printed), against 0.89 with it in the
+// T/N plane, while its identifiable trials are found about as often (37 of 40 and 48 of 53).
 // History: from seed 001's guess alone lowthrust-1 was right in 0.77 of the 30-trial runs: the
 // refinement mostly stopped at its iteration limit in another basin (a burn at the wrong
 // revolution, or a guess at the impulsive limit); maneuver::lowthrust1_restarts added starting
@@ -52,7 +52,10 @@
 // 0.88 / 0.95 and 0.85 / 0.77 -> 0.88 / 0.82 (impulse fits stuck at the wrong half revolution,
 // chi-square in the hundreds, found); lowthrust-1 T/N 0.90 / 0.82 -> 0.87 / 0.78 and 0.77 / 0.92
 // -> 0.83 / 0.88; any 0.58 / 0.77 -> 0.60 / 0.78 and 0.65 / 0.75 -> 0.68 / 0.73. The T/N losses
-// are trials the better impulse fits now tie (not identifiable), not search failures.
+// are trials the better impulse fits now tie (not identifiable), not search failures. Then
+// parsimony within the BIC's resolution (choose_maneuver_model: of fits within bic_ambiguity the
+// simplest), seed 500, over both settings: impulsive-1 0.92 -> 0.98, impulsive-2 0.91 (same),
+// T/N 0.82 -> 0.89, any 0.69 -> 0.75; the richer models had been winning ties by chance.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 

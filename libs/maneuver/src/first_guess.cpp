@@ -651,4 +651,28 @@ std::vector<ManeuverHypothesis> impulse_spread_restarts(const ManeuverHypothesis
   return out;
 }
 
+std::optional<ManeuverHypothesis> impulse_radial_exchange_restart(
+    const ManeuverHypothesis& impulse, const astro::CartesianState& before,
+    const astro::CartesianState& after) {
+  const auto in_interval = impulse_in_interval(impulse, before, after);
+  if (!in_interval) {
+    return std::nullopt;
+  }
+  const auto& [burn, epoch_s, span_s, period_s] = *in_interval;
+  const double radial_mps = burn.dv_rtn_mps.x();
+  const double along_track_mps = burn.dv_rtn_mps.y();
+  if (along_track_mps == 0.0 || std::abs(radial_mps) < 0.01 * burn.dv_rtn_mps.norm()) {
+    return std::nullopt;
+  }
+  const double mean_motion_radps = kTwoPi / period_s;
+  const double moved_s =
+      std::clamp(epoch_s - radial_mps / (2.0 * along_track_mps * mean_motion_radps), 0.0, span_s);
+  ManeuverHypothesis h;
+  h.model = ManeuverModel::Impulsive1;
+  h.burns.push_back({before.epoch.plus_seconds(moved_s), 0.0,
+                     Eigen::Vector3d(0.0, along_track_mps, burn.dv_rtn_mps.z())});
+  h.method = "refined impulse, radial part traded for an epoch shift";
+  return h;
+}
+
 }  // namespace argus::maneuver

@@ -482,5 +482,42 @@ TEST(FirstGuesses, ImpulseSpreadRestartsReproduceTheImpulsesOrbitChange) {
   }
 }
 
+// impulse_radial_exchange_restart: the radial part of an impulse traded for an epoch shift of
+// its along-track part, -R / (2 T n), changes the eccentricity vector and a as the impulse does
+// (first order: to a few percent of the radial part's effect), so two ODs cannot tell the two
+// apart well; the start lies in the other minimum of that valley.
+TEST(FirstGuesses, ImpulseRadialExchangeRestartChangesTheOrbitAsTheImpulseDoes) {
+  const auto before = circular_orbit();
+  const auto propagator = two_body();
+  const auto model = astro::make_force_model(astro::ForceModelPreset::TwoBody);
+  const double period_s = 2.0 * kPi * std::sqrt(kRadius_m * kRadius_m * kRadius_m / kMu);
+  const double n_radps = 2.0 * kPi / period_s;
+  astro::CartesianState after = before;
+  after.epoch = before.epoch.plus_seconds(3.0 * 3600.0);
+  const double epoch_s = 1.0 * period_s;
+  const auto impulse = one_impulse(before, epoch_s, {-0.4, 2.0, 0.1});
+  const auto exchanged = impulse_radial_exchange_restart(impulse, before, after);
+  ASSERT_TRUE(exchanged);
+  ASSERT_EQ(exchanged->burns.size(), 1U);
+  EXPECT_EQ(exchanged->model, ManeuverModel::Impulsive1);
+  EXPECT_NEAR(exchanged->burns[0].start.seconds_since(before.epoch),
+              epoch_s + 0.4 / (2.0 * 2.0 * n_radps), 1e-6);
+  EXPECT_EQ(exchanged->burns[0].dv_rtn_mps, Eigen::Vector3d(0.0, 2.0, 0.1));
+  const auto unburned = plane_and_eccentricity(propagator.propagate_to(before, after.epoch));
+  const auto with_impulse = plane_and_eccentricity(
+      propagate_through_maneuver(model, propagator.settings(), before, impulse, after.epoch));
+  const auto with_exchanged = plane_and_eccentricity(
+      propagate_through_maneuver(model, propagator.settings(), before, *exchanged, after.epoch));
+  // The radial part's own effect, 0.4 / v ~ 5e-5 of eccentricity: the exchange reproduces it.
+  const double radial_effect = 0.4 / std::sqrt(kMu / kRadius_m);
+  EXPECT_LT((with_exchanged.eccentricity - with_impulse.eccentricity).norm(), 0.05 * radial_effect);
+  EXPECT_GT((with_impulse.eccentricity - unburned.eccentricity).norm(), 5.0 * radial_effect);
+  // Nothing to trade: no radial part, or no along-track part.
+  EXPECT_FALSE(impulse_radial_exchange_restart(one_impulse(before, epoch_s, {0.0, 2.0, 0.1}),
+                                               before, after));
+  EXPECT_FALSE(impulse_radial_exchange_restart(one_impulse(before, epoch_s, {0.4, 0.0, 0.1}),
+                                               before, after));
+}
+
 }  // namespace
 }  // namespace argus::maneuver

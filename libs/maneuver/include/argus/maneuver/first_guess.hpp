@@ -288,4 +288,19 @@ std::vector<ManeuverHypothesis> impulse_spread_restarts(const ManeuverHypothesis
                                                         const astro::CartesianState& before,
                                                         const astro::CartesianState& after);
 
+// The refined impulse with its radial part traded for an epoch shift: radial part removed, epoch
+// moved by -R / (2 T n) (n the mean motion, R and T the radial and along-track dv), clamped into
+// [before.epoch, after.epoch]; none without an along-track part or with a radial part under 1 %
+// of |dv|. Why: for a near-circular orbit a radial dv R at argument of latitude u changes the
+// eccentricity vector by (R / v)(sin u, -cos u), and moving an along-track dv T by du changes
+// its (2 T / v)(cos u, sin u) by -(2 T du / v)(sin u, -cos u) (Gauss's equations, e.g. Vallado,
+// 4th ed., sec. 9.3): to first order the two are one. Two ODs after a large along-track burn
+// therefore fit a valley of (epoch, R) nearly equally well (argus simulate, LEO, 3 h ODs: a
+// 3.92 m/s along-track burn refined to R = -0.82 m/s 105 s early, chi2 5.2, against chi2 7.8 near
+// the truth), and the refinement stops at whichever minimum its start leads to; this start
+// leads to the other.
+std::optional<ManeuverHypothesis> impulse_radial_exchange_restart(
+    const ManeuverHypothesis& impulse, const astro::CartesianState& before,
+    const astro::CartesianState& after);
+
 }  // namespace argus::maneuver

@@ -12,7 +12,8 @@
 // explain the jump, and its burns are then reported as one member of a family (ambiguous). Two
 // models whose BIC differ by less than ModelChoiceOptions::bic_ambiguity are reported as not
 // distinguishable (Kass & Raftery 1995: a difference below 2 is "not worth more than a bare
-// mention").
+// mention"), and of such models the one with the fewest parameters is chosen (parsimony: the
+// richer model has not shown that the data need it).
 #include <string>
 #include <vector>
 
@@ -55,10 +56,9 @@ struct ModelFit {
 };
 
 struct ModelChoice {
-  // Every model that was fitted, best (least BIC) first; the chosen one is fits.front(). One
-  // exception: of underdetermined fits with the same determined parameters whose BIC differ by
-  // less than bic_ambiguity (e.g. impulsive-2 and lowthrust-2 when every post OD follows both
-  // burns), the model with fewer parameters comes first, and the choice is ambiguous.
+  // Every model that was fitted; the chosen one is fits.front(): of the fits within
+  // bic_ambiguity of the least BIC, the one with the fewest parameters (then ambiguous). The
+  // others follow by BIC.
   std::vector<ModelFit> fits;
   // True when the runner-up is within bic_ambiguity of the chosen model, or the chosen fit itself
   // is ambiguous (a poorly observable epoch, a rank-deficient fit).
