@@ -92,18 +92,19 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
     return fitted != choice.fits.end() && fitted->refinement.status == RefineStatus::Converged &&
            fitted->refinement.covariance.has_value();
   };
-  auto impulse_explains = [&]() {
+  // Whether the impulsive-1 fit explains the ODs at upper-tail probability p (0: never).
+  auto impulse_explains = [&](double p) {
     const auto impulse = fit_of(ManeuverModel::Impulsive1);
-    if (impulse == choice.fits.end() || !(options.restart_unless_impulse_p > 0.0)) {
+    if (impulse == choice.fits.end() || !(p > 0.0)) {
       return false;
     }
     const int dof = impulse->refinement.degrees_of_freedom;
-    return dof > 0 && impulse->refinement.chi2 <=
-                          chi_square_quantile_upper(options.restart_unless_impulse_p, dof);
+    return dof > 0 && impulse->refinement.chi2 <= chi_square_quantile_upper(p, dof);
   };
   for (std::size_t s = 0; s < starts.size(); ++s) {
     const ManeuverHypothesis& initial = *starts[s];
-    if (s >= first_restart && (determined(initial.model) || impulse_explains())) {
+    if (s >= first_restart &&
+        (determined(initial.model) || impulse_explains(options.restart_unless_impulse_p))) {
       continue;  // already at a determined minimum, or one impulse explains the ODs
     }
     if (auto fit = refine_and_score(initial)) {
@@ -111,11 +112,13 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
     }
   }
   // A second round from the refined impulse (first_guess.hpp, impulse_revolution_restarts and
-  // impulse_spread_restarts), under the restarts' conditions, judged once before it: a moved
-  // impulse that then explains the ODs does not stop the spread starts (in the validation table a
-  // long burn was found from them although the moved impulse passed restart_unless_impulse_p).
+  // impulse_spread_restarts), under the restarts' conditions (its own p), judged once before it: a
+  // moved impulse that then explains the ODs does not stop the spread starts (in the validation
+  // table a long burn was found from them although the moved impulse passed
+  // restart_unless_impulse_p).
   if (options.refined_impulse_restarts && fit_of(ManeuverModel::Impulsive1) != choice.fits.end() &&
-      !determined(ManeuverModel::LowThrust1) && !impulse_explains()) {
+      !determined(ManeuverModel::LowThrust1) &&
+      !impulse_explains(options.refined_impulse_restarts_unless_impulse_p)) {
     for (const ManeuverHypothesis& moved :
          impulse_revolution_restarts(fit_of(ManeuverModel::Impulsive1)->refinement.hypothesis,
                                      before.state, after.front().state)) {

@@ -44,6 +44,11 @@ struct ModelChoiceOptions {
   // impulse fits alone tie more long burns). Up to seven more refinements, only for maneuvers
   // that no impulse explains.
   bool refined_impulse_restarts = true;
+  // ... skipped when one impulse explains the ODs at this upper-tail probability (as
+  // restart_unless_impulse_p, stricter: the round costs up to seven refinements, three of them
+  // long burns, ~1.5 s under the LEO preset, and what it found in the table were fits that one
+  // impulse clearly did not explain). 0: never skip.
+  double refined_impulse_restarts_unless_impulse_p = 0.01;
 };
 
 struct ModelFit {
