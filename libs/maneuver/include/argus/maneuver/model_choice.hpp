@@ -77,8 +77,11 @@ struct ModelChoice {
 };
 
 // Refine each initial hypothesis (any number per model; the best fit of a model is kept) and
-// choose. Hypotheses whose refinement throws are skipped with a note. Throws
-// std::invalid_argument when no hypothesis could be fitted.
+// choose. From the refined impulse, more starts follow: the second round of
+// ModelChoiceOptions::refined_impulse_restarts, and impulse_radial_exchange_restart, whose fit
+// replaces the impulse when clearly better, or when it fits as well with a smaller dv (then
+// ambiguous, the other named in the notes). Hypotheses whose refinement throws are skipped with
+// a note. Throws std::invalid_argument when no hypothesis could be fitted.
 ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>& base_model,
                                   const OrbitDetermination& before,
                                   const std::vector<OrbitDetermination>& after,
