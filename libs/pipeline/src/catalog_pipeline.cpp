@@ -851,12 +851,22 @@ namespace {
 
 // Where a TLE settling chain's window (TleJumpSettings::settling_days) begins: the chain's first
 // jump set. Read from the pending report's detection.settling, which the store keeps with the
-// pending jump, so that a restarted daemon times the chain the same way.
+// pending jump, so that a restarted daemon times the chain the same way; a report without it
+// (no chain yet, or stored by an older version) starts the window at its jump set.
 astro::Epoch settling_window_start(const PendingJump& pending) {
-  const auto& detection = pending.report.extensions.at("detection");
-  if (detection.contains("settling")) {
-    return astro::Epoch::from_utc_iso(
-        detection["settling"].value("first_jump_epoch", std::string()));
+  const auto detection = pending.report.extensions.find("detection");
+  if (detection != pending.report.extensions.end() && detection->is_object()) {
+    const auto settling = detection->find("settling");
+    if (settling != detection->end() && settling->is_object()) {
+      const auto first = settling->find("first_jump_epoch");
+      if (first != settling->end() && first->is_string()) {
+        try {
+          return astro::Epoch::from_utc_iso(first->get<std::string>());
+        } catch (const std::exception&) {
+          // An unreadable epoch: the jump set's, as without a chain.
+        }
+      }
+    }
   }
   return pending.jump.od.state.epoch;
 }
