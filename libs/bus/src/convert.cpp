@@ -412,6 +412,9 @@ void read_typed_report(const argus_ManeuverReport& sample, io::ManeuverReport& r
   report.model = get_bounded(sample.model, "model");
 
   const std::size_t burn_count = get_length(sample.burns, 2, "burns");
+  // What report_json gave (empty without it): the typed fields win, but the sigma of |dv| exists
+  // only in the JSON (io::BurnSigma::dv_mps).
+  const std::vector<io::Burn> json_burns = std::move(report.burns);
   report.burns.clear();
   for (std::size_t b = 0; b < burn_count; ++b) {
     const argus_Burn& in = sample.burns._buffer[b];
@@ -435,6 +438,9 @@ void read_typed_report(const argus_ManeuverReport& sample, io::ManeuverReport& r
                                  " elements; expected 0 or 3");
     }
     burn.sigma.accel_mps2 = get_optional(in.sigma.accel_mps2, prefix + "sigma.accel_mps2");
+    if (json_burns.size() == burn_count) {
+      burn.sigma.dv_mps = json_burns[b].sigma.dv_mps;
+    }
     report.burns.push_back(burn);
   }
 

@@ -71,6 +71,9 @@ BurnSigma decode_sigma(const Decoder& decoder, const json& j, const Field& field
   if (const json* v = Decoder::optional_member(j, "dv_rtn_mps")) {
     sigma.dv_rtn_mps = non_negative_vector3(decoder, *v, field.child("dv_rtn_mps"));
   }
+  if (const json* v = Decoder::optional_member(j, "dv_mps")) {
+    sigma.dv_mps = decoder.non_negative(*v, field.child("dv_mps"));
+  }
   if (const json* v = Decoder::optional_member(j, "accel_mps2")) {
     sigma.accel_mps2 = decoder.non_negative(*v, field.child("accel_mps2"));
   }
@@ -284,6 +287,7 @@ std::string format_report_line(const ManeuverReport& report) {
       w.key("dv_rtn_mps");
       w.vector3(*burn.sigma.dv_rtn_mps);
     }
+    write_optional_number(w, "dv_mps", burn.sigma.dv_mps);
     write_optional_number(w, "accel_mps2", burn.sigma.accel_mps2);
     w.end_object();
     w.end_object();
@@ -359,6 +363,9 @@ json report_to_json(const ManeuverReport& report) {
     }
     if (burn.sigma.dv_rtn_mps) {
       sigma["dv_rtn_mps"] = vector_to_json(*burn.sigma.dv_rtn_mps);
+    }
+    if (burn.sigma.dv_mps) {
+      sigma["dv_mps"] = *burn.sigma.dv_mps;
     }
     if (burn.sigma.accel_mps2) {
       sigma["accel_mps2"] = *burn.sigma.accel_mps2;

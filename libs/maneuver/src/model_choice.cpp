@@ -234,6 +234,7 @@ std::vector<io::Burn> to_report_burns(const ManeuverHypothesis& hypothesis,
       const BurnSigmas& s = sigmas[i];
       out.sigma.start_s = s.start_s;
       out.sigma.dv_rtn_mps = s.dv_rtn_mps;
+      out.sigma.dv_mps = s.dv_mps;
       if (!burn.is_impulsive()) {
         out.sigma.duration_s = s.duration_s;
         out.sigma.accel_mps2 = s.accel_mps2;

@@ -93,6 +93,9 @@ inline io::ManeuverReport make_report(int index) {
       burn.sigma.accel_mps2 = 1e-6 * (1.5 + unit(rng));
     }
     burn.sigma.dv_rtn_mps = Eigen::Vector3d(1e-3 + 1e-4 * unit(rng), 2e-3, 3e-3 + 1e-4 * unit(rng));
+    if (index % 4 != 3) {  // absent in some, as in a rank-deficient fit
+      burn.sigma.dv_mps = 2e-3 + 1e-4 * unit(rng);
+    }
     r.burns.push_back(burn);
   }
   r.dv_total_mps = 1.0 + unit(rng);

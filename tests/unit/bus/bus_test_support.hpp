@@ -101,6 +101,7 @@ inline void expect_same_report(const io::ManeuverReport& a, const io::ManeuverRe
       expect_same_bits(*x.sigma.dv_rtn_mps, *y.sigma.dv_rtn_mps, at + "sigma.dv_rtn_mps");
     }
     expect_same_bits(x.sigma.accel_mps2, y.sigma.accel_mps2, at + "sigma.accel_mps2");
+    expect_same_bits(x.sigma.dv_mps, y.sigma.dv_mps, at + "sigma.dv_mps");
   }
   EXPECT_EQ(bits(a.dv_total_mps), bits(b.dv_total_mps));
   EXPECT_EQ(bits(a.fit.chi2_before), bits(b.fit.chi2_before));

@@ -258,6 +258,10 @@ TEST(BusConvert, ManeuverReportFallsBackToTypedFields) {
     EXPECT_TRUE(back.extensions.empty());
     back.fit.method = original.fit.method;
     back.extensions = original.extensions;
+    for (std::size_t b = 0; b < back.burns.size(); ++b) {
+      EXPECT_FALSE(back.burns[b].sigma.dv_mps.has_value());
+      back.burns[b].sigma.dv_mps = original.burns[b].sigma.dv_mps;
+    }
     testing::expect_same_report(original, back);
   }
   argus_ManeuverReport wire = sample.get();

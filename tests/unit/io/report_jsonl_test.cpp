@@ -32,6 +32,7 @@ ManeuverReport sample_report() {
   impulse.dv_rtn_mps = {0.01, -1.25, 0.003};
   impulse.sigma.start_s = 0.5;
   impulse.sigma.dv_rtn_mps = Eigen::Vector3d(0.001, 0.002, 0.003);
+  impulse.sigma.dv_mps = 0.0021;
   Burn finite;
   finite.start = Epoch::from_utc_iso("2026-03-01T15:00:00Z");
   finite.duration_s = 600.0;
@@ -75,6 +76,7 @@ void expect_same_report(const ManeuverReport& a, const ManeuverReport& b) {
     EXPECT_TRUE(same_bits(x.sigma.start_s, y.sigma.start_s));
     EXPECT_TRUE(same_bits(x.sigma.duration_s, y.sigma.duration_s));
     EXPECT_TRUE(same_bits(x.sigma.accel_mps2, y.sigma.accel_mps2));
+    EXPECT_TRUE(same_bits(x.sigma.dv_mps, y.sigma.dv_mps));
     ASSERT_EQ(x.sigma.dv_rtn_mps.has_value(), y.sigma.dv_rtn_mps.has_value());
     if (x.sigma.dv_rtn_mps) {
       EXPECT_TRUE(same_bits(*x.sigma.dv_rtn_mps, *y.sigma.dv_rtn_mps));
@@ -158,7 +160,7 @@ TEST(ReportJsonl, LineHasTheContractShape) {
   EXPECT_EQ(j["burns"][0]["start"], "2026-03-01T13:10:11.123456Z");
   EXPECT_TRUE(j["burns"][0]["accel_mps2"].is_null());
   EXPECT_EQ(j["burns"][0]["sigma"],
-            json::parse(R"({"start_s":0.5,"dv_rtn_mps":[0.001,0.002,0.003]})"));
+            json::parse(R"({"start_s":0.5,"dv_rtn_mps":[0.001,0.002,0.003],"dv_mps":0.0021})"));
   EXPECT_EQ(j["burns"][1]["accel_mps2"].get<double>(), 1e-4);
   EXPECT_EQ(j["burns"][1]["sigma"], json::parse(R"({"duration_s":2.0,"accel_mps2":1e-6})"));
   EXPECT_EQ(j["fit"]["iterations"], 7);
@@ -308,6 +310,8 @@ INSTANTIATE_TEST_SUITE_P(
                     j["burns"][0]["sigma"]["dv_rtn_mps"] = {0.0, -1.0, 0.0};
                   },
                   "bad-value", "burns[0].sigma.dv_rtn_mps[1]", "-1.0"},
+        Rejection{[](json& j) { j["burns"][0]["sigma"]["dv_mps"] = -0.5; }, "bad-value",
+                  "burns[0].sigma.dv_mps", "-0.5"},
         Rejection{[](json& j) { j["burns"][0]["sigma"] = json::array(); }, "wrong-type",
                   "burns[0].sigma", "array"},
         Rejection{[](json& j) { j["burns"][0]["dv_rtn_mps"][2] = 12345.678; }, "non-finite",

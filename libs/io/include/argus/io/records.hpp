@@ -36,6 +36,9 @@ struct BurnSigma {
   std::optional<double> start_s;
   std::optional<double> duration_s;
   std::optional<Eigen::Vector3d> dv_rtn_mps;
+  // Of |dv|, with the correlations between the components (which the three values above lack).
+  // JSON only: the DDS type's typed fields do not carry it; its report_json does.
+  std::optional<double> dv_mps;
   std::optional<double> accel_mps2;
 };
 
