@@ -90,7 +90,7 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
   auto determined = [&](ManeuverModel model) {
     const auto fitted = fit_of(model);
     return fitted != choice.fits.end() && fitted->refinement.status == RefineStatus::Converged &&
-           fitted->refinement.covariance.has_value();
+           fitted->refinement.covariance.has_value() && !fitted->refinement.weakly_determined;
   };
   // Whether the impulsive-1 fit explains the ODs at upper-tail probability p (0: never).
   auto impulse_explains = [&](double p) {
@@ -139,8 +139,8 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
   // bic_ambiguity), the one with the smaller dv is reported, as seed 001 picks the least total dV
   // among two-impulse solutions that fit equally (eq. (1) swept over burn points): the cheaper
   // maneuver is the one an operator flies. The other is named in the notes and the fit is
-  // ambiguous. Measured on argus simulate's LEO scenario (20 along-track burns of 0.05-5 m/s, ODs
-  // every 3 h, the cli_test scenario): reports within max(2 sigma, 1 %) of the true dv 16 -> 19.
+  // ambiguous. Either way the reported sigmas are widened over the minimum not reported
+  // (widen_over_second_minimum).
   if (fit_of(ManeuverModel::Impulsive1) != choice.fits.end()) {
     const ManeuverHypothesis current = fit_of(ManeuverModel::Impulsive1)->refinement.hypothesis;
     if (auto exchanged =
@@ -151,23 +151,23 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
         const double kept_dv = kept.refinement.hypothesis.dv_total_mps();
         const double other_dv = fit->refinement.hypothesis.dv_total_mps();
         const bool distinct = std::abs(other_dv - kept_dv) > 1e-3 * kept_dv;
+        // After this, `kept` is the reported minimum and *fit the other one.
         if (delta_bic <= -options.bic_ambiguity) {
-          kept = std::move(*fit);
+          std::swap(kept, *fit);
         } else if (distinct && std::abs(delta_bic) < options.bic_ambiguity) {
-          const bool take_other = other_dv < kept_dv;
-          const ModelFit& dropped = take_other ? kept : *fit;
-          const std::string note = fmt::format(
-              "impulsive-1: another minimum fits as well (BIC difference {:.2f} < {:.1f}): {:.4f} "
-              "m/s at {} against {:.4f} m/s; the smaller dv is reported",
-              std::abs(delta_bic), options.bic_ambiguity,
-              dropped.refinement.hypothesis.dv_total_mps(),
-              dropped.refinement.hypothesis.burns.front().start.to_utc_iso(3),
-              std::min(kept_dv, other_dv));
-          if (take_other) {
-            kept = std::move(*fit);
+          if (other_dv < kept_dv) {
+            std::swap(kept, *fit);
           }
           kept.refinement.ambiguous = true;
-          kept.refinement.hypothesis.notes.push_back(note);
+          kept.refinement.hypothesis.notes.push_back(fmt::format(
+              "impulsive-1: another minimum fits as well (BIC difference {:.2f} < {:.1f}): {:.4f} "
+              "m/s at {} against {:.4f} m/s; the smaller dv is reported",
+              std::abs(delta_bic), options.bic_ambiguity, fit->refinement.hypothesis.dv_total_mps(),
+              fit->refinement.hypothesis.burns.front().start.to_utc_iso(3),
+              kept.refinement.hypothesis.dv_total_mps()));
+        }
+        if (distinct) {
+          widen_over_second_minimum(kept.refinement, fit->refinement);
         }
       }
     }
@@ -214,6 +214,44 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
     }
   }
   return choice;
+}
+
+namespace {
+
+// A second minimum carrying less than this share of the likelihood of the reported one
+// (exp(-chi2 difference / 2), chi2 difference > 9.2) leaves the sigmas as they are.
+constexpr double kMinSecondMinimumWeight = 0.01;
+
+}  // namespace
+
+// Why (model_choice.hpp has the formula): the linearised covariance of one minimum does not see
+// the other. On argus simulate's LEO scenario a 3.9 m/s along-track burn was refined 105 s early
+// with 0.82 m/s of radial dv, 6 of its sigmas from the truth, while the minimum near the truth
+// fitted the ODs worse by only 2.6 of chi-square (weight 0.27). The volume factor of the Laplace
+// approximation (the ratio of the covariances' determinants) is left out: along the epoch's
+// near-flat direction it says how flat each minimum is, not which one the data favour.
+void widen_over_second_minimum(RefinementResult& reported, const RefinementResult& other) {
+  if (!reported.covariance || other.parameters.size() != reported.parameters.size()) {
+    return;
+  }
+  const double weight = std::exp(-0.5 * (other.chi2 - reported.chi2));
+  if (!(weight >= kMinSecondMinimumWeight)) {
+    return;
+  }
+  const Eigen::VectorXd offset = other.parameters - reported.parameters;
+  const Eigen::MatrixXd& other_covariance =
+      other.covariance ? *other.covariance : *reported.covariance;
+  const Eigen::MatrixXd widened =
+      (*reported.covariance + weight * (other_covariance + offset * offset.transpose())) /
+      (1.0 + weight);
+  reported.covariance = widened;
+  reported.sigmas =
+      burn_sigmas_from_covariance(reported.hypothesis.model, reported.parameters, widened);
+  reported.hypothesis.notes.push_back(fmt::format(
+      "{}: a second minimum {:.4f} m/s at {} (chi-square {:+.2f}, likelihood ratio {:.2f}); the "
+      "sigmas cover both",
+      to_string(reported.hypothesis.model), other.hypothesis.dv_total_mps(),
+      other.hypothesis.burns.front().start.to_utc_iso(3), other.chi2 - reported.chi2, weight));
 }
 
 std::vector<io::Burn> to_report_burns(const ManeuverHypothesis& hypothesis,

@@ -4,6 +4,7 @@
 #include <ceres/ceres.h>
 #include <fmt/format.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -252,6 +253,27 @@ BurnSigmas burn_sigmas(bool impulsive, const Eigen::VectorXd& p, const Eigen::Ma
 
 }  // namespace
 
+std::vector<BurnSigmas> burn_sigmas_from_covariance(ManeuverModel model,
+                                                    const Eigen::VectorXd& parameters,
+                                                    const Eigen::MatrixXd& covariance) {
+  const int burns = burn_count(model);
+  const int per_burn = is_impulsive(model) ? 4 : 5;
+  const Eigen::Index expected = 6 + static_cast<Eigen::Index>(burns) * per_burn;
+  if (parameters.size() != expected || covariance.rows() != expected ||
+      covariance.cols() != expected) {
+    throw std::invalid_argument(fmt::format(
+        "burn_sigmas_from_covariance: {} takes {} parameters, got {} and a {}x{} covariance",
+        to_string(model), expected, parameters.size(), covariance.rows(), covariance.cols()));
+  }
+  std::vector<BurnSigmas> sigmas;
+  for (int i = 0; i < burns; ++i) {
+    const Eigen::Index o = 6 + static_cast<Eigen::Index>(i) * per_burn;
+    sigmas.push_back(burn_sigmas(is_impulsive(model), parameters.segment(o, per_burn),
+                                 covariance.block(o, o, per_burn, per_burn)));
+  }
+  return sigmas;
+}
+
 std::string_view to_string(RefineStatus status) {
   switch (status) {
     case RefineStatus::Converged:
@@ -429,10 +451,25 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
   result.post_state = final_prediction.states[last_index];
 
   // Covariance of every parameter (ceres::Covariance, dense SVD: it detects rank deficiency
-  // instead of returning a meaningless inverse).
+  // instead of returning a meaningless inverse). Ceres's default refuses a Jacobian whose
+  // eigenvalue ratio (of J^T J) is below 1e-14, singular values 1e-7 apart. On LEO fits that
+  // ratio is reached without a true degeneracy: the prior state's whitened columns give singular
+  // values of ~3e4, while a small along-track impulse's epoch seen from two post ODs gives
+  // ~2e-3 per second, an epoch sigma of ~500 s (argus simulate's LEO scenario: 2 of 20 reports
+  // had no sigma for that reason). So eigenvalue ratios down to kWeakReciprocalCondition
+  // (singular values 1e-10 apart) are accepted: the Jacobian comes from variational equations
+  // integrated to 1e-12 relative, so such singular values are still resolved, and an exactly flat
+  // direction (a zero singular value) is still refused. A fit below Ceres's default is marked
+  // weakly_determined (the ratio is read back from the covariance, whose eigenvalues in Ceres's
+  // parameter units are 1 / sigma_i^2), and its poorly fixed epoch is flagged by the epoch-sigma
+  // rule below.
+  constexpr double kWeakReciprocalCondition = 1e-20;
+  const double ceres_default_reciprocal_condition =
+      ceres::Covariance::Options{}.min_reciprocal_condition_number;
   ceres::Covariance::Options covariance_options;
   covariance_options.algorithm_type = ceres::DENSE_SVD;
   covariance_options.null_space_rank = 0;
+  covariance_options.min_reciprocal_condition_number = kWeakReciprocalCondition;
   covariance_options.num_threads = 1;
   ceres::Covariance covariance(covariance_options);
   std::vector<std::pair<const double*, const double*>> pairs;
@@ -444,8 +481,21 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
                                                                                    n_params);
   // An underdetermined fit has a flat family of solutions: skip the SVD that would only report
   // (and log) the rank deficiency.
-  if (!result.underdetermined && covariance.Compute(pairs, &problem) &&
-      covariance.GetCovarianceMatrix(const_blocks, ceres_cov.data())) {
+  const bool have_covariance = !result.underdetermined && covariance.Compute(pairs, &problem) &&
+                               covariance.GetCovarianceMatrix(const_blocks, ceres_cov.data());
+  // A poorly determined fit says why in its notes.
+  auto flag_ambiguous = [&result](std::string why) {
+    result.ambiguous = true;
+    result.hypothesis.notes.push_back(std::move(why));
+  };
+  double reciprocal_condition = 1.0;
+  if (have_covariance) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(
+        Eigen::MatrixXd(0.5 * (ceres_cov + ceres_cov.transpose())), Eigen::EigenvaluesOnly);
+    reciprocal_condition = eigen.eigenvalues().minCoeff() / eigen.eigenvalues().maxCoeff();
+    result.weakly_determined = reciprocal_condition < ceres_default_reciprocal_condition;
+  }
+  if (have_covariance) {
     // Ceres units -> physical: x0 = x0_OD + L0 z, burn parameter = unit * ceres value.
     Eigen::MatrixXd to_physical = Eigen::MatrixXd::Zero(n_params, n_params);
     to_physical.topLeftCorner<6, 6>() = context.prior_sqrt;
@@ -466,38 +516,41 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
     post_jacobian << final_prediction.d_state_d_prior[last_index],
         final_prediction.d_state_d_burns[last_index];
     result.post_covariance = post_jacobian * sorted * post_jacobian.transpose();
+    if (result.weakly_determined) {
+      flag_ambiguous(fmt::format(
+          "{}: the ODs barely separate the {} burn parameters (near-singular Jacobian from {} "
+          "post OD(s), reciprocal condition number {:.1e}): the covariance is that of a weakly "
+          "determined fit",
+          to_string(model), n_burn_params, k_posts, reciprocal_condition));
+    }
   } else if (!result.underdetermined) {
-    result.ambiguous = true;
-    result.hypothesis.notes.push_back(fmt::format(
+    flag_ambiguous(fmt::format(
         "{}: the ODs cannot separate the {} burn parameters (rank-deficient Jacobian from {} "
         "post OD(s)); no covariance",
         to_string(model), n_burn_params, k_posts));
   }
   if (result.underdetermined) {
-    result.ambiguous = true;
-    result.hypothesis.notes.push_back(fmt::format(
+    flag_ambiguous(fmt::format(
         "{}: {} burn parameters but the post ODs fix only the post-burn orbit (6): a "
         "{}-parameter family of burns fits equally well; these are the refinement of the initial "
         "guess ({})",
         to_string(model), n_burn_params, n_burn_params - determinable, initial.method));
   }
 
+  result.sigmas = result.covariance
+                      ? burn_sigmas_from_covariance(model, result.parameters, *result.covariance)
+                      : std::vector<BurnSigmas>(static_cast<std::size_t>(burns));
   for (int i = 0; i < burns; ++i) {
     const Eigen::Index o = 6 + i * per_burn;
     const Eigen::VectorXd burn_p = result.parameters.segment(o, per_burn);
     if (result.covariance) {
-      result.sigmas.push_back(burn_sigmas(is_impulsive(model), burn_p,
-                                          result.covariance->block(o, o, per_burn, per_burn)));
-      const double sigma_epoch_s = *result.sigmas.back().start_s;
+      const double sigma_epoch_s = *result.sigmas[static_cast<std::size_t>(i)].start_s;
       if (sigma_epoch_s > options.ambiguous_epoch_sigma_s) {
-        result.ambiguous = true;
-        result.hypothesis.notes.push_back(fmt::format(
+        flag_ambiguous(fmt::format(
             "burn {} epoch poorly observable: 1-sigma {:.0f} s (the ODs fix the burn's effect, not "
             "when it happened)",
             i + 1, sigma_epoch_s));
       }
-    } else {
-      result.sigmas.emplace_back();
     }
     const double epoch_s = burn_p[0];
     const double end_s = epoch_s + (is_impulsive(model) ? 0.0 : burn_p[1]);

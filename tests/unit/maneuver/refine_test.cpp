@@ -357,6 +357,31 @@ TEST(Refine, FlagsThePoorlyObservableEpochOfAnAlongTrackImpulse) {
   }
 }
 
+TEST(Refine, ANearlySingularFitKeepsItsCovarianceAndSaysItIsWeak) {
+  // A small along-track impulse seen by two post ODs 3 and 6 h later, 10 m / 2 mm/s ODs: the
+  // case of argus simulate's LEO scenario whose reports had no sigma. The epoch column of the
+  // Jacobian is ~1e-7 of the prior state's, below ceres::Covariance's default (1e-14 on J^T J),
+  // yet the epoch sigma it implies (hundreds of seconds) is real information: the second pass
+  // gives the covariance, flags the fit weakly determined and the epoch ambiguous.
+  const ManeuverHypothesis truth = impulses({{2000.0, {0.0, 0.03, 0.0}}});
+  const Scenario s = make_scenario(orbit_state(6778e3, 1.7), truth, {3.0 * 3600.0, 6.0 * 3600.0},
+                                   od_covariance(10.0, 2e-3), nullptr);
+  const RefinementResult r =
+      refine_maneuver(s.force_model, s.before, s.after, truth, options_for(s));
+  ASSERT_TRUE(r.covariance.has_value());
+  EXPECT_TRUE(r.weakly_determined);
+  EXPECT_TRUE(r.ambiguous);
+  ASSERT_TRUE(r.sigmas[0].start_s && r.sigmas[0].dv_mps);
+  EXPECT_GT(*r.sigmas[0].start_s, 60.0);
+  // The dv stays determined: its sigma is a fraction of it.
+  EXPECT_LT(*r.sigmas[0].dv_mps, 0.5 * 0.03);
+  bool noted = false;
+  for (const auto& note : r.hypothesis.notes) {
+    noted = noted || note.find("weakly determined") != std::string::npos;
+  }
+  EXPECT_TRUE(noted);
+}
+
 TEST(Refine, RejectsBadInput) {
   const Scenario s = make_scenario(orbit_state(6878e3, 0.9), impulses({{100.0, {0, 1, 0}}}),
                                    {3000.0}, od_covariance(10.0, 0.01), nullptr);
@@ -544,6 +569,59 @@ TEST(ModelChoice, RestartsRunOnlyWhenNoImpulseExplainsTheOds) {
                skipped_fit.refinement.covariance.has_value());
   EXPECT_EQ(restarted_fit.start_method, "restart");
   EXPECT_LT(restarted_fit.bic, skipped_fit.bic);
+}
+
+// A refined impulse built by hand: parameters [x0 (6), epoch_s, dv_r, dv_t, dv_n], a diagonal
+// covariance with sigma 10 s on the epoch and 1 cm/s on each dv component.
+RefinementResult hand_made_impulse(double epoch_s, const Eigen::Vector3d& dv_rtn_mps, double chi2) {
+  RefinementResult r;
+  r.hypothesis = impulses({{epoch_s, dv_rtn_mps}});
+  r.parameters = Eigen::VectorXd::Zero(10);
+  r.parameters[6] = epoch_s;
+  r.parameters.tail<3>() = dv_rtn_mps;
+  Eigen::VectorXd variances = Eigen::VectorXd::Ones(10);
+  variances[6] = 100.0;
+  variances.tail<3>().setConstant(1e-4);
+  r.covariance = Eigen::MatrixXd(variances.asDiagonal());
+  r.sigmas = burn_sigmas_from_covariance(r.hypothesis.model, r.parameters, *r.covariance);
+  r.chi2 = chi2;
+  return r;
+}
+
+TEST(BurnSigmas, FromACovarianceArePropagatedToEveryReportedQuantity) {
+  const RefinementResult r = hand_made_impulse(100.0, {0.0, 3.0, 4.0}, 5.0);
+  ASSERT_EQ(r.sigmas.size(), 1U);
+  EXPECT_DOUBLE_EQ(*r.sigmas[0].start_s, 10.0);
+  EXPECT_NEAR(r.sigmas[0].dv_rtn_mps->y(), 0.01, 1e-15);
+  // |dv| = 5 along (0, 0.6, 0.8): sigma^2 = (0.36 + 0.64) * 1e-4.
+  EXPECT_NEAR(*r.sigmas[0].dv_mps, 0.01, 1e-15);
+  EXPECT_THROW(burn_sigmas_from_covariance(ManeuverModel::Impulsive2, r.parameters, *r.covariance),
+               std::invalid_argument);
+}
+
+TEST(BurnSigmas, WidenOverASecondMinimumByItsLikelihoodRatio) {
+  // The reported minimum, and another 100 s earlier with 0.8 m/s of radial dv, 2.6 worse in
+  // chi-square (the LEO scenario's case): weight exp(-1.3).
+  RefinementResult reported = hand_made_impulse(1000.0, {0.0, 3.9, 0.0}, 5.0);
+  const RefinementResult other = hand_made_impulse(900.0, {0.8, 3.9, 0.0}, 7.6);
+  widen_over_second_minimum(reported, other);
+  const double w = std::exp(-1.3);
+  // Epoch: (100 + w (100 + 100^2)) / (1 + w); radial dv: (1e-4 + w (1e-4 + 0.64)) / (1 + w).
+  EXPECT_NEAR(*reported.sigmas[0].start_s, std::sqrt((100.0 + w * 10100.0) / (1.0 + w)), 1e-9);
+  EXPECT_NEAR(reported.sigmas[0].dv_rtn_mps->x(), std::sqrt((1e-4 + w * 0.6401) / (1.0 + w)),
+              1e-12);
+  // Along-track: the two agree, its sigma stays.
+  EXPECT_NEAR(reported.sigmas[0].dv_rtn_mps->y(), 0.01, 1e-12);
+  // The reported values themselves do not move, and the note names the other minimum.
+  EXPECT_DOUBLE_EQ(reported.hypothesis.burns[0].dv_rtn_mps.y(), 3.9);
+  ASSERT_FALSE(reported.hypothesis.notes.empty());
+  EXPECT_NE(reported.hypothesis.notes.back().find("second minimum"), std::string::npos);
+
+  // A minimum 10 worse in chi-square (weight 0.7 %) changes nothing.
+  RefinementResult clear = hand_made_impulse(1000.0, {0.0, 3.9, 0.0}, 5.0);
+  widen_over_second_minimum(clear, hand_made_impulse(900.0, {0.8, 3.9, 0.0}, 15.0));
+  EXPECT_DOUBLE_EQ(*clear.sigmas[0].start_s, 10.0);
+  EXPECT_TRUE(clear.hypothesis.notes.empty());
 }
 
 // --- report conversion ----------------------------------------------------------------------

@@ -81,18 +81,19 @@ struct ModelChoice {
 // ModelChoiceOptions::refined_impulse_restarts, and impulse_radial_exchange_restart, whose fit
 // replaces the impulse when clearly better, or when it fits as well with a smaller dv (then
 // ambiguous, the other named in the notes). Hypotheses whose refinement throws are skipped with
-// a note. Throws std::invalid_argument when no hypothesis could be fitted.
+// a note. The impulse's sigmas are widened over that other minimum (widen_over_second_minimum).
+// Throws std::invalid_argument when no hypothesis could be fitted.
 ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>& base_model,
                                   const OrbitDetermination& before,
                                   const std::vector<OrbitDetermination>& after,
                                   const std::vector<ManeuverHypothesis>& initial_hypotheses,
                                   const ModelChoiceOptions& options = {});
 // The same, then each of `restarts` (e.g. lowthrust1_restarts) refined only when the best fit of
-// its model so far did not converge to a determined solution (status other than Converged, or
-// no covariance), and no one-impulse fit already explains the ODs (restart_unless_impulse_p): a
-// refinement that converged with a covariance is at a well-determined minimum, and the
-// restarts, which cost a refinement each, are for those that stopped elsewhere. What the
-// pipeline runs (CatalogPipeline::refine_estimate).
+// its model so far did not converge to a determined solution (status other than Converged, no
+// covariance, or a weakly determined one), and no one-impulse fit already explains the ODs
+// (restart_unless_impulse_p): a refinement that converged with a covariance is at a well-determined
+// minimum, and the restarts, which cost a refinement each, are for those that stopped elsewhere.
+// What the pipeline runs (CatalogPipeline::refine_estimate).
 ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>& base_model,
                                   const OrbitDetermination& before,
                                   const std::vector<OrbitDetermination>& after,
@@ -103,6 +104,16 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
 // The report's burns (DESIGN.md): start, duration_s, dv_rtn_mps (a finite burn's whole delta-v
 // along its RTN thrust direction), accel_mps2 and the 1-sigma block. `sigmas` may be empty (no
 // sigmas) or have one entry per burn.
+// Widens the covariance and burn sigmas of `reported` over `other`, a second minimum of the same
+// model, with a note: the mean squared deviation from the reported parameters under the
+// two-component mixture of their Laplace approximations, weighted by the likelihood ratio
+// w = exp(-(chi2_other - chi2_reported) / 2),
+//   C = (C_reported + w (C_other + d d^T)) / (1 + w),   d = p_other - p_reported
+// (C_other = C_reported when `other` has none). Nothing changes when w < 0.01 (chi-square
+// difference above 9.2), when `reported` has no covariance, or when the parameter vectors differ
+// in size.
+void widen_over_second_minimum(RefinementResult& reported, const RefinementResult& other);
+
 std::vector<io::Burn> to_report_burns(const ManeuverHypothesis& hypothesis,
                                       const std::vector<BurnSigmas>& sigmas);
 

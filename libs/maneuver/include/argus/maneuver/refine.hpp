@@ -134,6 +134,9 @@ struct RefinementResult {
   std::string termination;  // Ceres's message
   // True when some burn parameter is poorly determined (see the hypothesis' notes).
   bool ambiguous = false;
+  // The covariance exists only because the second, tolerant pass of ceres::Covariance accepted
+  // a near-singular Jacobian (refine.cpp): the fit is not at a well-determined minimum.
+  bool weakly_determined = false;
 
   // The refined trajectory at the epoch of the last post OD (after every burn), and its
   // covariance propagated from the parameter covariance: the report's post_state.
@@ -151,6 +154,14 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
                                  const std::vector<OrbitDetermination>& after,
                                  const ManeuverHypothesis& initial,
                                  const RefineOptions& options = {});
+
+// 1-sigma values of each burn (time order) from a covariance of the parameters of
+// RefinementResult::parameters (prior state, then the burns), by first-order propagation. For a
+// covariance other than the refinement's own (model_choice.cpp widens it over a second minimum).
+// Throws std::invalid_argument when the sizes do not match the model.
+std::vector<BurnSigmas> burn_sigmas_from_covariance(ManeuverModel model,
+                                                    const Eigen::VectorXd& parameters,
+                                                    const Eigen::MatrixXd& covariance);
 
 // --- the model the refinement fits, exposed for verification and for other estimators -------
 
