@@ -136,10 +136,11 @@ struct ScenarioScore {
   int outliers_classified = 0;
   // Estimation (issue 5), over the strong burns detected: reports whose |dv| is within
   // max(2 sigma, 1 %) of the truth, and the normalised errors (|dv| - true) / sigma where the
-  // report has a covariance. sigma of |dv|: the burn's RTN sigmas along its dv direction, summed
-  // over its burns in quadrature (the report carries no correlations: an approximation).
+  // report has a covariance. sigma of |dv|: the burns' sigma.dv_mps, summed in quadrature (two
+  // burns' correlation is not in the report: an approximation; these scenarios have one burn).
   int estimated = 0;
   int within = 0;
+  int right_model = 0;  // reports whose model is the truth's ("model" in the truth file)
   std::vector<double> normalised_errors;
   double rms_normalised_error() const {
     double sum = 0.0;
@@ -201,16 +202,18 @@ class DetectScenario : public ArgusCli {
             double variance = 0.0;
             bool has_sigma = true;
             for (const auto& burn : report.burns) {
-              if (!burn.sigma.dv_rtn_mps || burn.dv_rtn_mps.norm() == 0.0) {
+              if (!burn.sigma.dv_mps) {
                 has_sigma = false;
                 continue;
               }
-              const Eigen::Vector3d along = burn.dv_rtn_mps.normalized();
-              variance += along.cwiseProduct(*burn.sigma.dv_rtn_mps).squaredNorm();
+              variance += *burn.sigma.dv_mps * *burn.sigma.dv_mps;
             }
             const double error_mps = report.dv_total_mps - true_dv_mps;
             const double sigma_mps = has_sigma ? std::sqrt(variance) : 0.0;
             ++score.estimated;
+            if (report.model == line["model"].get<std::string>()) {
+              ++score.right_model;
+            }
             if (std::abs(error_mps) <= std::max(2.0 * sigma_mps, 0.01 * true_dv_mps)) {
               ++score.within;
             }
@@ -255,15 +258,19 @@ TEST_F(DetectScenario, LeoWithDragMeetsTheDetectionTargets) {
   EXPECT_EQ(score.outliers, 8);
   EXPECT_EQ(score.outliers_classified, score.outliers);
   // Estimation: issue 5 asks >= 90 % within max(2 sigma, 1 %) and normalised errors with a
-  // spread within 0.7-1.5. LEO with 3 h ODs stays below the 90 %: 17 of 20 when this was
-  // written. The misses are along-track burns whose two post ODs fit a valley of (epoch, radial
-  // dv) almost equally (maneuver::impulse_radial_exchange_restart); one 3.9 m/s burn is
-  // refined 105 s early with 0.82 m/s of radial dv, which the ODs prefer by a chi-square of 2.6.
-  // Asserted here at the measured level less one report, so that a regression fails.
+  // spread within 0.7-1.5 (20 of 20, 0.87 when this was written; 17 of 20 before). Three things
+  // made LEO reach it: the report's sigma of |dv| with the components' correlations (sigma.dv_mps;
+  // the RTN sigmas along dv left one burn at 2.2 sigma),
+  // the weak fits' covariance (two small along-track impulses whose epoch the ODs fix only to
+  // ~500 s had no sigma at all), and sigmas widened over a second minimum of the (epoch, radial
+  // dv) valley (a 3.9 m/s burn refined 105 s early with 0.82 m/s of radial dv, the minimum near
+  // the truth 2.6 worse in chi-square).
   std::printf(
       "LEO estimation: %d of %d within max(2 sigma, 1 %%), rms normalised error %.2f (%zu)\n",
       score.within, score.estimated, score.rms_normalised_error(), score.normalised_errors.size());
-  EXPECT_GE(score.within, score.estimated - 4);
+  EXPECT_GE(score.within, 0.9 * score.estimated);
+  EXPECT_EQ(score.normalised_errors.size(), static_cast<std::size_t>(score.estimated))
+      << "every report has a sigma of |dv|";
   EXPECT_GE(score.rms_normalised_error(), 0.7);
   EXPECT_LE(score.rms_normalised_error(), 1.5);
 }
@@ -286,6 +293,62 @@ TEST_F(DetectScenario, GeoWithSunMoonAndSrpMeetsTheDetectionTargets) {
   EXPECT_GE(score.within, 0.9 * score.estimated);
   EXPECT_GE(score.rms_normalised_error(), 0.7);
   EXPECT_LE(score.rms_normalised_error(), 1.5);
+}
+
+// Model choice (issue 5: "two-burn and low-thrust maneuvers are given the right model in >= 80 %
+// of cases") on argus simulate scenarios through argus detect: the whole pipeline, detection and
+// confirmation included. Every maneuver lies inside one OD gap, so the post ODs follow all its
+// burns and fix only the post-burn orbit (six numbers); what tells the models apart there is in
+// model_choice_validation_test.cpp. Two conditions make a scenario one where the data can tell:
+// * burns of 0.5-5 m/s: below that the signature of a long burn or of the second impulse sinks
+//   towards the OD noise (from 0.05 m/s, impulsive-2 with random directions: 7 of 12 right);
+// * two impulses in different directions (--burn-directions random). Two equal along-track
+//   impulses half a revolution apart change a but not e, as one along-track burn over a whole
+//   revolution does: that is a one-parameter difference of the post-burn orbit, worth 1-3 of
+//   chi-square in LEO with 3 h ODs, under the BIC's resolution (3 of 12 right, flagged
+//   ambiguous). lowthrust-2 is not simulated: with every post OD after both arcs it is an exact
+//   fit like impulsive-2, which parsimony then reports (flagged ambiguous).
+// Measured when this was written (seed 11): LEO impulsive-2 14 of 16, lowthrust-1 in random
+// directions 14 of 16, along-track 16 of 16 (from 0.05 m/s); GEO impulsive-2 12 of 12,
+// lowthrust-1 along T/N 12 of 12.
+TEST_F(DetectScenario, TwoBurnAndLowThrustManeuversGetTheirModelInLeo) {
+  struct Case {
+    const char* model;
+    const char* directions;
+    const char* min_mps;
+  };
+  for (const Case c : {Case{"impulsive-2", "random", "0.5"}, Case{"lowthrust-1", "random", "0.5"},
+                       Case{"lowthrust-1", "fixed", "0.05"}}) {
+    const auto score =
+        run_scenario({"--regime", "leo", "--days", "3", "--od-interval-hours", "3",
+                      "--burn-min-mps", c.min_mps, "--burn-max-mps", "5", "--burn-dv-rtn-mps",
+                      "0,1,0", "--burn-model", c.model, "--burn-directions", c.directions},
+                     16, 2, 25);
+    std::printf("LEO %s (%s directions, from %s m/s): right model %d of %d detected\n", c.model,
+                c.directions, c.min_mps, score.right_model, score.estimated);
+    std::fflush(stdout);  // before the next fork of argus, which would repeat the buffer
+    EXPECT_GE(score.strong_detected, 0.95 * score.strong_burns) << c.model;
+    EXPECT_GE(score.right_model, 0.8 * score.estimated) << c.model << " " << c.directions;
+  }
+}
+
+TEST_F(DetectScenario, TwoBurnAndLowThrustManeuversGetTheirModelInGeo) {
+  struct Case {
+    const char* model;
+    const char* directions;
+  };
+  for (const Case c : {Case{"impulsive-2", "random"}, Case{"lowthrust-1", "fixed"}}) {
+    const auto score =
+        run_scenario({"--regime", "geo", "--days", "4", "--od-interval-hours", "8",
+                      "--burn-min-mps", "0.5", "--burn-max-mps", "5", "--burn-dv-rtn-mps",
+                      "0,0.6,0.8", "--burn-model", c.model, "--burn-directions", c.directions},
+                     12, 2, 13);
+    std::printf("GEO %s (%s directions): right model %d of %d detected\n", c.model, c.directions,
+                score.right_model, score.estimated);
+    std::fflush(stdout);  // before the next fork of argus, which would repeat the buffer
+    EXPECT_GE(score.strong_detected, 0.95 * score.strong_burns) << c.model;
+    EXPECT_GE(score.right_model, 0.8 * score.estimated) << c.model << " " << c.directions;
+  }
 }
 
 TEST_F(ArgusCli, DetectRejectsBadLinesWithLineNumbersAndGoesOn) {
@@ -325,6 +388,15 @@ TEST_F(ArgusCli, ExitCodesFollowTheContract) {
                   nullptr, &err),
             2);
   EXPECT_NE(err.find("position_treshold_m"), std::string::npos) << err;
+  // A maneuver model simulate does not know, and a span longer than the OD gap it must fit in.
+  EXPECT_EQ(
+      argus({"simulate", "--out", sim.string(), "--burn-model", "impulsive-3"}, nullptr, &err), 2);
+  EXPECT_NE(err.find("impulsive-3"), std::string::npos) << err;
+  EXPECT_EQ(argus({"simulate", "--out", sim.string(), "--burn-model", "lowthrust-1",
+                   "--od-interval-hours", "1", "--burn-span-minutes", "90"},
+                  nullptr, &err),
+            2);
+  EXPECT_NE(err.find("does not fit in one OD gap"), std::string::npos) << err;
   std::string help;
   EXPECT_EQ(argus({"--help"}, &help), 0);
   for (const char* command : {"propagate", "detect", "replay", "query", "simulate"}) {

@@ -2,7 +2,9 @@
 // tests and the detection bench.
 //
 // Objects 90001..9000N (--burning-objects, default 1) fly near-circular LEO (or GEO: --regime)
-// orbits and make one impulsive burn each; the objects after them fly quiet orbits. ODs are
+// orbits and make one maneuver each, of the model --burn-model (one impulse by default; two
+// impulses, or one or two long burns, over --burn-span-minutes, all inside one OD gap, which
+// is where argus detect looks for them); the objects after them fly quiet orbits. ODs are
 // sampled at a fixed interval from the truth propagated with the regime's force model (LEO:
 // EGM96 12x12, drag, Sun, Moon; GEO: EGM96 8x8, Sun, Moon, SRP; --force-model overrides),
 // perturbed by Gaussian noise drawn from the covariance each OD reports. --outliers replaces that
@@ -24,6 +26,7 @@
 #include "argus/astro/propagator.hpp"
 #include "argus/io/state_jsonl.hpp"
 #include "argus/maneuver/jump_test.hpp"
+#include "argus/maneuver/maneuver_model.hpp"
 #include "commands.hpp"
 
 namespace argus::cli {
@@ -46,6 +49,11 @@ struct SimulateOptions {
   int burning_objects = 1;
   double burn_min_mps = 0.05;  // with several burning objects: magnitudes log-spaced over
   double burn_max_mps = 5.0;   // [min, max], along the --burn-dv-rtn-mps direction
+  std::string burn_model = "impulsive-1";
+  // From the first burn's start to the last one's end [min]; negative: the default, half a
+  // revolution or 0.8 of the OD interval, whichever is shorter.
+  double burn_span_minutes = -1.0;
+  std::string burn_directions = "fixed";  // or "random": each burn its own random direction
   int outliers = 0;
   double outlier_offset_m = 5000.0;
 };
@@ -100,6 +108,19 @@ int run_simulate(const SimulateOptions& o) {
         "non-zero --burn-dv-rtn-mps direction");
     return kExitBadInput;
   }
+  const auto burn_model = maneuver::parse_maneuver_model(o.burn_model);
+  if (!burn_model) {
+    spdlog::error(
+        "--burn-model '{}' is not one of impulsive-1, impulsive-2, lowthrust-1, "
+        "lowthrust-2",
+        o.burn_model);
+    return kExitBadInput;
+  }
+  if (o.burn_directions != "fixed" && o.burn_directions != "random") {
+    spdlog::error("--burn-directions '{}' is not one of fixed, random", o.burn_directions);
+    return kExitBadInput;
+  }
+  const bool random_directions = o.burn_directions == "random";
   std::ofstream out(o.out_path);
   if (!out) {
     spdlog::error("cannot write '{}'", o.out_path);
@@ -128,8 +149,7 @@ int run_simulate(const SimulateOptions& o) {
   struct SimObject {
     std::string id;
     astro::CartesianState state;  // truth at the last sample
-    std::optional<astro::Epoch> burn_epoch;
-    Eigen::Vector3d burn_dv_rtn = Eigen::Vector3d::Zero();
+    std::optional<maneuver::ManeuverHypothesis> maneuver;
     std::optional<long> outlier_index;                   // which OD is replaced by an outlier
     std::optional<astro::CartesianState> last_od_state;  // for effect_sigma
     double effect_sigma = 0.0;
@@ -145,6 +165,62 @@ int run_simulate(const SimulateOptions& o) {
     return circular_orbit(start, 42164e3 + 1e3 * (k % 10), 0.05 + 0.01 * (k % 5), 10.0 * k,
                           13.0 * k);
   };
+  // The maneuver's span: one impulse has none; the others spread over it, all inside the OD gap
+  // the maneuver starts in (a margin of 1 % of the gap at each end).
+  const double margin_s = 0.01 * interval_s;
+  double span_s = 0.0;
+  if (*burn_model != maneuver::ManeuverModel::Impulsive1) {
+    const double period_s =
+        2.0 * astro::constants::kPi *
+        std::sqrt(std::pow(orbit(0, true).position_m.norm(), 3) / astro::constants::kEarthMu_m3s2);
+    span_s = o.burn_span_minutes >= 0.0 ? o.burn_span_minutes * 60.0
+                                        : std::min(0.5 * period_s, 0.8 * interval_s);
+    if (!(span_s > 0.0) || span_s > interval_s - 2.0 * margin_s) {
+      spdlog::error("--burn-span-minutes {:.1f} does not fit in one OD gap of {:.1f} min",
+                    span_s / 60.0, interval_s / 60.0);
+      return kExitBadInput;
+    }
+  }
+  // The burns of --burn-model from `first` over span_s, `dv_rtn` split equally between two:
+  // two impulses at the span's ends; long burns over the whole span, or over its first and last
+  // quarters (two in-plane arcs half a span apart, the shape of seed 001's eq. (13)).
+  auto maneuver_from = [&](astro::Epoch first, Eigen::Vector3d dv_rtn) {
+    // --burn-directions random: each burn's direction drawn uniformly on the sphere (a normalised
+    // Gaussian vector), its share of |dv| kept.
+    auto direction_of = [&](const Eigen::Vector3d& dv) -> Eigen::Vector3d {
+      if (!random_directions) {
+        return dv;
+      }
+      const Eigen::Vector3d u(unit_normal(rng), unit_normal(rng), unit_normal(rng));
+      return dv.norm() * u.normalized();
+    };
+    maneuver::ManeuverHypothesis m;
+    m.model = *burn_model;
+    m.method = "argus simulate";
+    switch (*burn_model) {
+      case maneuver::ManeuverModel::Impulsive1:
+        m.burns = {{first, 0.0, direction_of(dv_rtn)}};
+        break;
+      case maneuver::ManeuverModel::Impulsive2:
+        m.burns = {{first, 0.0, direction_of(0.5 * dv_rtn)},
+                   {first.plus_seconds(span_s), 0.0, direction_of(0.5 * dv_rtn)}};
+        break;
+      case maneuver::ManeuverModel::LowThrust1:
+        m.burns = {{first, span_s, direction_of(dv_rtn)}};
+        break;
+      case maneuver::ManeuverModel::LowThrust2:
+        m.burns = {{first, 0.25 * span_s, direction_of(0.5 * dv_rtn)},
+                   {first.plus_seconds(0.75 * span_s), 0.25 * span_s, direction_of(0.5 * dv_rtn)}};
+        break;
+    }
+    return m;
+  };
+  // A start moved back, if need be, so that the span ends inside the gap it starts in.
+  auto fitted_in_gap = [&](double start_s) {
+    const double gap_start_s = std::floor(start_s / interval_s) * interval_s;
+    return std::max(gap_start_s + margin_s,
+                    std::min(start_s, gap_start_s + interval_s - margin_s - span_s));
+  };
   std::vector<SimObject> objects;
   const int burning = std::max(o.burning_objects, 0);
   const bool burn_enabled = burning > 0 && burn_direction_rtn.norm() > 0.0;
@@ -152,29 +228,30 @@ int run_simulate(const SimulateOptions& o) {
     SimObject object{fmt::format("{}", 90001 + k),
                      orbit(k, true),
                      std::nullopt,
-                     Eigen::Vector3d::Zero(),
                      std::nullopt,
                      std::nullopt,
                      0.0};
     if (burn_enabled) {
       if (burning == 1) {
-        object.burn_epoch = start.plus_seconds(burn_s);
-        object.burn_dv_rtn = burn_direction_rtn;
+        object.maneuver = maneuver_from(
+            start.plus_seconds(span_s > 0.0 ? fitted_in_gap(burn_s) : burn_s), burn_direction_rtn);
       } else {
         // Log-spaced magnitudes; the epoch anywhere between the second OD and two ODs before
         // the end, so that an OD follows to confirm.
         const double fraction = static_cast<double>(k) / static_cast<double>(burning - 1);
         const double dv = o.burn_min_mps * std::pow(o.burn_max_mps / o.burn_min_mps, fraction);
-        object.burn_dv_rtn = burn_direction_rtn.normalized() * dv;
         const double latest_s = std::max(interval_s, duration_s - 2.0 * interval_s);
-        object.burn_epoch = start.plus_seconds(interval_s + uniform(rng) * (latest_s - interval_s));
+        const double start_s = interval_s + uniform(rng) * (latest_s - interval_s);
+        object.maneuver =
+            maneuver_from(start.plus_seconds(span_s > 0.0 ? fitted_in_gap(start_s) : start_s),
+                          burn_direction_rtn.normalized() * dv);
       }
     }
     objects.push_back(std::move(object));
   }
   for (int k = 0; k < o.quiet_objects; ++k) {
     objects.push_back({fmt::format("{}", 90001 + burning + k), orbit(burning + k, false),
-                       std::nullopt, Eigen::Vector3d::Zero(), std::nullopt, std::nullopt, 0.0});
+                       std::nullopt, std::nullopt, std::nullopt, 0.0});
   }
   // Outliers on distinct quiet objects, never on the first two ODs (a track must exist) nor the
   // last (an OD must follow to refute them).
@@ -195,17 +272,18 @@ int run_simulate(const SimulateOptions& o) {
     for (auto& object : objects) {
       bool burned_now = false;
       astro::CartesianState unburned;
-      if (object.burn_epoch && object.state.epoch < *object.burn_epoch &&
-          *object.burn_epoch <= epoch) {
-        // Impulse in the RTN frame of the state at the burn epoch.
+      const maneuver::ManeuverHypothesis* m = object.maneuver ? &*object.maneuver : nullptr;
+      if (m != nullptr && object.state.epoch < m->burns.front().start &&
+          m->burns.back().end() <= epoch) {
+        // Through the burns (impulses in the RTN frame of the state at their epoch, long burns
+        // as RTN thrust), as the estimator models them.
         unburned = propagator.propagate_to(object.state, epoch);
-        auto at_burn = propagator.propagate_to(object.state, *object.burn_epoch);
-        const Eigen::Matrix3d to_rtn = astro::rtn_frame(at_burn.position_m, at_burn.velocity_mps);
-        at_burn.velocity_mps += to_rtn.transpose() * object.burn_dv_rtn;
-        object.state = at_burn;
+        object.state = maneuver::propagate_through_maneuver(
+            propagator.shared_force_model(), astro::IntegratorSettings{}, object.state, *m, epoch);
         burned_now = true;
+      } else {
+        object.state = propagator.propagate_to(object.state, epoch);
       }
-      object.state = propagator.propagate_to(object.state, epoch);
       io::StateRecord record;
       record.object_id = object.id;
       record.frame = astro::Frame::GCRF;
@@ -233,14 +311,25 @@ int run_simulate(const SimulateOptions& o) {
         const auto effect = maneuver::test_jump_mahalanobis(
             unburned, object.state, prediction.covariance + detector.od_covariance(burned), 0.0);
         object.effect_sigma = effect.distance;
-        truth_lines.push_back(
-            {{"kind", "burn"},
-             {"object_id", object.id},
-             {"epoch", object.burn_epoch->to_utc_iso()},
-             {"dv_rtn_mps",
-              {object.burn_dv_rtn.x(), object.burn_dv_rtn.y(), object.burn_dv_rtn.z()}},
-             {"dv_mps", object.burn_dv_rtn.norm()},
-             {"effect_sigma", object.effect_sigma}});
+        // "epoch", "dv_rtn_mps" (the sum) and "dv_mps" (the sum of |dv|, as a report's
+        // dv_total_mps) describe the whole maneuver; "burns" each burn.
+        Eigen::Vector3d dv_sum = Eigen::Vector3d::Zero();
+        nlohmann::json burns = nlohmann::json::array();
+        for (const auto& burn : m->burns) {
+          dv_sum += burn.dv_rtn_mps;
+          burns.push_back(
+              {{"start", burn.start.to_utc_iso()},
+               {"duration_s", burn.duration_s},
+               {"dv_rtn_mps", {burn.dv_rtn_mps.x(), burn.dv_rtn_mps.y(), burn.dv_rtn_mps.z()}}});
+        }
+        truth_lines.push_back({{"kind", "burn"},
+                               {"object_id", object.id},
+                               {"model", maneuver::to_string(m->model)},
+                               {"epoch", m->burns.front().start.to_utc_iso()},
+                               {"dv_rtn_mps", {dv_sum.x(), dv_sum.y(), dv_sum.z()}},
+                               {"dv_mps", m->dv_total_mps()},
+                               {"burns", std::move(burns)},
+                               {"effect_sigma", object.effect_sigma}});
       }
       object.last_od_state = record.state;
       if (object.outlier_index && *object.outlier_index == k) {
@@ -266,11 +355,12 @@ int run_simulate(const SimulateOptions& o) {
       truth << line.dump() << '\n';
     }
   }
-  spdlog::info("wrote {} ODs of {} objects to {} ({} burns, {} outliers){}", lines, objects.size(),
-               o.out_path, burn_enabled ? burning : 0, o.outliers,
+  spdlog::info("wrote {} ODs of {} objects to {} ({} {} maneuvers, {} outliers){}", lines,
+               objects.size(), o.out_path, burn_enabled ? burning : 0, o.burn_model, o.outliers,
                burn_enabled && burning == 1
-                   ? fmt::format("; object 90001 burns {:.3f} m/s at {}", burn_direction_rtn.norm(),
-                                 start.plus_seconds(burn_s).to_utc_iso())
+                   ? fmt::format("; object 90001 burns {:.3f} m/s from {}",
+                                 objects.front().maneuver->dv_total_mps(),
+                                 objects.front().maneuver->burns.front().start.to_utc_iso())
                    : "");
   return kExitOk;
 }
@@ -281,18 +371,21 @@ void add_simulate_command(CLI::App& root, int& exit_code) {
   auto o = std::make_shared<SimulateOptions>();
   auto* cmd = root.add_subcommand(
       "simulate",
-      "Write a state JSON Lines scenario with known impulsive burns (objects 90001...), quiet "
-      "objects after them and optional outlier ODs, for demos, tests and benchmarks");
+      "Write a state JSON Lines scenario with known maneuvers (objects 90001...), quiet objects "
+      "after them and optional outlier ODs, for demos, tests and benchmarks");
   cmd->add_option("--out", o->out_path, "State JSON Lines file to write")->required();
   cmd->add_option("--truth", o->truth_path, "Also write the injected burn(s) as JSON Lines");
   cmd->add_option("--start", o->start_utc, "UTC epoch of the first OD")->capture_default_str();
   cmd->add_option("--days", o->days, "Length of the scenario [days]")->capture_default_str();
   cmd->add_option("--od-interval-hours", o->od_interval_hours, "Time between ODs [h]")
       ->capture_default_str();
-  cmd->add_option("--burn-at-hours", o->burn_at_hours, "Burn epoch after --start [h]")
+  cmd->add_option("--burn-at-hours", o->burn_at_hours,
+                  "Burn epoch after --start [h] (a maneuver with a span: moved back, if need be, "
+                  "to end inside the OD gap)")
       ->capture_default_str();
   cmd->add_option("--burn-dv-rtn-mps", o->burn_dv_rtn_mps,
-                  "Burn delta-v in RTN [m/s], three numbers; 0,0,0 for no burn")
+                  "Maneuver delta-v in RTN [m/s], three numbers (split equally between two "
+                  "burns); 0,0,0 for no burn")
       ->expected(3)
       ->delimiter(',')
       ->capture_default_str();
@@ -319,6 +412,18 @@ void add_simulate_command(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--burn-min-mps", o->burn_min_mps, "Smallest burn [m/s]")->capture_default_str();
   cmd->add_option("--burn-max-mps", o->burn_max_mps, "Largest burn [m/s]")->capture_default_str();
+  cmd->add_option("--burn-model", o->burn_model,
+                  "Maneuver of each burning object: impulsive-1 (one impulse), impulsive-2 (two "
+                  "at the ends of the span), lowthrust-1 (one constant RTN thrust over the "
+                  "span), lowthrust-2 (over its first and last quarters)")
+      ->capture_default_str();
+  cmd->add_option("--burn-span-minutes", o->burn_span_minutes,
+                  "First burn's start to last burn's end [min], inside one OD gap; default half "
+                  "a revolution or 0.8 of --od-interval-hours, whichever is shorter");
+  cmd->add_option("--burn-directions", o->burn_directions,
+                  "fixed: every burn along --burn-dv-rtn-mps; random: each burn in its own "
+                  "random direction, with its share of the magnitude")
+      ->capture_default_str();
   cmd->add_option("--outliers", o->outliers,
                   "Quiet objects that get one bad OD each (listed in --truth)")
       ->check(CLI::Range(0, 10000))
