@@ -78,14 +78,40 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
     return std::find_if(choice.fits.begin(), choice.fits.end(),
                         [model](const ModelFit& f) { return f.model == model; });
   };
-  // One fit per model: the best of its starting points.
+  // One fit per model: the best of its starting points. A clearly better BIC wins. Of two
+  // distinct minima (total dv 0.1 % apart) that the data cannot tell apart (BIC within
+  // bic_ambiguity), the one with the smaller dv is kept, as seed 001 picks the least total dV
+  // among solutions that fit equally (eq. (1) swept over burn points): the cheaper maneuver is
+  // the one an operator flies. The fits not kept are remembered: after the search the kept fit's
+  // sigmas are widened over the distinct converged minima among them (widen_over_other_minima),
+  // and a tie is reported as ambiguous. Examples, argus simulate's LEO scenarios: one impulse's
+  // (epoch, radial dv) valley (impulse_radial_exchange_restart below); a 49 min, 0.79 m/s
+  // along-track burn also fitted by a 2.2 h, 5.4 m/s mostly radial one, whose effect largely
+  // cancels over its 1.35 revolutions (seed 13; kept by BIC alone before).
+  std::vector<ModelFit> not_kept;
+  auto distinct_dv = [](const ModelFit& a, const ModelFit& b) {
+    const double a_dv = a.refinement.hypothesis.dv_total_mps();
+    return std::abs(b.refinement.hypothesis.dv_total_mps() - a_dv) > 1e-3 * a_dv;
+  };
+  auto converged = [](const ModelFit& f) { return f.refinement.status == RefineStatus::Converged; };
   auto keep_best = [&](ModelFit fit) {
     const auto same = fit_of(fit.model);
     if (same == choice.fits.end()) {
       choice.fits.push_back(std::move(fit));
-    } else if (fit.bic < same->bic) {
-      *same = std::move(fit);
+      return;
     }
+    const double delta_bic = fit.bic - same->bic;
+    // Only two minima compete on dv: a refinement that stopped elsewhere (at its iteration
+    // limit) is judged by its BIC alone.
+    const bool distinct = distinct_dv(*same, fit) && converged(*same) && converged(fit);
+    const bool tie = std::abs(delta_bic) < options.bic_ambiguity;
+    const bool smaller_dv =
+        fit.refinement.hypothesis.dv_total_mps() < same->refinement.hypothesis.dv_total_mps();
+    if (delta_bic <= -options.bic_ambiguity || (tie && distinct && smaller_dv) ||
+        (tie && !distinct && delta_bic < 0.0)) {
+      std::swap(*same, fit);
+    }
+    not_kept.push_back(std::move(fit));
   };
   auto determined = [&](ManeuverModel model) {
     const auto fitted = fit_of(model);
@@ -135,42 +161,45 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
     }
   }
   // The other minimum of the (epoch, radial dv) valley of one impulse
-  // (impulse_radial_exchange_restart). When the data cannot tell the two apart (BIC within
-  // bic_ambiguity), the one with the smaller dv is reported, as seed 001 picks the least total dV
-  // among two-impulse solutions that fit equally (eq. (1) swept over burn points): the cheaper
-  // maneuver is the one an operator flies. The other is named in the notes and the fit is
-  // ambiguous. Either way the reported sigmas are widened over the minimum not reported
-  // (widen_over_second_minimum).
+  // (impulse_radial_exchange_restart), judged by keep_best like any other start.
   if (fit_of(ManeuverModel::Impulsive1) != choice.fits.end()) {
     const ManeuverHypothesis current = fit_of(ManeuverModel::Impulsive1)->refinement.hypothesis;
     if (auto exchanged =
             impulse_radial_exchange_restart(current, before.state, after.front().state)) {
       if (auto fit = refine_and_score(*exchanged)) {
-        ModelFit& kept = *fit_of(ManeuverModel::Impulsive1);
-        const double delta_bic = fit->bic - kept.bic;
-        const double kept_dv = kept.refinement.hypothesis.dv_total_mps();
-        const double other_dv = fit->refinement.hypothesis.dv_total_mps();
-        const bool distinct = std::abs(other_dv - kept_dv) > 1e-3 * kept_dv;
-        // After this, `kept` is the reported minimum and *fit the other one.
-        if (delta_bic <= -options.bic_ambiguity) {
-          std::swap(kept, *fit);
-        } else if (distinct && std::abs(delta_bic) < options.bic_ambiguity) {
-          if (other_dv < kept_dv) {
-            std::swap(kept, *fit);
-          }
-          kept.refinement.ambiguous = true;
-          kept.refinement.hypothesis.notes.push_back(fmt::format(
-              "impulsive-1: another minimum fits as well (BIC difference {:.2f} < {:.1f}): {:.4f} "
-              "m/s at {} against {:.4f} m/s; the smaller dv is reported",
-              std::abs(delta_bic), options.bic_ambiguity, fit->refinement.hypothesis.dv_total_mps(),
-              fit->refinement.hypothesis.burns.front().start.to_utc_iso(3),
-              kept.refinement.hypothesis.dv_total_mps()));
-        }
-        if (distinct) {
-          widen_over_second_minimum(kept.refinement, fit->refinement);
-        }
+        keep_best(std::move(*fit));
       }
     }
+  }
+  // The minima not kept, per kept fit: distinct ones only (the best fit of each dv), best first.
+  std::stable_sort(not_kept.begin(), not_kept.end(),
+                   [](const ModelFit& a, const ModelFit& b) { return a.bic < b.bic; });
+  for (ModelFit& kept : choice.fits) {
+    std::vector<const ModelFit*> others;
+    for (const ModelFit& other : not_kept) {
+      if (other.model != kept.model || !converged(other) || !distinct_dv(kept, other) ||
+          std::any_of(others.begin(), others.end(),
+                      [&](const ModelFit* seen) { return !distinct_dv(*seen, other); })) {
+        continue;
+      }
+      others.push_back(&other);
+    }
+    if (!others.empty() && std::abs(others.front()->bic - kept.bic) < options.bic_ambiguity) {
+      const ManeuverHypothesis& tied = others.front()->refinement.hypothesis;
+      kept.refinement.ambiguous = true;
+      kept.refinement.hypothesis.notes.push_back(fmt::format(
+          "{}: another minimum fits as well (BIC difference {:.2f} < {:.1f}): {:.4f} m/s from {} "
+          "against {:.4f} m/s; the smaller dv is reported",
+          to_string(kept.model), std::abs(others.front()->bic - kept.bic), options.bic_ambiguity,
+          tied.dv_total_mps(), tied.burns.front().start.to_utc_iso(3),
+          kept.refinement.hypothesis.dv_total_mps()));
+    }
+    std::vector<const RefinementResult*> other_refinements;
+    other_refinements.reserve(others.size());
+    for (const ModelFit* other : others) {
+      other_refinements.push_back(&other->refinement);
+    }
+    widen_over_other_minima(kept.refinement, other_refinements);
   }
   if (choice.fits.empty()) {
     throw std::invalid_argument(
@@ -218,40 +247,57 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
 
 namespace {
 
-// A second minimum carrying less than this share of the likelihood of the reported one
+// Another minimum carrying less than this share of the likelihood of the reported one
 // (exp(-chi2 difference / 2), chi2 difference > 9.2) leaves the sigmas as they are.
 constexpr double kMinSecondMinimumWeight = 0.01;
 
 }  // namespace
 
 // Why (model_choice.hpp has the formula): the linearised covariance of one minimum does not see
-// the other. On argus simulate's LEO scenario a 3.9 m/s along-track burn was refined 105 s early
-// with 0.82 m/s of radial dv, 6 of its sigmas from the truth, while the minimum near the truth
-// fitted the ODs worse by only 2.6 of chi-square (weight 0.27). The volume factor of the Laplace
-// approximation (the ratio of the covariances' determinants) is left out: along the epoch's
-// near-flat direction it says how flat each minimum is, not which one the data favour.
-void widen_over_second_minimum(RefinementResult& reported, const RefinementResult& other) {
-  if (!reported.covariance || other.parameters.size() != reported.parameters.size()) {
+// the others. On argus simulate's LEO scenario a 3.9 m/s along-track burn was refined 105 s
+// early with 0.82 m/s of radial dv, 6 of its sigmas from the truth, while the minimum near the
+// truth fitted the ODs worse by only 2.6 of chi-square (weight 0.27). The volume factor of the
+// Laplace approximation (the ratio of the covariances' determinants) is left out: along the
+// epoch's near-flat direction it says how flat each minimum is, not which one the data favour.
+void widen_over_other_minima(RefinementResult& reported,
+                             const std::vector<const RefinementResult*>& others) {
+  if (!reported.covariance) {
     return;
   }
-  const double weight = std::exp(-0.5 * (other.chi2 - reported.chi2));
-  if (!(weight >= kMinSecondMinimumWeight)) {
+  Eigen::MatrixXd sum = *reported.covariance;
+  double total_weight = 1.0;
+  std::vector<std::string> named;
+  for (const RefinementResult* other : others) {
+    if (other == nullptr || other->parameters.size() != reported.parameters.size()) {
+      continue;
+    }
+    const double weight = std::exp(-0.5 * (other->chi2 - reported.chi2));
+    if (!(weight >= kMinSecondMinimumWeight)) {
+      continue;
+    }
+    const Eigen::VectorXd offset = other->parameters - reported.parameters;
+    const Eigen::MatrixXd& other_covariance =
+        other->covariance ? *other->covariance : *reported.covariance;
+    sum += weight * (other_covariance + offset * offset.transpose());
+    total_weight += weight;
+    named.push_back(fmt::format("{:.4f} m/s from {} (chi-square {:+.2f}, likelihood ratio {:.2f})",
+                                other->hypothesis.dv_total_mps(),
+                                other->hypothesis.burns.front().start.to_utc_iso(3),
+                                other->chi2 - reported.chi2, weight));
+  }
+  if (named.empty()) {
     return;
   }
-  const Eigen::VectorXd offset = other.parameters - reported.parameters;
-  const Eigen::MatrixXd& other_covariance =
-      other.covariance ? *other.covariance : *reported.covariance;
-  const Eigen::MatrixXd widened =
-      (*reported.covariance + weight * (other_covariance + offset * offset.transpose())) /
-      (1.0 + weight);
+  const Eigen::MatrixXd widened = sum / total_weight;
   reported.covariance = widened;
   reported.sigmas =
       burn_sigmas_from_covariance(reported.hypothesis.model, reported.parameters, widened);
-  reported.hypothesis.notes.push_back(fmt::format(
-      "{}: a second minimum {:.4f} m/s at {} (chi-square {:+.2f}, likelihood ratio {:.2f}); the "
-      "sigmas cover both",
-      to_string(reported.hypothesis.model), other.hypothesis.dv_total_mps(),
-      other.hypothesis.burns.front().start.to_utc_iso(3), other.chi2 - reported.chi2, weight));
+  std::string list;
+  for (const std::string& one : named) {
+    list += (list.empty() ? "" : "; ") + one;
+  }
+  reported.hypothesis.notes.push_back(fmt::format("{}: other minima {}; the sigmas cover them",
+                                                  to_string(reported.hypothesis.model), list));
 }
 
 std::vector<io::Burn> to_report_burns(const ManeuverHypothesis& hypothesis,

@@ -599,12 +599,12 @@ TEST(BurnSigmas, FromACovarianceArePropagatedToEveryReportedQuantity) {
                std::invalid_argument);
 }
 
-TEST(BurnSigmas, WidenOverASecondMinimumByItsLikelihoodRatio) {
+TEST(BurnSigmas, WidenOverOtherMinimaByTheirLikelihoodRatios) {
   // The reported minimum, and another 100 s earlier with 0.8 m/s of radial dv, 2.6 worse in
   // chi-square (the LEO scenario's case): weight exp(-1.3).
   RefinementResult reported = hand_made_impulse(1000.0, {0.0, 3.9, 0.0}, 5.0);
   const RefinementResult other = hand_made_impulse(900.0, {0.8, 3.9, 0.0}, 7.6);
-  widen_over_second_minimum(reported, other);
+  widen_over_other_minima(reported, {&other});
   const double w = std::exp(-1.3);
   // Epoch: (100 + w (100 + 100^2)) / (1 + w); radial dv: (1e-4 + w (1e-4 + 0.64)) / (1 + w).
   EXPECT_NEAR(*reported.sigmas[0].start_s, std::sqrt((100.0 + w * 10100.0) / (1.0 + w)), 1e-9);
@@ -615,13 +615,23 @@ TEST(BurnSigmas, WidenOverASecondMinimumByItsLikelihoodRatio) {
   // The reported values themselves do not move, and the note names the other minimum.
   EXPECT_DOUBLE_EQ(reported.hypothesis.burns[0].dv_rtn_mps.y(), 3.9);
   ASSERT_FALSE(reported.hypothesis.notes.empty());
-  EXPECT_NE(reported.hypothesis.notes.back().find("second minimum"), std::string::npos);
+  EXPECT_NE(reported.hypothesis.notes.back().find("other minima 3.9812 m/s"), std::string::npos)
+      << reported.hypothesis.notes.back();
 
   // A minimum 10 worse in chi-square (weight 0.7 %) changes nothing.
   RefinementResult clear = hand_made_impulse(1000.0, {0.0, 3.9, 0.0}, 5.0);
-  widen_over_second_minimum(clear, hand_made_impulse(900.0, {0.8, 3.9, 0.0}, 15.0));
+  const RefinementResult far = hand_made_impulse(900.0, {0.8, 3.9, 0.0}, 15.0);
+  widen_over_other_minima(clear, {&far});
   EXPECT_DOUBLE_EQ(*clear.sigmas[0].start_s, 10.0);
   EXPECT_TRUE(clear.hypothesis.notes.empty());
+
+  // Two others: one mixture, normalised over all three weights.
+  RefinementResult both = hand_made_impulse(1000.0, {0.0, 3.9, 0.0}, 5.0);
+  const RefinementResult later = hand_made_impulse(1100.0, {-0.8, 3.9, 0.0}, 5.0);
+  widen_over_other_minima(both, {&other, &later});
+  EXPECT_NEAR(*both.sigmas[0].start_s,
+              std::sqrt((100.0 + w * 10100.0 + 1.0 * 10100.0) / (1.0 + w + 1.0)), 1e-9);
+  EXPECT_EQ(both.hypothesis.notes.size(), 1U);
 }
 
 // --- report conversion ----------------------------------------------------------------------

@@ -81,7 +81,8 @@ struct ModelChoice {
 // ModelChoiceOptions::refined_impulse_restarts, and impulse_radial_exchange_restart, whose fit
 // replaces the impulse when clearly better, or when it fits as well with a smaller dv (then
 // ambiguous, the other named in the notes). Hypotheses whose refinement throws are skipped with
-// a note. The impulse's sigmas are widened over that other minimum (widen_over_second_minimum).
+// a note. Of distinct minima of one model within bic_ambiguity the smaller dv is kept, and every
+// kept fit's sigmas are widened over the other minima its starts found (widen_over_other_minima).
 // Throws std::invalid_argument when no hypothesis could be fitted.
 ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>& base_model,
                                   const OrbitDetermination& before,
@@ -104,15 +105,16 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
 // The report's burns (DESIGN.md): start, duration_s, dv_rtn_mps (a finite burn's whole delta-v
 // along its RTN thrust direction), accel_mps2 and the 1-sigma block. `sigmas` may be empty (no
 // sigmas) or have one entry per burn.
-// Widens the covariance and burn sigmas of `reported` over `other`, a second minimum of the same
-// model, with a note: the mean squared deviation from the reported parameters under the
-// two-component mixture of their Laplace approximations, weighted by the likelihood ratio
-// w = exp(-(chi2_other - chi2_reported) / 2),
-//   C = (C_reported + w (C_other + d d^T)) / (1 + w),   d = p_other - p_reported
-// (C_other = C_reported when `other` has none). Nothing changes when w < 0.01 (chi-square
-// difference above 9.2), when `reported` has no covariance, or when the parameter vectors differ
-// in size.
-void widen_over_second_minimum(RefinementResult& reported, const RefinementResult& other);
+// Widens the covariance and burn sigmas of `reported` over `others`, other minima of the same
+// model, with a note naming them: the mean squared deviation from the reported parameters under
+// the mixture of their Laplace approximations, each weighted by its likelihood ratio
+// w_i = exp(-(chi2_i - chi2_reported) / 2),
+//   C = (C_reported + sum_i w_i (C_i + d_i d_i^T)) / (1 + sum_i w_i),   d_i = p_i - p_reported
+// (C_i = C_reported when minimum i has none). Minima with w_i < 0.01 (chi-square difference above
+// 9.2) or another parameter count are left out; nothing changes when none is left or `reported`
+// has no covariance. Each minimum should appear once.
+void widen_over_other_minima(RefinementResult& reported,
+                             const std::vector<const RefinementResult*>& others);
 
 std::vector<io::Burn> to_report_burns(const ManeuverHypothesis& hypothesis,
                                       const std::vector<BurnSigmas>& sigmas);
