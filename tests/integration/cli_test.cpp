@@ -8,6 +8,8 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "argus/io/report_jsonl.hpp"
@@ -310,7 +312,12 @@ TEST_F(DetectScenario, GeoWithSunMoonAndSrpMeetsTheDetectionTargets) {
 //   fit like impulsive-2, which parsimony then reports (flagged ambiguous).
 // Measured when this was written (seed 11): LEO impulsive-2 14 of 16, lowthrust-1 in random
 // directions 14 of 16, along-track 16 of 16 (from 0.05 m/s); GEO impulsive-2 12 of 12,
-// lowthrust-1 along T/N 12 of 12.
+// lowthrust-1 along T/N 12 of 12. The long burns' dv is checked against issue 5's estimation bar
+// too (along-track LEO and T/N GEO: 16 of 16 and 12 of 12 within max(2 sigma, 1 %); rms
+// normalised errors 0.56 and 1.12, printed: with 12-16 reports the spread's own sampling error
+// is ~0.2, and LEO seeds 12 and 13 give 0.81 and 1.08). Two impulses' dv is not checked: with
+// every post OD after both, the ODs fix the post-burn orbit only, a family of burn pairs fits it
+// exactly, and the report gives its least-dv member, flagged underdetermined, without sigmas.
 TEST_F(DetectScenario, TwoBurnAndLowThrustManeuversGetTheirModelInLeo) {
   struct Case {
     const char* model;
@@ -324,11 +331,18 @@ TEST_F(DetectScenario, TwoBurnAndLowThrustManeuversGetTheirModelInLeo) {
                       "--burn-min-mps", c.min_mps, "--burn-max-mps", "5", "--burn-dv-rtn-mps",
                       "0,1,0", "--burn-model", c.model, "--burn-directions", c.directions},
                      16, 2, 25);
-    std::printf("LEO %s (%s directions, from %s m/s): right model %d of %d detected\n", c.model,
-                c.directions, c.min_mps, score.right_model, score.estimated);
+    std::printf(
+        "LEO %s (%s directions, from %s m/s): right model %d of %d detected; dv within max(2 "
+        "sigma, 1 %%) %d, rms normalised error %.2f\n",
+        c.model, c.directions, c.min_mps, score.right_model, score.estimated, score.within,
+        score.rms_normalised_error());
     std::fflush(stdout);  // before the next fork of argus, which would repeat the buffer
     EXPECT_GE(score.strong_detected, 0.95 * score.strong_burns) << c.model;
     EXPECT_GE(score.right_model, 0.8 * score.estimated) << c.model << " " << c.directions;
+    if (std::string_view(c.directions) == "fixed") {
+      // A long along-track burn's dv, issue 5's estimation bar (16 of 16 when this was written).
+      EXPECT_GE(score.within, 0.9 * score.estimated) << c.model;
+    }
   }
 }
 
@@ -343,11 +357,17 @@ TEST_F(DetectScenario, TwoBurnAndLowThrustManeuversGetTheirModelInGeo) {
                       "--burn-min-mps", "0.5", "--burn-max-mps", "5", "--burn-dv-rtn-mps",
                       "0,0.6,0.8", "--burn-model", c.model, "--burn-directions", c.directions},
                      12, 2, 13);
-    std::printf("GEO %s (%s directions): right model %d of %d detected\n", c.model, c.directions,
-                score.right_model, score.estimated);
+    std::printf(
+        "GEO %s (%s directions): right model %d of %d detected; dv within max(2 sigma, 1 %%) %d, "
+        "rms normalised error %.2f\n",
+        c.model, c.directions, score.right_model, score.estimated, score.within,
+        score.rms_normalised_error());
     std::fflush(stdout);  // before the next fork of argus, which would repeat the buffer
     EXPECT_GE(score.strong_detected, 0.95 * score.strong_burns) << c.model;
     EXPECT_GE(score.right_model, 0.8 * score.estimated) << c.model << " " << c.directions;
+    if (std::string_view(c.model) == "lowthrust-1") {
+      EXPECT_GE(score.within, 0.9 * score.estimated) << "12 of 12 when this was written";
+    }
   }
 }
 
