@@ -155,13 +155,39 @@ class Durability : public ::testing::Test {
 // Two uninterrupted argusd runs already differ in the last digits of the post-fit covariances
 // (~1e-11 relative: rounding that depends on how DDS batched the arrivals; `argus detect`,
 // which reads in one order, is bit-reproducible), so numbers are compared to 1e-9 relative and
-// everything else exactly.
+// everything else exactly. A weakly determined fit's covariance (maneuver::RefinementResult::
+// weakly_determined, a near-singular Jacobian) amplifies that rounding by about the inverse of
+// its singular-value ratio: 5e-8 in the post-state covariance of one in this scenario, so the
+// covariance and sigmas of such reports are compared to 1e-6.
 void expect_same_reports(const std::map<std::string, nlohmann::json>& expected,
                          const std::map<std::string, nlohmann::json>& got) {
   ASSERT_EQ(got.size(), expected.size());
   for (const auto& [id, report] : expected) {
     ASSERT_TRUE(got.contains(id)) << id << " is missing";
-    expect_same_json(report, got.at(id), id, 1e-9);
+    const std::string text = report.dump();
+    if (text.find("weakly determined") == std::string::npos) {
+      expect_same_json(report, got.at(id), id, 1e-9);
+      continue;
+    }
+    // The weak parts at 1e-6, the rest as every other report.
+    nlohmann::json rest = report;
+    nlohmann::json got_rest = got.at(id);
+    for (auto* r : {&rest, &got_rest}) {
+      r->at("post_state").erase("covariance");
+      for (auto& burn : r->at("burns")) {
+        burn.erase("sigma");
+      }
+    }
+    expect_same_json(rest, got_rest, id, 1e-9);
+    if (report.at("post_state").contains("covariance")) {
+      expect_same_json(report.at("post_state").at("covariance"),
+                       got.at(id).at("post_state").at("covariance"), id + "/post_state/covariance",
+                       1e-6);
+    }
+    for (std::size_t b = 0; b < report.at("burns").size(); ++b) {
+      expect_same_json(report.at("burns")[b].at("sigma"), got.at(id).at("burns")[b].at("sigma"),
+                       id + "/burns/sigma", 1e-6);
+    }
   }
 }
 

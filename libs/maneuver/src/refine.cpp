@@ -457,13 +457,16 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
   // values of ~3e4, while a small along-track impulse's epoch seen from two post ODs gives
   // ~2e-3 per second, an epoch sigma of ~500 s (argus simulate's LEO scenario: 2 of 20 reports
   // had no sigma for that reason). So eigenvalue ratios down to kWeakReciprocalCondition
-  // (singular values 1e-10 apart) are accepted: the Jacobian comes from variational equations
+  // (singular values 3e-9 apart) are accepted: the Jacobian comes from variational equations
   // integrated to 1e-12 relative, so such singular values are still resolved, and an exactly flat
-  // direction (a zero singular value) is still refused. A fit below Ceres's default is marked
-  // weakly_determined (the ratio is read back from the covariance, whose eigenvalues in Ceres's
-  // parameter units are 1 / sigma_i^2), and its poorly fixed epoch is flagged by the epoch-sigma
-  // rule below.
-  constexpr double kWeakReciprocalCondition = 1e-20;
+  // direction (a zero singular value) is still refused. Not lower: the covariance amplifies the
+  // rounding of its inputs by about the inverse singular-value ratio, and reports must agree to
+  // ~1e-7 between a run and its replay (a weak fit at 3e-16 differed by 5e-8 in its post-state
+  // covariance in durability_test, where well-determined fits differ by 1e-11). A fit below
+  // Ceres's default is marked weakly_determined (the ratio is read back from the covariance,
+  // whose eigenvalues in Ceres's parameter units are 1 / sigma_i^2), and its poorly fixed epoch
+  // is flagged by the epoch-sigma rule below.
+  constexpr double kWeakReciprocalCondition = 1e-17;
   const double ceres_default_reciprocal_condition =
       ceres::Covariance::Options{}.min_reciprocal_condition_number;
   ceres::Covariance::Options covariance_options;
@@ -517,11 +520,14 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
         final_prediction.d_state_d_burns[last_index];
     result.post_covariance = post_jacobian * sorted * post_jacobian.transpose();
     if (result.weakly_determined) {
+      // The ratio itself stays out of the note: computed from the covariance it is only good to
+      // tens of percent (the smallest eigenvalue of a near-singular matrix), and a report must
+      // not change with the rounding of a replay (durability_test compares them).
       flag_ambiguous(fmt::format(
           "{}: the ODs barely separate the {} burn parameters (near-singular Jacobian from {} "
-          "post OD(s), reciprocal condition number {:.1e}): the covariance is that of a weakly "
-          "determined fit",
-          to_string(model), n_burn_params, k_posts, reciprocal_condition));
+          "post OD(s), reciprocal condition number below 1e-14): the covariance is that of a "
+          "weakly determined fit",
+          to_string(model), n_burn_params, k_posts));
     }
   } else if (!result.underdetermined) {
     flag_ambiguous(fmt::format(
