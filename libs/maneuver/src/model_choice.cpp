@@ -249,7 +249,7 @@ namespace {
 
 // Another minimum carrying less than this share of the likelihood of the reported one
 // (exp(-chi2 difference / 2), chi2 difference > 9.2) leaves the sigmas as they are.
-constexpr double kMinSecondMinimumWeight = 0.01;
+constexpr double kMinOtherMinimumWeight = 0.01;
 
 }  // namespace
 
@@ -272,7 +272,7 @@ void widen_over_other_minima(RefinementResult& reported,
       continue;
     }
     const double weight = std::exp(-0.5 * (other->chi2 - reported.chi2));
-    if (!(weight >= kMinSecondMinimumWeight)) {
+    if (!(weight >= kMinOtherMinimumWeight)) {
       continue;
     }
     const Eigen::VectorXd offset = other->parameters - reported.parameters;

@@ -157,7 +157,7 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
 
 // 1-sigma values of each burn (time order) from a covariance of the parameters of
 // RefinementResult::parameters (prior state, then the burns), by first-order propagation. For a
-// covariance other than the refinement's own (model_choice.cpp widens it over a second minimum).
+// covariance other than the refinement's own (model_choice.cpp widens it over other minima).
 // Throws std::invalid_argument when the sizes do not match the model.
 std::vector<BurnSigmas> burn_sigmas_from_covariance(ManeuverModel model,
                                                     const Eigen::VectorXd& parameters,
