@@ -360,6 +360,7 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
   ceres::Problem problem(problem_options);
   problem.AddResidualBlock(new PriorResidual, nullptr, blocks[0]);
   problem.AddResidualBlock(new PostOdResiduals(context), nullptr, blocks);
+  std::vector<ceres::ResidualBlockId> hinges;
   for (int i = 0; i < burns; ++i) {
     const auto time_block = static_cast<std::size_t>(
         context.layout.slots[static_cast<std::size_t>(i * per_burn)].block);
@@ -369,7 +370,8 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
       double* duration = blocks[time_block + 1];
       problem.SetParameterLowerBound(duration, 0, 0.0);
       problem.SetParameterUpperBound(duration, 0, window_s);
-      problem.AddResidualBlock(new CutoffHinge(window_s), nullptr, blocks[time_block], duration);
+      hinges.push_back(problem.AddResidualBlock(new CutoffHinge(window_s), nullptr,
+                                                blocks[time_block], duration));
     }
   }
 
@@ -475,6 +477,14 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
   covariance_options.min_reciprocal_condition_number = kWeakReciprocalCondition;
   covariance_options.num_threads = 1;
   ceres::Covariance covariance(covariance_options);
+  // The covariance is the data's alone: a cut-off hinge that is active at the solution (a burn
+  // pressed against the first post OD) would otherwise count its weight as a measurement of the
+  // burn's end. The bound says where the burn cannot be, not where it is. argus simulate, LEO, a
+  // 2.3 m/s burn fitted to end at the post OD: ignition, duration and |dv| sigmas 4.0 s, 4.0 s
+  // and 5.9 mm/s with the hinge, 5.8 s, 6.5 s and 11.8 mm/s without.
+  for (const ceres::ResidualBlockId hinge : hinges) {
+    problem.RemoveResidualBlock(hinge);
+  }
   std::vector<std::pair<const double*, const double*>> pairs;
   for (std::size_t a = 0; a < blocks.size(); ++a) {
     for (std::size_t b = a; b < blocks.size(); ++b) pairs.emplace_back(blocks[a], blocks[b]);
