@@ -311,13 +311,18 @@ TEST_F(DetectScenario, GeoWithSunMoonAndSrpMeetsTheDetectionTargets) {
 //   ambiguous). lowthrust-2 is not simulated: with every post OD after both arcs it is an exact
 //   fit like impulsive-2, which parsimony then reports (flagged ambiguous).
 // Measured when this was written (seed 11): LEO impulsive-2 14 of 16, lowthrust-1 in random
-// directions 14 of 16, along-track 16 of 16 (from 0.05 m/s); GEO impulsive-2 12 of 12,
+// directions 15 of 16, along-track 16 of 16 (from 0.05 m/s); GEO impulsive-2 12 of 12,
 // lowthrust-1 along T/N 12 of 12. The long burns' dv is checked against issue 5's estimation bar
 // too (along-track LEO and T/N GEO: 16 of 16 and 12 of 12 within max(2 sigma, 1 %); rms
-// normalised errors 0.56 and 1.12, printed: with 12-16 reports the spread's own sampling error
-// is ~0.2, and LEO seeds 12 and 13 give 0.81 and 1.08). Two impulses' dv is not checked: with
-// every post OD after both, the ODs fix the post-burn orbit only, a family of burn pairs fits it
-// exactly, and the report gives its least-dv member, flagged underdetermined, without sigmas.
+// normalised errors 0.56 and 1.10, printed: with 12-16 reports the spread's own sampling error
+// is ~0.2, and LEO seeds 12 and 13 give 0.81 and 1.08). In random directions 14 of 16 (seeds 12
+// and 13: 15 and 15), rms 1.16; 12 of 16 and 1.98 before the long burn's own restarts
+// (refined_long_burn_restarts): of the two misses, one is a long burn reported as impulsive-2
+// (its chi-square 6.5 above the exact fit's, where the truth's is 10.1 above), one is 2.9 sigma
+// off. Asserted at 0.85 and 1.5 here, under the bar's 0.9, as a guard. Two impulses' dv is not
+// checked: with every post OD after both, the ODs fix the post-burn orbit only, a family of burn
+// pairs fits it exactly, and the report gives its least-dv member, flagged underdetermined, without
+// sigmas.
 TEST_F(DetectScenario, TwoBurnAndLowThrustManeuversGetTheirModelInLeo) {
   struct Case {
     const char* model;
@@ -342,6 +347,9 @@ TEST_F(DetectScenario, TwoBurnAndLowThrustManeuversGetTheirModelInLeo) {
     if (std::string_view(c.directions) == "fixed") {
       // A long along-track burn's dv, issue 5's estimation bar (16 of 16 when this was written).
       EXPECT_GE(score.within, 0.9 * score.estimated) << c.model;
+    } else if (std::string_view(c.model) == "lowthrust-1") {
+      EXPECT_GE(score.within, 0.85 * score.estimated) << "14 of 16 when this was written";
+      EXPECT_LE(score.rms_normalised_error(), 1.5) << "1.16 when this was written";
     }
   }
 }

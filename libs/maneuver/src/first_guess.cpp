@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iterator>
 #include <limits>
@@ -518,6 +519,11 @@ std::vector<ManeuverHypothesis> first_guesses(const astro::Propagator& propagato
 
 namespace {
 
+// refined_long_burn_restarts: which burns get them, the arcs tried, the least share kept.
+constexpr double kArcRestartMinOffTrackShare = 0.1;
+constexpr std::array<double, 2> kArcRestartFactors{0.75, 1.33};
+constexpr double kArcRestartMinShare = 0.2;
+
 // A lowthrust-1 start of `duration_s` beginning `start_s` after `before`, moved inside the
 // interval [0, span_s]; none when it cannot be (no duration, no dv).
 std::optional<ManeuverHypothesis> long_burn_start(const astro::CartesianState& before,
@@ -646,6 +652,66 @@ std::vector<ManeuverHypothesis> impulse_spread_restarts(const ManeuverHypothesis
             long_burn_start(before, span_s, epoch_s - 0.5 * duration_s, duration_s, dv_rtn_mps,
                             fmt::format("refined impulse spread over {} revolution", fraction))) {
       out.push_back(std::move(*h));
+    }
+  }
+  return out;
+}
+
+std::vector<ManeuverHypothesis> refined_long_burn_restarts(const ManeuverHypothesis& long_burn,
+                                                           const astro::CartesianState& before,
+                                                           const astro::CartesianState& after) {
+  std::vector<ManeuverHypothesis> out;
+  const double span_s = after.epoch.seconds_since(before.epoch);
+  const double period_s = orbit_period_s(before);
+  if (long_burn.model != ManeuverModel::LowThrust1 || long_burn.burns.size() != 1 ||
+      !(span_s > 0.0) || !(period_s > 0.0)) {
+    return out;
+  }
+  const BurnHypothesis& burn = long_burn.burns.front();
+  const Eigen::Vector3d& dv = burn.dv_rtn_mps;
+  if (!(burn.duration_s > 0.0) || !dv.allFinite()) {
+    return out;
+  }
+  if (std::hypot(dv.x(), dv.z()) < kArcRestartMinOffTrackShare * dv.norm()) {
+    return out;
+  }
+  const double centre_s = burn.start.seconds_since(before.epoch) + 0.5 * burn.duration_s;
+  // sin(x) / x of half the arc: the share of an impulse's eccentricity-vector and plane change
+  // that the same dv spread over the arc makes (seed 001, eq. (4)).
+  auto arc_share = [period_s](double duration_s) {
+    const double half_arc = kPi * duration_s / period_s;
+    return std::sin(half_arc) / half_arc;
+  };
+  const double share = arc_share(burn.duration_s);
+  for (const double factor : kArcRestartFactors) {
+    if (!(share > 0.0)) {
+      break;
+    }
+    const double duration_s = std::min(factor * burn.duration_s, span_s);
+    const double new_share = arc_share(duration_s);
+    // Past about 0.8 revolution the share falls fast towards its zero at one revolution, and
+    // the scaled dv would be a guess of the same effect from a burn that mostly cancels itself.
+    if (!(new_share >= kArcRestartMinShare)) {
+      continue;
+    }
+    const double scale = share / new_share;
+    const Eigen::Vector3d scaled(scale * dv.x(), dv.y(), scale * dv.z());
+    if (auto h = long_burn_start(before, span_s, centre_s - 0.5 * duration_s, duration_s, scaled,
+                                 fmt::format("refined long burn, arc scaled by {}", factor))) {
+      out.push_back(std::move(*h));
+    }
+  }
+  // The same burn a revolution earlier or later: two post ODs fix a near-circular orbit's change,
+  // not the revolution it happened on, unless the drift between them tells (the impulse's case,
+  // impulse_revolution_restarts).
+  for (const double shift : {-1.0, 1.0}) {
+    const double start_s = burn.start.seconds_since(before.epoch) + shift * period_s;
+    if (start_s >= 0.0 && start_s + burn.duration_s <= span_s) {
+      if (auto h =
+              long_burn_start(before, span_s, start_s, burn.duration_s, dv,
+                              fmt::format("refined long burn moved by {:+} revolution", shift))) {
+        out.push_back(std::move(*h));
+      }
     }
   }
   return out;

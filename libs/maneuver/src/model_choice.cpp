@@ -33,6 +33,14 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
   return choose_maneuver_model(base_model, before, after, initial_hypotheses, {}, options);
 }
 
+namespace {
+
+// A lowthrust-1 fit worse than the impulsive-1 fit by more than this chi-square (3 sigma of one
+// parameter) has lost the impulse it contains as its short-burn limit.
+constexpr double kLostLongBurnChi2 = 9.0;
+
+}  // namespace
+
 ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>& base_model,
                                   const OrbitDetermination& before,
                                   const std::vector<OrbitDetermination>& after,
@@ -141,17 +149,25 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
   // impulse_spread_restarts), under the restarts' conditions (its own p), judged once before it: a
   // moved impulse that then explains the ODs does not stop the spread starts (in the validation
   // table a long burn was found from them although the moved impulse passed
-  // restart_unless_impulse_p).
-  if (options.refined_impulse_restarts && fit_of(ManeuverModel::Impulsive1) != choice.fits.end() &&
-      !determined(ManeuverModel::LowThrust1) &&
-      !impulse_explains(options.refined_impulse_restarts_unless_impulse_p)) {
-    for (const ManeuverHypothesis& moved :
-         impulse_revolution_restarts(fit_of(ManeuverModel::Impulsive1)->refinement.hypothesis,
-                                     before.state, after.front().state)) {
-      if (auto fit = refine_and_score(moved)) {
-        keep_best(std::move(*fit));
-      }
-    }
+  // restart_unless_impulse_p). An impulse that explains the ODs does not stop the round when the
+  // lowthrust-1 fit is worse than it by more than kLostLongBurnChi2: a long burn contains the
+  // impulse as its short-burn limit, so that fit is lost, not a verdict. A long burn a little
+  // worse than the impulse is the impulse itself, short of full convergence (running the round
+  // for those doubled the time of argus simulate's LEO impulse scenario through argus detect).
+  const auto long_burn_short_of_impulse = [&] {
+    const auto impulse = fit_of(ManeuverModel::Impulsive1);
+    const auto long_burn = fit_of(ManeuverModel::LowThrust1);
+    return impulse != choice.fits.end() && long_burn != choice.fits.end() &&
+           long_burn->refinement.chi2 > impulse->refinement.chi2 + kLostLongBurnChi2;
+  };
+  const auto second_round_wanted = [&] {
+    return options.refined_impulse_restarts &&
+           fit_of(ManeuverModel::Impulsive1) != choice.fits.end() &&
+           !determined(ManeuverModel::LowThrust1) &&
+           (!impulse_explains(options.refined_impulse_restarts_unless_impulse_p) ||
+            long_burn_short_of_impulse());
+  };
+  const auto spread_the_impulse = [&] {
     for (const ManeuverHypothesis& spread :
          impulse_spread_restarts(fit_of(ManeuverModel::Impulsive1)->refinement.hypothesis,
                                  before.state, after.front().state)) {
@@ -159,15 +175,52 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
         keep_best(std::move(*fit));
       }
     }
+  };
+  if (second_round_wanted()) {
+    for (const ManeuverHypothesis& moved :
+         impulse_revolution_restarts(fit_of(ManeuverModel::Impulsive1)->refinement.hypothesis,
+                                     before.state, after.front().state)) {
+      if (auto fit = refine_and_score(moved)) {
+        keep_best(std::move(*fit));
+      }
+    }
+    spread_the_impulse();
   }
   // The other minimum of the (epoch, radial dv) valley of one impulse
-  // (impulse_radial_exchange_restart), judged by keep_best like any other start.
+  // (impulse_radial_exchange_restart), judged by keep_best like any other start. When it replaces
+  // the impulse, the spread starts are tried from it too (argus simulate, LEO, a 0.58 m/s mostly
+  // radial 49 min burn: the long burn stopped at a 10 s arc with chi-square 87, as did the
+  // impulse; the exchanged impulse reached 17, and spread from it the long burn 10.8, where the
+  // report had gone to impulsive-2). Not instead of the round's first spread: from the impulse
+  // before the exchange, another scenario's long burn reached 7.0, from the exchanged one 12.9.
   if (fit_of(ManeuverModel::Impulsive1) != choice.fits.end()) {
+    const double chi2_before_exchange = fit_of(ManeuverModel::Impulsive1)->refinement.chi2;
     const ManeuverHypothesis current = fit_of(ManeuverModel::Impulsive1)->refinement.hypothesis;
     if (auto exchanged =
             impulse_radial_exchange_restart(current, before.state, after.front().state)) {
       if (auto fit = refine_and_score(*exchanged)) {
         keep_best(std::move(*fit));
+      }
+    }
+    if (fit_of(ManeuverModel::Impulsive1)->refinement.chi2 != chi2_before_exchange &&
+        second_round_wanted()) {
+      spread_the_impulse();
+    }
+  }
+  // The other minima of a long burn's valleys (refined_long_burn_restarts), from the fit as it
+  // stands, under the second round's condition: an impulse that explains the ODs at 1 % leaves
+  // little for a better long burn to win (at restart_unless_impulse_p, 0.3, three in ten true
+  // impulses paid for these four long-burn refinements).
+  if (options.refined_long_burn_restarts &&
+      !impulse_explains(options.refined_impulse_restarts_unless_impulse_p)) {
+    const auto long_burn = fit_of(ManeuverModel::LowThrust1);
+    if (long_burn != choice.fits.end()) {
+      const ManeuverHypothesis current = long_burn->refinement.hypothesis;
+      for (const ManeuverHypothesis& arc :
+           refined_long_burn_restarts(current, before.state, after.front().state)) {
+        if (auto fit = refine_and_score(arc)) {
+          keep_best(std::move(*fit));
+        }
       }
     }
   }

@@ -363,6 +363,21 @@ PlaneAndEccentricity plane_and_eccentricity(const astro::CartesianState& s) {
   return {h.normalized(), ((v.squaredNorm() - kMu / r.norm()) * r - r.dot(v) * v) / kMu};
 }
 
+// Two-body: `start` propagated through `h` to `to` changes the plane and the eccentricity vector
+// as the `reference` change does, to `tolerance` of the reference's plane change (rad) and
+// eccentricity-vector change (from the unburned orbit).
+void expect_same_orbit_change(const astro::CartesianState& start, astro::Epoch to,
+                              const ManeuverHypothesis& h, const PlaneAndEccentricity& reference,
+                              double plane_change, double eccentricity_change, double tolerance) {
+  const auto model = astro::make_force_model(astro::ForceModelPreset::TwoBody);
+  const auto state = plane_and_eccentricity(
+      propagate_through_maneuver(model, two_body().settings(), start, h, to));
+  EXPECT_LT(std::acos(std::min(1.0, state.normal.dot(reference.normal))), tolerance * plane_change)
+      << h.method;
+  EXPECT_LT((state.eccentricity - reference.eccentricity).norm(), tolerance * eccentricity_change)
+      << h.method;
+}
+
 ManeuverHypothesis one_impulse(const astro::CartesianState& before, double after_s,
                                const Eigen::Vector3d& dv_rtn_mps) {
   ManeuverHypothesis h;
@@ -401,13 +416,9 @@ TEST(FirstGuesses, ImpulseRevolutionRestartsKeepThePlaneAndTheRadialEccentricity
     EXPECT_EQ(m.model, ManeuverModel::Impulsive1);
     ASSERT_EQ(m.burns.size(), 1U);
     EXPECT_NEAR(m.burns[0].start.seconds_since(before.epoch), epoch_s + shifts[i] * period_s, 1e-6);
-    const auto state = plane_and_eccentricity(
-        propagate_through_maneuver(model, propagator.settings(), before, m, after.epoch));
     // Second order in dv / v (~7e-5): well below a percent of the changes.
-    EXPECT_LT(std::acos(std::min(1.0, state.normal.dot(reference.normal))), 0.01 * plane_change)
-        << m.method;
-    EXPECT_LT((state.eccentricity - reference.eccentricity).norm(), 0.01 * eccentricity_change)
-        << m.method;
+    expect_same_orbit_change(before, after.epoch, m, reference, plane_change, eccentricity_change,
+                             0.01);
   }
 }
 
@@ -480,6 +491,59 @@ TEST(FirstGuesses, ImpulseSpreadRestartsReproduceTheImpulsesOrbitChange) {
               0.03 * tangential_change.eccentricity.norm())
         << s.method;
   }
+}
+
+// refined_long_burn_restarts: a long burn's arc shortened (x0.75) and lengthened (x1.33) about its
+// centre, the radial and cross-track parts scaled by the ratio of the arcs' shares
+// sin(dphi / 2) / (dphi / 2), change the plane and the eccentricity vector as the burn does
+// (first order in dv / v, so to a few percent); the same burn a revolution earlier and later
+// does too. An along-track burn gets none: its arc hardly changes what it does.
+TEST(FirstGuesses, RefinedLongBurnRestartsReproduceTheBurnsOrbitChange) {
+  const auto before = circular_orbit();
+  const auto propagator = two_body();
+  const auto model = astro::make_force_model(astro::ForceModelPreset::TwoBody);
+  const double period_s = 2.0 * kPi * std::sqrt(kRadius_m * kRadius_m * kRadius_m / kMu);
+  astro::CartesianState after = before;
+  after.epoch = before.epoch.plus_seconds(6.0 * 3600.0);
+  const auto unburned = plane_and_eccentricity(propagator.propagate_to(before, after.epoch));
+  const double arc_s = 0.4 * period_s;
+  const double centre_s = 2.0 * period_s;
+  ManeuverHypothesis long_burn;
+  long_burn.model = ManeuverModel::LowThrust1;
+  long_burn.burns.push_back(
+      {before.epoch.plus_seconds(centre_s - 0.5 * arc_s), arc_s, Eigen::Vector3d{0.3, 0.0, 0.4}});
+  const auto reference = plane_and_eccentricity(
+      propagate_through_maneuver(model, propagator.settings(), before, long_burn, after.epoch));
+  const double plane_change = std::acos(std::min(1.0, reference.normal.dot(unburned.normal)));
+  const double eccentricity_change = (reference.eccentricity - unburned.eccentricity).norm();
+  const auto restarts = refined_long_burn_restarts(long_burn, before, after);
+  ASSERT_EQ(restarts.size(), 4U);
+  auto share = [period_s](double duration_s) {
+    const double half_arc = kPi * duration_s / period_s;
+    return std::sin(half_arc) / half_arc;
+  };
+  const std::vector<double> durations{0.75 * arc_s, 1.33 * arc_s, arc_s, arc_s};
+  const std::vector<double> centres{centre_s, centre_s, centre_s - period_s, centre_s + period_s};
+  for (std::size_t i = 0; i < restarts.size(); ++i) {
+    const auto& r = restarts[i];
+    EXPECT_EQ(r.model, ManeuverModel::LowThrust1);
+    ASSERT_EQ(r.burns.size(), 1U);
+    const BurnHypothesis& burn = r.burns.front();
+    EXPECT_NEAR(burn.duration_s, durations[i], 1e-6) << r.method;
+    EXPECT_NEAR(burn.start.seconds_since(before.epoch) + 0.5 * burn.duration_s, centres[i], 1e-6)
+        << r.method;
+    EXPECT_NEAR(burn.dv_rtn_mps.x() / 0.3, share(arc_s) / share(burn.duration_s), 1e-12)
+        << r.method;
+    expect_same_orbit_change(before, after.epoch, r, reference, plane_change, eccentricity_change,
+                             0.03);
+  }
+  ManeuverHypothesis along_track = long_burn;
+  along_track.burns.front().dv_rtn_mps = {0.01, 0.5, 0.0};
+  EXPECT_TRUE(refined_long_burn_restarts(along_track, before, after).empty());
+  // Not a long burn: nothing.
+  EXPECT_TRUE(
+      refined_long_burn_restarts(one_impulse(before, centre_s, {0.3, 0.0, 0.4}), before, after)
+          .empty());
 }
 
 // impulse_radial_exchange_restart: the radial part of an impulse traded for an epoch shift of

@@ -544,6 +544,7 @@ TEST(ModelChoice, RestartsRunOnlyWhenNoImpulseExplainsTheOds) {
   restart.method = "restart";
   ModelChoiceOptions options;
   options.refine = options_for(s);
+  options.refined_long_burn_restarts = false;  // this test is about `restarts` alone
   const std::vector<ManeuverHypothesis> initial = {truth, poor};
   const ModelChoice skipped =
       choose_maneuver_model(s.force_model, s.before, s.after, initial, {restart}, options);

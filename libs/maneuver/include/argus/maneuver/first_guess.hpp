@@ -288,6 +288,27 @@ std::vector<ManeuverHypothesis> impulse_spread_restarts(const ManeuverHypothesis
                                                         const astro::CartesianState& before,
                                                         const astro::CartesianState& after);
 
+// Starting points from a refined lowthrust-1 fit (`long_burn`) with a radial and cross-track
+// part of at least 10 % of its dv, for the other minima of a long burn's valleys
+// (choose_maneuver_model, ModelChoiceOptions::refined_long_burn_restarts):
+// * its arc shortened and lengthened (x0.75, x1.33) about the same centre, the radial and
+//   cross-track dv scaled so that the start keeps the fit's effect on the orbit: a burn over an
+//   arc dphi changes the eccentricity vector and the plane by sin(dphi / 2) / (dphi / 2) of what
+//   the same dv at its centre does (seed 001, eq. (4); see impulse_spread_restarts), while its
+//   along-track part changes a by all of it. Two post ODs fix that effect better than the arc, so
+//   the (duration, off-track dv) valley can hold several minima (argus simulate, LEO, thrust in
+//   a random direction: a 0.92 m/s mostly radial 49 min burn refined to 1.21 m/s over 58 min,
+//   chi-square 9.7 and 6 sigma off, while the minimum near the truth has 8.3). Only arcs whose
+//   share stays above 0.2: towards a whole revolution the burn mostly cancels itself and the
+//   scaled dv means little;
+// * the same burn a revolution earlier and later, inside [before.epoch, after.epoch] (a 1.26 m/s
+//   burn refined a revolution early, chi-square 5.16 against 4.99 at the truth's revolution).
+// An along-track burn gets none: its arc hardly changes what it does, and in argus simulate's
+// along-track scenarios the moved starts found no other minimum while doubling the time.
+std::vector<ManeuverHypothesis> refined_long_burn_restarts(const ManeuverHypothesis& long_burn,
+                                                           const astro::CartesianState& before,
+                                                           const astro::CartesianState& after);
+
 // The refined impulse with its radial part traded for an epoch shift: radial part removed, epoch
 // moved by -R / (2 T n) (n the mean motion, R and T the radial and along-track dv), clamped into
 // [before.epoch, after.epoch]; none without an along-track part or with a radial part under 1 %

@@ -49,6 +49,14 @@ struct ModelChoiceOptions {
   // long burns, ~1.5 s under the LEO preset, and what it found in the table were fits that one
   // impulse clearly did not explain). 0: never skip.
   double refined_impulse_restarts_unless_impulse_p = 0.01;
+  // Last, unless one impulse explains the ODs (refined_impulse_restarts_unless_impulse_p): the
+  // lowthrust-1 fit
+  // restarted with its arc shortened and lengthened and a revolution either way
+  // (refined_long_burn_restarts), each kept by the rules of every start. Up to four more
+  // refinements. Measured in the commit that added them (argus simulate, LEO, long burns in random
+  // directions, seeds 11-13): dv within max(2 sigma, 1 %) 40 -> 43 of 48 (with the round below
+  // and the hinge-free covariance); selection p95 in estimation_bench: see there.
+  bool refined_long_burn_restarts = true;
 };
 
 struct ModelFit {
@@ -80,10 +88,11 @@ struct ModelChoice {
 // choose. From the refined impulse, more starts follow: the second round of
 // ModelChoiceOptions::refined_impulse_restarts, and impulse_radial_exchange_restart, whose fit
 // replaces the impulse when clearly better, or when it fits as well with a smaller dv (then
-// ambiguous, the other named in the notes). Hypotheses whose refinement throws are skipped with
-// a note. Of distinct minima of one model within bic_ambiguity the smaller dv is kept, and every
-// kept fit's sigmas are widened over the other minima its starts found (widen_over_other_minima).
-// Throws std::invalid_argument when no hypothesis could be fitted.
+// ambiguous, the other named in the notes); from the refined long burn, refined_long_burn_restarts
+// (ModelChoiceOptions::refined_long_burn_restarts). Hypotheses whose refinement throws are skipped
+// with a note. Of distinct minima of one model within bic_ambiguity the smaller dv is kept, and
+// every kept fit's sigmas are widened over the other minima its starts found
+// (widen_over_other_minima). Throws std::invalid_argument when no hypothesis could be fitted.
 ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>& base_model,
                                   const OrbitDetermination& before,
                                   const std::vector<OrbitDetermination>& after,
