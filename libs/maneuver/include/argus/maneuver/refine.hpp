@@ -68,8 +68,15 @@ struct RefineOptions {
   astro::IntegratorSettings integrator{};
   QuadratureSettings quadrature{};
   int max_iterations = 50;
-  double function_tolerance = 1e-10;
-  double parameter_tolerance = 1e-10;
+  // Relative changes of the cost and of the parameters at which Levenberg-Marquardt stops: 1e-8
+  // of a chi-square of ~10 is 1e-7, of a burn epoch 1e-4 s, far below any sigma. At 1e-10 the
+  // long burns' flat valleys kept it creeping to the iteration limit (argus simulate's LEO long
+  // burns: several fits at their final chi-square to 1e-3 still ran 50 iterations), and model
+  // selection's p95 in estimation_bench was 151 / 391 ms (J2 / LEO preset) against 121 / 297 ms
+  // now. argus simulate's scenarios gave the same figures; model_choice_validation_test's table
+  // too but for one trial of the any-direction long burns (91 -> 90 of 120 right).
+  double function_tolerance = 1e-8;
+  double parameter_tolerance = 1e-8;
   double gradient_tolerance = 1e-14;
   // Jacobians (and so the parameter covariance) from the variational equations of point mass +
   // J2 instead of the full force model (astro::with_approximate_partials); residuals always use
