@@ -11,6 +11,9 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "argus/astro/constants.hpp"
+#include "argus/astro/elements.hpp"
+
 namespace argus::maneuver {
 
 namespace {
@@ -327,8 +330,20 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
   const double window_s = (options.burns_before_first_post_od ? first_post : last_post)
                               .seconds_since(before.state.epoch);
 
+  // A finite burn lasts at most max_burn_revolutions of the prior orbit (and the window).
+  double max_duration_s = window_s;
+  {
+    const double r_m = before.state.position_m.norm();
+    const double inverse_a =
+        2.0 / r_m - before.state.velocity_mps.squaredNorm() / astro::constants::kEarthMu_m3s2;
+    if (inverse_a > 0.0 && options.max_burn_revolutions > 0.0) {
+      max_duration_s =
+          std::min(window_s, options.max_burn_revolutions * astro::period_s(1.0 / inverse_a));
+    }
+  }
+
   // Starting point, clamped into the feasible set: epochs in [0, window], durations in
-  // (0, window - start].
+  // (0, min(window - start, max_duration)].
   Eigen::VectorXd p0 = burn_parameters(initial, before.state.epoch);
   for (int i = 0; i < burns; ++i) {
     const int o = i * per_burn;
@@ -338,7 +353,7 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
     }
     const double min_duration_s = 1e-3 * window_s;
     const Eigen::Vector3d dv = p0.segment<3>(o + 2) * p0[o + 1];
-    p0[o + 1] = std::clamp(p0[o + 1], min_duration_s, window_s);
+    p0[o + 1] = std::clamp(p0[o + 1], min_duration_s, max_duration_s);
     p0[o] = std::clamp(p0[o], 0.0, window_s - p0[o + 1]);
     p0.segment<3>(o + 2) = dv / p0[o + 1];
   }
@@ -369,7 +384,7 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
     if (!is_impulsive(model)) {
       double* duration = blocks[time_block + 1];
       problem.SetParameterLowerBound(duration, 0, 0.0);
-      problem.SetParameterUpperBound(duration, 0, window_s);
+      problem.SetParameterUpperBound(duration, 0, max_duration_s);
       hinges.push_back(problem.AddResidualBlock(new CutoffHinge(window_s), nullptr,
                                                 blocks[time_block], duration));
     }
@@ -573,6 +588,12 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
     if (epoch_s <= 1e-6 || end_s >= window_s - 1e-6) {
       result.hypothesis.notes.push_back(fmt::format(
           "burn {} at the edge of the window between the ODs: the bound is active", i + 1));
+    }
+    if (!is_impulsive(model) && max_duration_s < window_s &&
+        burn_p[1] >= max_duration_s * (1.0 - 1e-9)) {
+      result.hypothesis.notes.push_back(fmt::format(
+          "burn {} lasts the longest arc allowed, {} revolution(s) ({:.0f} s): the bound is active",
+          i + 1, options.max_burn_revolutions, max_duration_s));
     }
   }
   if (result.status != RefineStatus::Converged) {

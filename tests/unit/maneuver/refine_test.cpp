@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <random>
 
 #include "argus/astro/constants.hpp"
@@ -303,6 +305,37 @@ TEST(Refine, LowThrustLeoRecoversAccelerationAndArc) {
   ASSERT_TRUE(r.sigmas[0].accel_mps2.has_value());
   ASSERT_TRUE(r.sigmas[0].duration_s.has_value());
   ASSERT_TRUE(r.sigmas[0].in_plane_angle_deg.has_value());
+}
+
+// RefineOptions::max_burn_revolutions: by default a finite burn lasts at most one revolution (seed
+// 001's one-burn arcs), and a fit pressed against that says so; an along-track burn of 1.4
+// revolutions (electric orbit raising) is recovered when the cap allows it.
+TEST(Refine, LongBurnsLastAtMostTheAllowedRevolutions) {
+  const astro::CartesianState prior = orbit_state(6878e3, 0.9);
+  // The osculating period of the prior state, as the refinement takes it.
+  const double a_m = 1.0 / (2.0 / prior.position_m.norm() -
+                            prior.velocity_mps.squaredNorm() / astro::constants::kEarthMu_m3s2);
+  const double period_s =
+      2.0 * std::numbers::pi * std::sqrt(a_m * a_m * a_m / astro::constants::kEarthMu_m3s2);
+  const double duration_s = 1.4 * period_s;
+  const Eigen::Vector3d accel{0.0, 1e-4, 0.0};
+  const ManeuverHypothesis truth = finite_burns({{600.0, duration_s, accel}});
+  const Scenario s = make_scenario(prior, truth, {duration_s + 2000.0, duration_s + 5000.0},
+                                   od_covariance(10.0, 0.01), nullptr);
+  const ManeuverHypothesis start = finite_burns({{900.0, 0.8 * period_s, accel * 1.6}});
+  RefineOptions options = options_for(s);
+  const RefinementResult capped = refine_maneuver(s.force_model, s.before, s.after, start, options);
+  EXPECT_LE(capped.hypothesis.burns[0].duration_s, period_s * (1.0 + 1e-6));
+  EXPECT_TRUE(std::any_of(capped.hypothesis.notes.begin(), capped.hypothesis.notes.end(),
+                          [](const std::string& n) { return n.find("longest arc") != n.npos; }))
+      << "the one-revolution bound is active and said";
+  EXPECT_GT(capped.chi2, 100.0) << "a one-revolution burn cannot fit a 1.4-revolution one";
+  options.max_burn_revolutions = 2.0;
+  const RefinementResult free = refine_maneuver(s.force_model, s.before, s.after, start, options);
+  ASSERT_EQ(free.status, RefineStatus::Converged) << free.termination;
+  EXPECT_NEAR(free.hypothesis.burns[0].duration_s, duration_s, 0.005 * duration_s);
+  EXPECT_NEAR(*free.hypothesis.burns[0].accel_mps2(), accel.norm(), 0.005 * accel.norm());
+  EXPECT_LT(free.chi2, 1e-3);
 }
 
 // --- honest uncertainty ------------------------------------------------------------------------

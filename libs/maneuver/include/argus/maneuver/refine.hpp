@@ -94,6 +94,14 @@ struct RefineOptions {
   // false, burns may lie up to the LAST post OD, and a post OD that falls between two burns
   // makes their split observable.
   bool burns_before_first_post_od = true;
+  // A finite burn lasts at most this many revolutions of the prior orbit (0: only the window
+  // bounds it). One: seed 001's one-burn model is an arc dphi of at most a revolution (its
+  // eqs. (2), (7)), and a thrust fixed in RTN for longer cancels its own radial and cross-track
+  // effect, which the ODs then cannot pin: argus simulate, LEO, two impulses of 1.7 m/s in all
+  // were reported as a 1.8 h lowthrust-1 burn of 24 m/s, mostly cross-track, beating
+  // impulsive-2's 1.76 m/s on BIC. An along-track burn of many revolutions (electric orbit
+  // raising) needs a larger value.
+  double max_burn_revolutions = 1.0;
 };
 
 // 1-sigma uncertainties of one refined burn; nullopt where the quantity does not apply (an
