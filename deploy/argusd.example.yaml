@@ -63,6 +63,10 @@ pipeline:
   # chosen by BIC, with 1-sigma values. false: the orbit-intersection impulse alone (about 100x
   # cheaper, no sigmas, noise-sensitive).
   refine_estimates: true
+  # The longest finite burn fitted, in revolutions of the orbit before it: one is seed 001's
+  # one-burn arc (a thrust fixed in RTN for longer cancels its own radial and cross-track effect).
+  # Raise it for objects that thrust along-track for many revolutions.
+  max_burn_revolutions: 1
   # Per-regime uncertainties (defaults shown; the reasons are in libs/maneuver jump_test.hpp).
   # od_*: 1-sigma OD errors in RTN for ODs without covariance; unmodelled_accel: 1-sigma of an
   # unmodelled acceleration (drag, SRP) in RTN, the process noise of the prediction.

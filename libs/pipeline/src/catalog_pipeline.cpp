@@ -659,6 +659,7 @@ void CatalogPipeline::refine_estimate(io::ManeuverReport& report, const TrackOd&
         maneuver::lowthrust1_restarts(guesses, before.od.state, after.front()->od.state);
     maneuver::ModelChoiceOptions options;
     options.refine.integrator = propagator.settings();
+    options.refine.max_burn_revolutions = config_.max_burn_revolutions;
     const maneuver::ModelChoice choice = maneuver::choose_maneuver_model(
         propagator.shared_force_model(), prior, posterior, guesses, restarts, options);
     const maneuver::ModelFit& fit = choice.chosen();

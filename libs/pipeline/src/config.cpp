@@ -233,7 +233,7 @@ PipelineConfig parse_pipeline_config(const YAML::Node& node) {
   check_keys(node,
              {"force_model", "false_alarm_probability", "confirm", "pending_timeout_days",
               "history_length", "max_prediction_gap_days", "integrator", "relative_tolerance",
-              "absolute_tolerance", "regimes", "tle", "refine_estimates"},
+              "absolute_tolerance", "regimes", "tle", "refine_estimates", "max_burn_revolutions"},
              "");
   if (node["force_model"]) {
     const auto text = node["force_model"].as<std::string>();
@@ -265,6 +265,10 @@ PipelineConfig parse_pipeline_config(const YAML::Node& node) {
     } catch (const YAML::Exception&) {
       throw std::invalid_argument("pipeline.refine_estimates: must be true or false");
     }
+  }
+  if (node["max_burn_revolutions"]) {
+    config.max_burn_revolutions =
+        positive_number(node["max_burn_revolutions"], "max_burn_revolutions");
   }
   if (node["pending_timeout_days"]) {
     config.pending_timeout_s =

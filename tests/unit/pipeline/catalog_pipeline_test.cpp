@@ -7,6 +7,7 @@
 
 #include "argus/astro/frames.hpp"
 #include "argus/entry/reentry_prediction.hpp"
+#include "argus/maneuver/maneuver_model.hpp"
 
 namespace argus::pipeline {
 namespace {
@@ -118,6 +119,43 @@ TEST_F(CatalogPipelineTest, NoConfirmReportsABurnAtOnceUnconfirmed) {
   EXPECT_TRUE(pipeline.ingest(od("7", later), "test").reports.empty());
 }
 
+// PipelineConfig::max_burn_revolutions reaches the refinement: an along-track burn of 1.4
+// revolutions (electric orbit raising) is fitted when allowed two, and capped at one (seed 001's
+// one-burn arc) by default.
+TEST_F(CatalogPipelineTest, MaxBurnRevolutionsBoundsTheFittedLongBurn) {
+  config.confirm = false;
+  const auto start = leo_start();
+  const double period_s =
+      2.0 * 3.14159265358979323846 * std::sqrt(std::pow(7000e3, 3) / 3.986004418e14);
+  maneuver::ManeuverHypothesis thrust;
+  thrust.model = maneuver::ManeuverModel::LowThrust1;
+  thrust.burns.push_back({start.epoch.plus_seconds(1800.0), 1.4 * period_s,
+                          Eigen::Vector3d(0.0, 1e-4 * 1.4 * period_s, 0.0)});
+  const auto after =
+      maneuver::propagate_through_maneuver(truth.shared_force_model(), truth.settings(), start,
+                                           thrust, start.epoch.plus_seconds(6 * 3600.0));
+  auto longest_burn_s = [&](const PipelineConfig& c) {
+    CatalogPipeline pipeline(c);
+    EXPECT_TRUE(pipeline.ingest(od("11", start), "test").accepted);
+    const auto step = pipeline.ingest(od("11", after), "test");
+    EXPECT_EQ(step.reports.size(), 1u);
+    if (step.reports.empty()) {
+      return std::make_pair(std::string("no report"), 0.0);
+    }
+    double longest = 0.0;
+    for (const auto& burn : step.reports.front().burns) {
+      longest = std::max(longest, burn.duration_s);
+    }
+    return std::make_pair(step.reports.front().model, longest);
+  };
+  const auto [capped_model, capped_s] = longest_burn_s(config);
+  EXPECT_LE(capped_s, 1.0001 * period_s) << capped_model;
+  config.max_burn_revolutions = 2.0;
+  const auto [free_model, free_s] = longest_burn_s(config);
+  EXPECT_EQ(free_model, "lowthrust-1");
+  EXPECT_NEAR(free_s, 1.4 * period_s, 0.01 * period_s);
+}
+
 TEST_F(CatalogPipelineTest, DeorbitBurnReportCarriesTheReentryPrediction) {
   // 170 m/s retrograde from the 622 km circular orbit: perigee near 50 km, below the 120 km
   // interface. The post OD comes 20 minutes after the burn, still high on the way down.
@@ -211,7 +249,7 @@ TEST(PipelineConfigYaml, ReadsSettingsAndRejectsUnknownOnes) {
   const auto config = parse_pipeline_config(YAML::Load(
       "force_model: twobody\nfalse_alarm_probability: 1.0e-6\nconfirm: false\n"
       "pending_timeout_days: 2\nhistory_length: 4\nmax_prediction_gap_days: 3\n"
-      "integrator: dop853\n"
+      "integrator: dop853\nmax_burn_revolutions: 3\n"
       "regimes:\n  geo:\n    od_position_sigma_rtn_m: [1, 2, 3]\n"
       "    unmodelled_accel_sigma_rtn_mps2: [0, 1.0e-9, 0]\n"
       "tle:\n  false_alarm_probability: 0.01\n  near_earth:\n    semi_major_axis_sigma_m: 15\n"));
@@ -222,6 +260,8 @@ TEST(PipelineConfigYaml, ReadsSettingsAndRejectsUnknownOnes) {
   EXPECT_EQ(config.history_length, 4u);
   EXPECT_DOUBLE_EQ(config.max_prediction_gap_s, 3 * 86400.0);
   EXPECT_EQ(config.integrator.method, astro::IntegrationMethod::Dop853);
+  EXPECT_DOUBLE_EQ(config.max_burn_revolutions, 3.0);
+  EXPECT_DOUBLE_EQ(parse_pipeline_config(YAML::Load("{}")).max_burn_revolutions, 1.0);
   EXPECT_EQ(parse_pipeline_config(YAML::Load("{}")).integrator.method,
             astro::IntegrationMethod::Automatic);
   EXPECT_EQ(config.test.noise(maneuver::OrbitRegime::Geo).od_position_sigma_rtn_m,
@@ -238,7 +278,7 @@ TEST(PipelineConfigYaml, ReadsSettingsAndRejectsUnknownOnes) {
   for (const char* bad :
        {"position_treshold_m: 3\n", "force_model: nbody\n", "false_alarm_probability: 1.5\n",
         "pending_timeout_days: -1\n", "history_length: 2.5\n", "confirm: maybe\n",
-        "integrator: rk4\n", "regimes: {lunar: {}}\n",
+        "max_burn_revolutions: 0\n", "integrator: rk4\n", "regimes: {lunar: {}}\n",
         "regimes: {leo: {od_position_sigma_rtn_m: [1, 2]}}\n",
         "regimes: {leo: {od_position_sigma_rtn_m: [0, 1, 1]}}\n", "tle: {far: 1}\n"}) {
     EXPECT_THROW(parse_pipeline_config(YAML::Load(bad)), std::invalid_argument) << bad;

@@ -466,6 +466,7 @@ TEST(PipelineConfigYaml, TheExampleConfigParsesToTheDefaults) {
   EXPECT_EQ(config.confirm, defaults.confirm);
   EXPECT_EQ(config.pending_timeout_s, defaults.pending_timeout_s);
   EXPECT_EQ(config.history_length, defaults.history_length);
+  EXPECT_EQ(config.max_burn_revolutions, defaults.max_burn_revolutions);
   for (const auto regime : {maneuver::OrbitRegime::Leo, maneuver::OrbitRegime::Meo,
                             maneuver::OrbitRegime::Geo, maneuver::OrbitRegime::Heo}) {
     const auto& a = config.test.noise(regime);

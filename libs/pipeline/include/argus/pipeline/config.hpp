@@ -59,6 +59,11 @@ struct PipelineConfig {
   // chosen by BIC (libs/maneuver model_choice.hpp), with sigmas and alternatives. false: the
   // orbit-intersection impulse alone (fast, no sigmas; noise-sensitive, see single_impulse.hpp).
   bool refine_estimates = true;
+  // The longest finite burn the refinement fits, in revolutions of the prior orbit
+  // (maneuver::RefineOptions::max_burn_revolutions; YAML max_burn_revolutions). One is seed
+  // 001's one-burn arc; raise it for objects that thrust along-track for many revolutions
+  // (electric orbit raising).
+  double max_burn_revolutions = 1.0;
   // Two ODs of one object at one epoch whose states agree within this are duplicates.
   double duplicate_position_tolerance_m = 1e-3;
   double duplicate_velocity_tolerance_mps = 1e-6;
