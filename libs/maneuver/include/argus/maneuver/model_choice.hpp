@@ -50,12 +50,12 @@ struct ModelChoiceOptions {
   // impulse clearly did not explain). 0: never skip.
   double refined_impulse_restarts_unless_impulse_p = 0.01;
   // Last, unless one impulse explains the ODs (refined_impulse_restarts_unless_impulse_p): the
-  // lowthrust-1 fit
-  // restarted with its arc shortened and lengthened and a revolution either way
+  // lowthrust-1 fit restarted with its arc shortened and lengthened and a revolution either way
   // (refined_long_burn_restarts), each kept by the rules of every start. Up to four more
   // refinements. Measured in the commit that added them (argus simulate, LEO, long burns in random
-  // directions, seeds 11-13): dv within max(2 sigma, 1 %) 40 -> 43 of 48 (with the round below
-  // and the hinge-free covariance); selection p95 in estimation_bench: see there.
+  // directions, seeds 11-13): dv within max(2 sigma, 1 %) 41 -> 44 of 48, with the second round's
+  // new conditions and the hinge-free covariance; estimation_bench's full selection p95 185 ->
+  // 391 ms (LEO preset) in that commit.
   bool refined_long_burn_restarts = true;
 };
 
