@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -39,6 +40,13 @@ namespace {
 // parameter) has lost the impulse it contains as its short-burn limit.
 constexpr double kLostLongBurnChi2 = 9.0;
 
+// Of fits the BIC cannot tell apart, one needing more than this multiple of the least dv among
+// them is not chosen for its fewer parameters (see the parsimony rule below). Four: a long burn
+// pays for its arc (seed 001 eq. (4): the in-plane share sin(dphi/2) / (dphi/2), 0.64 over half a
+// revolution) and for thrust off its most efficient direction, which together stay within a
+// factor of a few of the least-dv pair of impulses that mimics it.
+constexpr double kTiedDvRatio = 4.0;
+
 }  // namespace
 
 ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>& base_model,
@@ -59,12 +67,14 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
     starts.push_back(&restart);
   }
   // The refined fit of one starting point, scored; none (and a note) when it failed.
-  auto refine_and_score = [&](const ManeuverHypothesis& initial) -> std::optional<ModelFit> {
+  auto refine_and_score = [&](const ManeuverHypothesis& initial,
+                              const RefineOptions& refine_options) -> std::optional<ModelFit> {
     ModelFit fit;
     fit.model = initial.model;
     fit.start_method = initial.method;
+    fit.start_notes = initial.notes;
     try {
-      fit.refinement = refine_maneuver(base_model, before, after, initial, options.refine);
+      fit.refinement = refine_maneuver(base_model, before, after, initial, refine_options);
     } catch (const std::exception& error) {
       choice.notes.push_back(fmt::format("{} from {} failed: {}", to_string(initial.model),
                                          initial.method, error.what()));
@@ -141,7 +151,7 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
         (determined(initial.model) || impulse_explains(options.restart_unless_impulse_p))) {
       continue;  // already at a determined minimum, or one impulse explains the ODs
     }
-    if (auto fit = refine_and_score(initial)) {
+    if (auto fit = refine_and_score(initial, options.refine)) {
       keep_best(std::move(*fit));
     }
   }
@@ -171,7 +181,7 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
     for (const ManeuverHypothesis& spread :
          impulse_spread_restarts(fit_of(ManeuverModel::Impulsive1)->refinement.hypothesis,
                                  before.state, after.front().state)) {
-      if (auto fit = refine_and_score(spread)) {
+      if (auto fit = refine_and_score(spread, options.refine)) {
         keep_best(std::move(*fit));
       }
     }
@@ -180,7 +190,7 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
     for (const ManeuverHypothesis& moved :
          impulse_revolution_restarts(fit_of(ManeuverModel::Impulsive1)->refinement.hypothesis,
                                      before.state, after.front().state)) {
-      if (auto fit = refine_and_score(moved)) {
+      if (auto fit = refine_and_score(moved, options.refine)) {
         keep_best(std::move(*fit));
       }
     }
@@ -198,7 +208,7 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
     const ManeuverHypothesis current = fit_of(ManeuverModel::Impulsive1)->refinement.hypothesis;
     if (auto exchanged =
             impulse_radial_exchange_restart(current, before.state, after.front().state)) {
-      if (auto fit = refine_and_score(*exchanged)) {
+      if (auto fit = refine_and_score(*exchanged, options.refine)) {
         keep_best(std::move(*fit));
       }
     }
@@ -218,9 +228,47 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
       const ManeuverHypothesis current = long_burn->refinement.hypothesis;
       for (const ManeuverHypothesis& arc :
            refined_long_burn_restarts(current, before.state, after.front().state)) {
-        if (auto fit = refine_and_score(arc)) {
+        if (auto fit = refine_and_score(arc, options.refine)) {
           keep_best(std::move(*fit));
         }
+      }
+    }
+  }
+  // Seed 001's long burn thrusts along T, yawed out of plane (eqs. (8)-(12)): no radial part.
+  // The refinement frees it, and where the ODs do not fix it (an arc of half a revolution or more
+  // averages a radial thrust's effect on a and e away) the fitted radial dv is noise of either
+  // sign that only adds to |dv|: argus simulate, LEO, along-track long burns of 0.05-5 m/s, radial
+  // sigmas of 0.1-0.6 m/s, |dv| above the truth in 13 of 16 reports. So the long burn is refitted
+  // with the radial thrust held at zero, and that nested fit is kept when the BIC prefers it (its
+  // chi-square rises by less than ln n, the price of the parameter it drops): the least-dV
+  // member of what the ODs allow, as seed 001 chooses among equal fits. The fit it replaces is
+  // one more minimum not kept: when its dv is distinct, the sigmas are widened over it with its
+  // BIC weight (exp(-(ln n - chi-square rise) / 2), between n^-1/2 and 1), and within
+  // bic_ambiguity it is named as a tie, since the data do not rule the radial thrust out.
+  // Measured on that scenario (seeds 11-13): dv within max(2 sigma, 1 %) 42 -> 45 of 48, rms
+  // normalised error 0.56 / 1.49 / 1.31 -> 0.61 / 0.68 / 1.11. Its own sigmas alone gave
+  // 43 of 48 and 1.17 / 0.93 / 1.43 (two reports 2.0 and 2.6 sigmas off at seed 11), widened
+  // over the replaced fit whatever its dv 0.47 / 0.55 / 1.11. With thrust in random directions
+  // the radial part was significant in every report and this never applied.
+  if (options.radial_thrust_test) {
+    const auto long_burn = fit_of(ManeuverModel::LowThrust1);
+    if (long_burn != choice.fits.end() && converged(*long_burn) &&
+        long_burn->refinement.covariance) {
+      RefineOptions in_plane_options = options.refine;
+      in_plane_options.radial_thrust = false;
+      ManeuverHypothesis start = long_burn->refinement.hypothesis;
+      start.method = long_burn->start_method;
+      start.notes = long_burn->start_notes;
+      if (auto in_plane = refine_and_score(start, in_plane_options);
+          in_plane && in_plane->bic <= long_burn->bic) {
+        in_plane->refinement.hypothesis.notes.push_back(fmt::format(
+            "lowthrust-1: radial thrust not significant (chi-square {:+.2f} without it, under "
+            "ln n = {:.2f}): held at zero, thrust along T and N as in seed 001 eqs. (8)-(12); "
+            "with it {:.4f} m/s",
+            in_plane->refinement.chi2 - long_burn->refinement.chi2, std::log(n_residuals),
+            long_burn->refinement.hypothesis.dv_total_mps()));
+        not_kept.push_back(std::move(*long_burn));
+        *long_burn = std::move(*in_plane);
       }
     }
   }
@@ -259,6 +307,14 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
         "choose_maneuver_model: no hypothesis could be fitted" +
         (choice.notes.empty() ? std::string() : ": " + choice.notes.back()));
   }
+  rank_model_fits(choice, options);
+  return choice;
+}
+
+void rank_model_fits(ModelChoice& choice, const ModelChoiceOptions& options) {
+  if (choice.fits.empty()) {
+    return;
+  }
   std::stable_sort(choice.fits.begin(), choice.fits.end(),
                    [](const ModelFit& a, const ModelFit& b) { return a.bic < b.bic; });
   // Parsimony within the BIC's resolution: of the fits within bic_ambiguity of the least BIC, the
@@ -275,11 +331,37 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
   // settings, before -> after: impulsive-1 0.92 -> 0.98, impulsive-2 0.91 -> 0.91, lowthrust-1
   // with T/N thrust 0.82 -> 0.89, with thrust in any direction 0.69 -> 0.76: the richer models
   // had been winning ties by chance on both sides.
-  auto simplest = choice.fits.begin();
-  for (auto it = choice.fits.begin() + 1; it != choice.fits.end(); ++it) {
-    if (it->bic - choice.fits.front().bic < options.bic_ambiguity &&
-        parameter_count(it->model) < parameter_count(simplest->model)) {
+  //   Parsimony passes over a tied fit that needs more than kTiedDvRatio times the least dv of
+  // the tied fits: seed 001's least-total-dV rule among equal fits, which outranks the parameter
+  // count when the dv differ that much. argus simulate, LEO, two impulses of 0.5 m/s in all: a
+  // lowthrust-1 fit of 104 m/s over one whole revolution, its cross-track thrust cancelling
+  // (seed 001 eq. (6): di ~ sin(dphi/2), zero at dphi = 2 pi), tied with impulsive-2 on BIC
+  // (difference 1.5) and had won on parameter count.
+  const auto tied = [&](const ModelFit& f) {
+    return f.bic - choice.fits.front().bic < options.bic_ambiguity;
+  };
+  double least_tied_dv_mps = std::numeric_limits<double>::infinity();
+  for (const ModelFit& f : choice.fits) {
+    if (tied(f)) {
+      least_tied_dv_mps = std::min(least_tied_dv_mps, f.refinement.hypothesis.dv_total_mps());
+    }
+  }
+  auto simplest = choice.fits.end();
+  for (auto it = choice.fits.begin(); it != choice.fits.end(); ++it) {
+    if (tied(*it) && it->refinement.hypothesis.dv_total_mps() <= kTiedDvRatio * least_tied_dv_mps &&
+        (simplest == choice.fits.end() ||
+         parameter_count(it->model) < parameter_count(simplest->model))) {
       simplest = it;
+    }
+  }
+  for (const ModelFit& f : choice.fits) {
+    if (tied(f) && parameter_count(f.model) < parameter_count(simplest->model)) {
+      choice.notes.push_back(fmt::format(
+          "{} fits as well with fewer parameters but needs {:.4f} m/s, more than {:.0f}x the "
+          "least dv of the fits the BIC cannot tell apart ({:.4f} m/s): passed over, as seed 001 "
+          "keeps the least total dV among equal fits",
+          to_string(f.model), f.refinement.hypothesis.dv_total_mps(), kTiedDvRatio,
+          least_tied_dv_mps));
     }
   }
   std::rotate(choice.fits.begin(), simplest, simplest + 1);
@@ -295,7 +377,6 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
           to_string(best.model), to_string(choice.fits[i].model), delta, options.bic_ambiguity));
     }
   }
-  return choice;
 }
 
 namespace {
@@ -324,7 +405,15 @@ void widen_over_other_minima(RefinementResult& reported,
     if (other == nullptr || other->parameters.size() != reported.parameters.size()) {
       continue;
     }
-    const double weight = std::exp(-0.5 * (other->chi2 - reported.chi2));
+    // BIC weights (model_choice.hpp): the chi-square's likelihood ratio, and a factor
+    // n^(-1/2) per parameter the other fit has beyond the reported one (the radial thrust of a
+    // long burn that the reported fit holds at zero).
+    const int extra_parameters = reported.degrees_of_freedom - other->degrees_of_freedom;
+    const double penalty =
+        extra_parameters == 0
+            ? 0.0
+            : extra_parameters * std::log(static_cast<double>(reported.residual_count));
+    const double weight = std::exp(-0.5 * (other->chi2 - reported.chi2 + penalty));
     if (!(weight >= kMinOtherMinimumWeight)) {
       continue;
     }
@@ -333,10 +422,9 @@ void widen_over_other_minima(RefinementResult& reported,
         other->covariance ? *other->covariance : *reported.covariance;
     sum += weight * (other_covariance + offset * offset.transpose());
     total_weight += weight;
-    named.push_back(fmt::format("{:.4f} m/s from {} (chi-square {:+.2f}, likelihood ratio {:.2f})",
-                                other->hypothesis.dv_total_mps(),
-                                other->hypothesis.burns.front().start.to_utc_iso(3),
-                                other->chi2 - reported.chi2, weight));
+    named.push_back(fmt::format(
+        "{:.4f} m/s from {} (chi-square {:+.2f}, weight {:.2f})", other->hypothesis.dv_total_mps(),
+        other->hypothesis.burns.front().start.to_utc_iso(3), other->chi2 - reported.chi2, weight));
   }
   if (named.empty()) {
     return;
@@ -349,7 +437,7 @@ void widen_over_other_minima(RefinementResult& reported,
   for (const std::string& one : named) {
     list += (list.empty() ? "" : "; ") + one;
   }
-  reported.hypothesis.notes.push_back(fmt::format("{}: other minima {}; the sigmas cover them",
+  reported.hypothesis.notes.push_back(fmt::format("{}: other fits {}; the sigmas cover them",
                                                   to_string(reported.hypothesis.model), list));
 }
 

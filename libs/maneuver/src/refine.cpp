@@ -352,6 +352,9 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
       continue;
     }
     const double min_duration_s = 1e-3 * window_s;
+    if (!options.radial_thrust) {
+      p0[o + 2] = 0.0;
+    }
     const Eigen::Vector3d dv = p0.segment<3>(o + 2) * p0[o + 1];
     p0[o + 1] = std::clamp(p0[o + 1], min_duration_s, max_duration_s);
     p0[o] = std::clamp(p0[o], 0.0, window_s - p0[o + 1]);
@@ -387,6 +390,10 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
       problem.SetParameterUpperBound(duration, 0, max_duration_s);
       hinges.push_back(problem.AddResidualBlock(new CutoffHinge(window_s), nullptr,
                                                 blocks[time_block], duration));
+      if (!options.radial_thrust) {
+        // The acceleration block is (a_r, a_t, a_n): a_r stays at its starting zero.
+        problem.SetManifold(blocks[time_block + 2], new ceres::SubsetManifold(3, {0}));
+      }
     }
   }
 
@@ -417,9 +424,11 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
   for (const astro::Epoch& e : context.epochs) {
     if (e.seconds_since(before.state.epoch) < window_s) ++interleaved_posts;
   }
-  const int determinable = std::min(parameter_count(model), 6 * (1 + interleaved_posts));
+  const int free_burn_parameters =
+      parameter_count(model) - (!is_impulsive(model) && !options.radial_thrust ? burns : 0);
+  const int determinable = std::min(free_burn_parameters, 6 * (1 + interleaved_posts));
   result.degrees_of_freedom = 6 * k_posts - determinable;
-  result.underdetermined = parameter_count(model) > determinable;
+  result.underdetermined = free_burn_parameters > determinable;
 
   // The solution in physical units, with the two burns in time order (the model is symmetric
   // under exchanging them).
@@ -518,8 +527,16 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
   };
   double reciprocal_condition = 1.0;
   if (have_covariance) {
+    // Over the free parameters: a component held constant (radial_thrust false) has a zero row
+    // in the ambient covariance, which says nothing about how well the others are determined.
+    const int n_free = 6 + free_burn_parameters;
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> free_cov = ceres_cov;
+    if (n_free != n_params) {
+      free_cov.resize(n_free, n_free);
+      covariance.GetCovarianceMatrixInTangentSpace(const_blocks, free_cov.data());
+    }
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(
-        Eigen::MatrixXd(0.5 * (ceres_cov + ceres_cov.transpose())), Eigen::EigenvaluesOnly);
+        Eigen::MatrixXd(0.5 * (free_cov + free_cov.transpose())), Eigen::EigenvaluesOnly);
     reciprocal_condition = eigen.eigenvalues().minCoeff() / eigen.eigenvalues().maxCoeff();
     result.weakly_determined = reciprocal_condition < ceres_default_reciprocal_condition;
   }
@@ -552,20 +569,21 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
           "{}: the ODs barely separate the {} burn parameters (near-singular Jacobian from {} "
           "post OD(s), reciprocal condition number below 1e-14): the covariance is that of a "
           "weakly determined fit",
-          to_string(model), n_burn_params, k_posts));
+          to_string(model), free_burn_parameters, k_posts));
     }
   } else if (!result.underdetermined) {
     flag_ambiguous(fmt::format(
         "{}: the ODs cannot separate the {} burn parameters (rank-deficient Jacobian from {} "
         "post OD(s)); no covariance",
-        to_string(model), n_burn_params, k_posts));
+        to_string(model), free_burn_parameters, k_posts));
   }
   if (result.underdetermined) {
     flag_ambiguous(fmt::format(
         "{}: {} burn parameters but the post ODs fix only the post-burn orbit (6): a "
         "{}-parameter family of burns fits equally well; these are the refinement of the initial "
         "guess ({})",
-        to_string(model), n_burn_params, n_burn_params - determinable, initial.method));
+        to_string(model), free_burn_parameters, free_burn_parameters - determinable,
+        initial.method));
   }
 
   result.sigmas = result.covariance

@@ -338,6 +338,58 @@ TEST(Refine, LongBurnsLastAtMostTheAllowedRevolutions) {
   EXPECT_LT(free.chi2, 1e-3);
 }
 
+// RefineOptions::radial_thrust false: seed 001's long burn, thrust along T and N only. The radial
+// acceleration stays exactly zero, the fit has one degree of freedom more, the covariance gives
+// the radial parts no variance, and the burn is recovered when the truth has no radial thrust; a
+// truth with one cannot be fitted so.
+TEST(Refine, HoldsTheRadialThrustAtZeroWhenAsked) {
+  const Eigen::Vector3d accel{0.0, 2e-4, 0.6e-4};
+  const ManeuverHypothesis truth = finite_burns({{1000.0, 2800.0, accel}});
+  const Scenario s = make_scenario(orbit_state(6878e3, 0.9), truth, {5000.0, 8000.0},
+                                   od_covariance(10.0, 0.01), nullptr);
+  const ManeuverHypothesis start =
+      finite_burns({{1300.0, 2000.0, Eigen::Vector3d{0.5e-4, 2.4e-4, 0.8e-4}}});
+  RefineOptions options = options_for(s);
+  const RefinementResult free = refine_maneuver(s.force_model, s.before, s.after, start, options);
+  options.radial_thrust = false;
+  const RefinementResult in_plane =
+      refine_maneuver(s.force_model, s.before, s.after, start, options);
+  ASSERT_EQ(in_plane.status, RefineStatus::Converged) << in_plane.termination;
+  const BurnHypothesis& burn = in_plane.hypothesis.burns[0];
+  EXPECT_EQ(burn.dv_rtn_mps.x(), 0.0);
+  EXPECT_NEAR(burn.dv_rtn_mps.y(), accel.y() * 2800.0, 1e-3 * accel.y() * 2800.0);
+  EXPECT_NEAR(burn.dv_rtn_mps.z(), accel.z() * 2800.0, 1e-2 * accel.z() * 2800.0);
+  EXPECT_NEAR(burn.duration_s, 2800.0, 0.01 * 2800.0);
+  EXPECT_LT(in_plane.chi2, 1e-3);
+  EXPECT_EQ(in_plane.degrees_of_freedom, free.degrees_of_freedom + 1);
+  ASSERT_TRUE(in_plane.covariance.has_value());
+  ASSERT_EQ(in_plane.parameter_names[8], "burn1.accel_r_mps2");
+  EXPECT_EQ(in_plane.covariance->row(8).norm(), 0.0);
+  ASSERT_TRUE(in_plane.sigmas[0].dv_rtn_mps.has_value());
+  EXPECT_EQ(in_plane.sigmas[0].dv_rtn_mps->x(), 0.0);
+  EXPECT_GT(in_plane.sigmas[0].dv_rtn_mps->y(), 0.0);
+  EXPECT_FALSE(in_plane.weakly_determined) << "the held component is not a singular direction";
+  // With the radial part free, the radial sigma is there.
+  ASSERT_TRUE(free.sigmas[0].dv_rtn_mps.has_value());
+  EXPECT_GT(free.sigmas[0].dv_rtn_mps->x(), 0.0);
+
+  // A burn of 1000 s with twice as much radial as along-track thrust: held at zero, the fit fails
+  // by far. (Over half a revolution a radial thrust's effect is much like a shifted along-track
+  // one's: that same thrust over 2800 s, held at zero, fitted to a chi-square of 12.)
+  const ManeuverHypothesis radial_truth =
+      finite_burns({{1000.0, 1000.0, Eigen::Vector3d{4e-4, 2e-4, 0.0}}});
+  const Scenario r = make_scenario(orbit_state(6878e3, 0.9), radial_truth, {5000.0, 8000.0},
+                                   od_covariance(10.0, 0.01), nullptr);
+  RefineOptions radial_options = options_for(r);
+  const RefinementResult radial_free =
+      refine_maneuver(r.force_model, r.before, r.after, radial_truth, radial_options);
+  radial_options.radial_thrust = false;
+  const RefinementResult radial_held =
+      refine_maneuver(r.force_model, r.before, r.after, radial_truth, radial_options);
+  EXPECT_LT(radial_free.chi2, 1e-3);
+  EXPECT_GT(radial_held.chi2, 100.0);
+}
+
 // --- honest uncertainty ------------------------------------------------------------------------
 
 TEST(Refine, SigmasAreCalibratedInASmallMonteCarlo) {
@@ -561,6 +613,88 @@ TEST(ModelChoice, PrefersOneImpulseWhenItExplainsTheJump) {
   EXPECT_EQ(choice.alternatives().front().model, "impulsive-2");
 }
 
+// ModelChoiceOptions::radial_thrust_test: a long burn along T over half a revolution, seen by two
+// noisy post ODs, leaves its radial part to the noise; the chosen lowthrust-1 fit holds it at
+// zero and says so. A burn with a real radial part keeps it. Off, the radial part stays free.
+TEST(ModelChoice, HoldsAnInsignificantRadialThrustAtZero) {
+  auto choose = [](const Eigen::Vector3d& accel, bool test) {
+    const ManeuverHypothesis truth = finite_burns({{1000.0, 2800.0, accel}});
+    std::mt19937_64 rng(11);
+    const Scenario s = make_scenario(orbit_state(6878e3, 0.9), truth, {5000.0, 8000.0},
+                                     od_covariance(10.0, 0.01), &rng);
+    ModelChoiceOptions options;
+    options.refine = options_for(s);
+    options.radial_thrust_test = test;
+    return choose_maneuver_model(s.force_model, s.before, s.after,
+                                 candidate_hypotheses(2400.0, accel * 2800.0, 1400.0), options);
+  };
+  const auto held_note = [](const ModelChoice& c) {
+    const auto& notes = c.chosen().refinement.hypothesis.notes;
+    return std::any_of(notes.begin(), notes.end(), [](const std::string& n) {
+      return n.find("radial thrust not significant") != n.npos;
+    });
+  };
+  const Eigen::Vector3d along{0.0, 1e-4, 0.0};
+  const ModelChoice held = choose(along, true);
+  ASSERT_EQ(held.chosen().model, ManeuverModel::LowThrust1);
+  const BurnHypothesis& burn = held.chosen().refinement.hypothesis.burns[0];
+  EXPECT_EQ(burn.dv_rtn_mps.x(), 0.0);
+  EXPECT_TRUE(held_note(held));
+  ASSERT_TRUE(held.chosen().refinement.sigmas[0].dv_mps.has_value());
+  const double sigma_mps = *held.chosen().refinement.sigmas[0].dv_mps;
+  EXPECT_LT(std::abs(burn.dv_rtn_mps.norm() - 0.28), 3.0 * sigma_mps)
+      << burn.dv_rtn_mps.transpose() << " sigma " << sigma_mps;
+
+  const ModelChoice free = choose(along, false);
+  ASSERT_EQ(free.chosen().model, ManeuverModel::LowThrust1);
+  EXPECT_NE(free.chosen().refinement.hypothesis.burns[0].dv_rtn_mps.x(), 0.0);
+  EXPECT_FALSE(held_note(free));
+
+  const ModelChoice radial = choose(Eigen::Vector3d{1e-4, 1e-4, 0.0}, true);
+  ASSERT_EQ(radial.chosen().model, ManeuverModel::LowThrust1);
+  EXPECT_NEAR(radial.chosen().refinement.hypothesis.burns[0].dv_rtn_mps.x(), 0.28, 0.1);
+  EXPECT_FALSE(held_note(radial));
+}
+
+// The decision over fitted models (rank_model_fits): of fits the BIC cannot tell apart, the one
+// with the fewest parameters, unless it needs more than four times the least dv among them (a
+// long burn whose cross-track thrust cancels over a whole revolution, tied with a pair of
+// impulses: the LEO scenario's case).
+TEST(ModelChoice, RankingPrefersFewerParametersUnlessTheyCostFarMoreDv) {
+  const auto fit = [](ManeuverModel model, double bic, double dv_mps) {
+    ModelFit f;
+    f.model = model;
+    f.bic = bic;
+    f.refinement.hypothesis =
+        model == ManeuverModel::LowThrust1
+            ? finite_burns({{1000.0, 5800.0, Eigen::Vector3d{0.0, 0.0, dv_mps / 5800.0}}})
+            : impulses({{1000.0, {0.0, dv_mps / 2.0, 0.0}}, {4000.0, {0.0, dv_mps / 2.0, 0.0}}});
+    return f;
+  };
+  ModelChoice cheap;
+  cheap.fits = {fit(ManeuverModel::Impulsive2, 37.0, 0.51),
+                fit(ManeuverModel::LowThrust1, 38.5, 1.5)};
+  rank_model_fits(cheap, {});
+  EXPECT_EQ(cheap.chosen().model, ManeuverModel::LowThrust1) << "tied, fewer parameters";
+  EXPECT_TRUE(cheap.ambiguous);
+
+  ModelChoice costly;
+  costly.fits = {fit(ManeuverModel::LowThrust1, 38.5, 104.0),
+                 fit(ManeuverModel::Impulsive2, 37.0, 0.51)};
+  rank_model_fits(costly, {});
+  EXPECT_EQ(costly.chosen().model, ManeuverModel::Impulsive2) << "tied, 200x the dv";
+  EXPECT_TRUE(costly.ambiguous);
+  EXPECT_TRUE(std::any_of(costly.notes.begin(), costly.notes.end(),
+                          [](const std::string& n) { return n.find("passed over") != n.npos; }));
+
+  ModelChoice clear;
+  clear.fits = {fit(ManeuverModel::LowThrust1, 30.0, 104.0),
+                fit(ManeuverModel::Impulsive2, 37.0, 0.51)};
+  rank_model_fits(clear, {});
+  EXPECT_EQ(clear.chosen().model, ManeuverModel::LowThrust1) << "not tied: the BIC decides";
+  EXPECT_FALSE(clear.ambiguous);
+}
+
 // Restarts (choose_maneuver_model's `restarts`): not refined when one impulse already explains
 // the ODs (restart_unless_impulse_p), refined when told never to skip, and the best fit of the
 // model over all its starts is kept, saying which start it came from.
@@ -649,7 +783,7 @@ TEST(BurnSigmas, WidenOverOtherMinimaByTheirLikelihoodRatios) {
   // The reported values themselves do not move, and the note names the other minimum.
   EXPECT_DOUBLE_EQ(reported.hypothesis.burns[0].dv_rtn_mps.y(), 3.9);
   ASSERT_FALSE(reported.hypothesis.notes.empty());
-  EXPECT_NE(reported.hypothesis.notes.back().find("other minima 3.9812 m/s"), std::string::npos)
+  EXPECT_NE(reported.hypothesis.notes.back().find("other fits 3.9812 m/s"), std::string::npos)
       << reported.hypothesis.notes.back();
 
   // A minimum 10 worse in chi-square (weight 0.7 %) changes nothing.
@@ -666,6 +800,19 @@ TEST(BurnSigmas, WidenOverOtherMinimaByTheirLikelihoodRatios) {
   EXPECT_NEAR(*both.sigmas[0].start_s,
               std::sqrt((100.0 + w * 10100.0 + 1.0 * 10100.0) / (1.0 + w + 1.0)), 1e-9);
   EXPECT_EQ(both.hypothesis.notes.size(), 1U);
+}
+
+// A fit with one parameter more than the reported one (a long burn's free radial thrust against
+// the reported fit that holds it at zero) carries the BIC's weight, exp(-(dchi2 + ln n) / 2).
+TEST(BurnSigmas, WidenWeighsAFitWithMoreParametersByItsBic) {
+  RefinementResult reported = hand_made_impulse(1000.0, {0.0, 3.9, 0.0}, 5.0);
+  RefinementResult richer = hand_made_impulse(900.0, {0.8, 3.9, 0.0}, 4.0);
+  reported.residual_count = richer.residual_count = 18;
+  reported.degrees_of_freedom = 8;
+  richer.degrees_of_freedom = 7;
+  widen_over_other_minima(reported, {&richer});
+  const double w = std::exp(-0.5 * (-1.0 + std::log(18.0)));
+  EXPECT_NEAR(*reported.sigmas[0].start_s, std::sqrt((100.0 + w * 10100.0) / (1.0 + w)), 1e-9);
 }
 
 // --- report conversion ----------------------------------------------------------------------

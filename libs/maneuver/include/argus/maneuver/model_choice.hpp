@@ -13,7 +13,9 @@
 // models whose BIC differ by less than ModelChoiceOptions::bic_ambiguity are reported as not
 // distinguishable (Kass & Raftery 1995: a difference below 2 is "not worth more than a bare
 // mention"), and of such models the one with the fewest parameters is chosen (parsimony: the
-// richer model has not shown that the data need it).
+// richer model has not shown that the data need it), unless it needs more than four times the
+// least dv among them (seed 001's least total dV among equal fits). Within lowthrust-1 the same
+// criterion decides whether the long burn has a radial thrust at all (radial_thrust_test).
 #include <string>
 #include <vector>
 
@@ -57,6 +59,9 @@ struct ModelChoiceOptions {
   // new conditions and the hinge-free covariance; estimation_bench's full selection p95 185 ->
   // 391 ms (LEO preset) in that commit.
   bool refined_long_burn_restarts = true;
+  // Last of the search: a converged lowthrust-1 fit is refitted with its radial thrust held at
+  // zero (RefineOptions::radial_thrust), and that fit replaces it when its BIC is no worse.
+  bool radial_thrust_test = true;
 };
 
 struct ModelFit {
@@ -66,6 +71,8 @@ struct ModelFit {
   // The method of the starting point this fit was refined from (ManeuverHypothesis::method):
   // a model may have several (first_guess.hpp, lowthrust1_restarts); the best one is kept.
   std::string start_method;
+  // That starting point's notes (the refinement's own follow them in refinement.hypothesis).
+  std::vector<std::string> start_notes;
 };
 
 struct ModelChoice {
@@ -111,17 +118,25 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
                                   const std::vector<ManeuverHypothesis>& restarts,
                                   const ModelChoiceOptions& options);
 
+// The decision over fitted models, the last step of choose_maneuver_model: orders choice.fits by
+// BIC, moves the chosen fit to the front (parsimony and least dv among the fits within
+// bic_ambiguity of the least BIC, model_choice.cpp), sets choice.ambiguous and appends a note per
+// indistinguishable pair. Nothing happens to an empty choice.
+void rank_model_fits(ModelChoice& choice, const ModelChoiceOptions& options);
+
 // The report's burns (DESIGN.md): start, duration_s, dv_rtn_mps (a finite burn's whole delta-v
 // along its RTN thrust direction), accel_mps2 and the 1-sigma block. `sigmas` may be empty (no
 // sigmas) or have one entry per burn.
 // Widens the covariance and burn sigmas of `reported` over `others`, other minima of the same
 // model, with a note naming them: the mean squared deviation from the reported parameters under
-// the mixture of their Laplace approximations, each weighted by its likelihood ratio
-// w_i = exp(-(chi2_i - chi2_reported) / 2),
+// the mixture of their Laplace approximations, each weighted by its BIC weight
+// w_i = exp(-(chi2_i - chi2_reported) / 2) n^(-dk_i / 2), with n = reported.residual_count and
+// dk_i the parameters fit i determines beyond the reported one (from degrees_of_freedom; zero but
+// for a long burn's free radial thrust against the reported fit that holds it at zero),
 //   C = (C_reported + sum_i w_i (C_i + d_i d_i^T)) / (1 + sum_i w_i),   d_i = p_i - p_reported
 // (C_i = C_reported when minimum i has none). Minima with w_i < 0.01 (chi-square difference above
-// 9.2) or another parameter count are left out; nothing changes when none is left or `reported`
-// has no covariance. Each minimum should appear once.
+// 9.2) or another parameter vector size are left out; nothing changes when none is left or
+// `reported` has no covariance. Each minimum should appear once.
 void widen_over_other_minima(RefinementResult& reported,
                              const std::vector<const RefinementResult*>& others);
 

@@ -102,6 +102,12 @@ struct RefineOptions {
   // impulsive-2's 1.76 m/s on BIC. An along-track burn of many revolutions (electric orbit
   // raising) needs a larger value.
   double max_burn_revolutions = 1.0;
+  // False: a finite burn's radial acceleration is held at zero, its thrust in the plane of T and
+  // N, as in seed 001's one-burn model (thrust along T, yawed out of plane by psi: eqs. (8)-(12)).
+  // The fit then has one parameter fewer per burn (degrees_of_freedom counts it) and the
+  // covariance gives the radial components zero variance. model_choice.cpp uses it to test
+  // whether a long burn's radial thrust is significant.
+  bool radial_thrust = true;
 };
 
 // 1-sigma uncertainties of one refined burn; nullopt where the quantity does not apply (an
