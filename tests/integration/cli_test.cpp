@@ -314,9 +314,9 @@ TEST_F(DetectScenario, GeoWithSunMoonAndSrpMeetsTheDetectionTargets) {
 // needing 200x the dv was passed over), lowthrust-1 in random directions 15 of 16, along-track
 // 16 of 16 (from 0.05 m/s); GEO impulsive-2 12 of 12, lowthrust-1 along T/N 12 of 12. The long
 // burns' dv is checked against issue 5's estimation bar too (along-track LEO and T/N GEO: 16 of
-// 16 and 12 of 12 within max(2 sigma, 1 %); rms normalised errors 0.61 and 1.11, printed: with
-// 12-16 reports the spread's own sampling error is ~0.2, and LEO seeds 12 and 13 give 15 and 14
-// within, 0.68 and 1.11; 0.56, 1.49 and 1.31 before an insignificant radial thrust was held at
+// 16 and 12 of 12 within max(2 sigma, 1 %); rms normalised errors 0.61 and 1.02, printed: with
+// 12-16 reports the spread's own sampling error is ~0.2, and LEO seeds 12 and 13 give 15 and 15
+// within, 0.68 and 0.86; 0.56, 1.49 and 1.31 before an insignificant radial thrust was held at
 // zero, ModelChoiceOptions::radial_thrust_test). In random directions 14 of 16 (seeds 12
 // and 13: 15 and 15), rms 1.16; 12 of 16 and 1.98 before the long burn's own restarts
 // (refined_long_burn_restarts): of the two misses, one is a long burn reported as impulsive-2

@@ -241,15 +241,18 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
   // sigmas of 0.1-0.6 m/s, |dv| above the truth in 13 of 16 reports. So the long burn is refitted
   // with the radial thrust held at zero, and that nested fit is kept when the BIC prefers it (its
   // chi-square rises by less than ln n, the price of the parameter it drops): the least-dV
-  // member of what the ODs allow, as seed 001 chooses among equal fits. The fit it replaces is
-  // one more minimum not kept: when its dv is distinct, the sigmas are widened over it with its
-  // BIC weight (exp(-(ln n - chi-square rise) / 2), between n^-1/2 and 1), and within
-  // bic_ambiguity it is named as a tie, since the data do not rule the radial thrust out.
-  // Measured on that scenario (seeds 11-13): dv within max(2 sigma, 1 %) 42 -> 45 of 48, rms
-  // normalised error 0.56 / 1.49 / 1.31 -> 0.61 / 0.68 / 1.11. Its own sigmas alone gave
-  // 43 of 48 and 1.17 / 0.93 / 1.43 (two reports 2.0 and 2.6 sigmas off at seed 11), widened
+  // member of what the ODs allow, as seed 001 chooses among equal fits. The fit that loses, either
+  // way, is one more minimum not kept: when its dv is distinct, the sigmas are widened over it
+  // with its BIC weight (exp(-(dchi2 -/+ ln n) / 2)), and within bic_ambiguity it is named as a
+  // tie. Kept held, the data do not rule the radial thrust out; kept free, they may not rule out
+  // the cheap along-track burn either (seed 13 of that scenario: a mostly radial 0.34 m/s fit at
+  // chi-square 3.1 against 8.2 held at zero with 0.068 m/s, the truth; weight 0.32, now covered).
+  // Measured on that scenario (seeds 11-13): dv within max(2 sigma, 1 %) 42 -> 46 of 48, rms
+  // normalised error 0.56 / 1.49 / 1.31 -> 0.61 / 0.68 / 0.86. The nested fit's own sigmas alone
+  // gave 43 of 48 and 1.17 / 0.93 / 1.43 (two reports 2.0 and 2.6 sigmas off at seed 11), widened
   // over the replaced fit whatever its dv 0.47 / 0.55 / 1.11. With thrust in random directions
-  // the radial part was significant in every report and this never applied.
+  // the radial part was significant in every report and this never applied. A second held fit
+  // from seed 001's own T/N first guess changed no report there and was left out.
   if (options.radial_thrust_test) {
     const auto long_burn = fit_of(ManeuverModel::LowThrust1);
     if (long_burn != choice.fits.end() && converged(*long_burn) &&
@@ -259,8 +262,8 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
       ManeuverHypothesis start = long_burn->refinement.hypothesis;
       start.method = long_burn->start_method;
       start.notes = long_burn->start_notes;
-      if (auto in_plane = refine_and_score(start, in_plane_options);
-          in_plane && in_plane->bic <= long_burn->bic) {
+      std::optional<ModelFit> in_plane = refine_and_score(start, in_plane_options);
+      if (in_plane && in_plane->bic <= long_burn->bic) {
         in_plane->refinement.hypothesis.notes.push_back(fmt::format(
             "lowthrust-1: radial thrust not significant (chi-square {:+.2f} without it, under "
             "ln n = {:.2f}): held at zero, thrust along T and N as in seed 001 eqs. (8)-(12); "
@@ -269,6 +272,8 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
             long_burn->refinement.hypothesis.dv_total_mps()));
         not_kept.push_back(std::move(*long_burn));
         *long_burn = std::move(*in_plane);
+      } else if (in_plane) {
+        not_kept.push_back(std::move(*in_plane));
       }
     }
   }

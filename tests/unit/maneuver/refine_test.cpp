@@ -616,10 +616,11 @@ TEST(ModelChoice, PrefersOneImpulseWhenItExplainsTheJump) {
 // ModelChoiceOptions::radial_thrust_test: a long burn along T over half a revolution, seen by two
 // noisy post ODs, leaves its radial part to the noise; the chosen lowthrust-1 fit holds it at
 // zero and says so. A burn with a real radial part keeps it. Off, the radial part stays free.
+// Whichever of the two fits loses is another minimum the sigmas are widened over.
 TEST(ModelChoice, HoldsAnInsignificantRadialThrustAtZero) {
-  auto choose = [](const Eigen::Vector3d& accel, bool test) {
+  auto choose = [](const Eigen::Vector3d& accel, bool test, unsigned seed) {
     const ManeuverHypothesis truth = finite_burns({{1000.0, 2800.0, accel}});
-    std::mt19937_64 rng(11);
+    std::mt19937_64 rng(seed);
     const Scenario s = make_scenario(orbit_state(6878e3, 0.9), truth, {5000.0, 8000.0},
                                      od_covariance(10.0, 0.01), &rng);
     ModelChoiceOptions options;
@@ -635,7 +636,7 @@ TEST(ModelChoice, HoldsAnInsignificantRadialThrustAtZero) {
     });
   };
   const Eigen::Vector3d along{0.0, 1e-4, 0.0};
-  const ModelChoice held = choose(along, true);
+  const ModelChoice held = choose(along, true, 11);
   ASSERT_EQ(held.chosen().model, ManeuverModel::LowThrust1);
   const BurnHypothesis& burn = held.chosen().refinement.hypothesis.burns[0];
   EXPECT_EQ(burn.dv_rtn_mps.x(), 0.0);
@@ -645,15 +646,30 @@ TEST(ModelChoice, HoldsAnInsignificantRadialThrustAtZero) {
   EXPECT_LT(std::abs(burn.dv_rtn_mps.norm() - 0.28), 3.0 * sigma_mps)
       << burn.dv_rtn_mps.transpose() << " sigma " << sigma_mps;
 
-  const ModelChoice free = choose(along, false);
+  const ModelChoice free = choose(along, false, 11);
   ASSERT_EQ(free.chosen().model, ManeuverModel::LowThrust1);
   EXPECT_NE(free.chosen().refinement.hypothesis.burns[0].dv_rtn_mps.x(), 0.0);
   EXPECT_FALSE(held_note(free));
 
-  const ModelChoice radial = choose(Eigen::Vector3d{1e-4, 1e-4, 0.0}, true);
+  const ModelChoice radial = choose(Eigen::Vector3d{1e-4, 1e-4, 0.0}, true, 11);
   ASSERT_EQ(radial.chosen().model, ManeuverModel::LowThrust1);
   EXPECT_NEAR(radial.chosen().refinement.hypothesis.burns[0].dv_rtn_mps.x(), 0.28, 0.1);
   EXPECT_FALSE(held_note(radial));
+
+  // The other way round: a small radial part (0.056 m/s) that this noise draw makes look large,
+  // the free fit 3.8 better in chi-square with 0.46 m/s. The held fit, 0.28 m/s, is not ruled
+  // out (BIC weight 0.64): the sigmas cover it, and the note names it.
+  const ModelChoice marginal = choose(Eigen::Vector3d{2e-5, 1e-4, 0.0}, true, 3);
+  ASSERT_EQ(marginal.chosen().model, ManeuverModel::LowThrust1);
+  const RefinementResult& kept = marginal.chosen().refinement;
+  EXPECT_GT(kept.hypothesis.burns[0].dv_rtn_mps.x(), 0.1);
+  EXPECT_FALSE(held_note(marginal));
+  EXPECT_TRUE(std::any_of(kept.hypothesis.notes.begin(), kept.hypothesis.notes.end(),
+                          [](const std::string& n) { return n.find("other fits 0.28") != n.npos; }))
+      << "the held fit is one of the minima the sigmas cover";
+  ASSERT_TRUE(kept.sigmas[0].dv_mps.has_value());
+  EXPECT_LT(std::abs(kept.hypothesis.dv_total_mps() - std::hypot(0.056, 0.28)),
+            2.0 * *kept.sigmas[0].dv_mps);
 }
 
 // The decision over fitted models (rank_model_fits): of fits the BIC cannot tell apart, the one
