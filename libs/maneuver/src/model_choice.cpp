@@ -251,8 +251,12 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
   // normalised error 0.56 / 1.49 / 1.31 -> 0.61 / 0.68 / 0.86. The nested fit's own sigmas alone
   // gave 43 of 48 and 1.17 / 0.93 / 1.43 (two reports 2.0 and 2.6 sigmas off at seed 11), widened
   // over the replaced fit whatever its dv 0.47 / 0.55 / 1.11. With thrust in random directions
-  // the radial part was significant in every report and this never applied. A second held fit
-  // from seed 001's own T/N first guess changed no report there and was left out.
+  // the radial part was significant in every report of those three seeds. On one scenario of 48
+  // long burns (seed 11) it is not always: along T 43 -> 47 of 48 within (rms 1.11 -> 0.57), in
+  // random directions 42 -> 40 (two burns with a third of their dv radial, unobservable over
+  // their half revolution, reported 6 % and 3 % low: what the ODs cannot see, the least-dV rule
+  // leaves out). Operators' burns are along T or N; radial thrust is what they avoid. A second
+  // held fit from seed 001's own T/N first guess changed no report and was left out.
   if (options.radial_thrust_test) {
     const auto long_burn = fit_of(ManeuverModel::LowThrust1);
     if (long_burn != choice.fits.end() && converged(*long_burn) &&
