@@ -363,6 +363,9 @@ void rank_model_fits(ModelChoice& choice, const ModelChoiceOptions& options) {
       simplest = it;
     }
   }
+  if (simplest == choice.fits.end()) {
+    simplest = choice.fits.begin();  // only when a dv is not a number
+  }
   for (const ModelFit& f : choice.fits) {
     if (tied(f) && parameter_count(f.model) < parameter_count(simplest->model)) {
       choice.notes.push_back(fmt::format(

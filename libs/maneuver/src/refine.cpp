@@ -533,7 +533,9 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> free_cov = ceres_cov;
     if (n_free != n_params) {
       free_cov.resize(n_free, n_free);
-      covariance.GetCovarianceMatrixInTangentSpace(const_blocks, free_cov.data());
+      if (!covariance.GetCovarianceMatrixInTangentSpace(const_blocks, free_cov.data())) {
+        free_cov = ceres_cov;  // then the held row makes the fit read as weakly determined
+      }
     }
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(
         Eigen::MatrixXd(0.5 * (free_cov + free_cov.transpose())), Eigen::EigenvaluesOnly);
