@@ -6,6 +6,14 @@ set(ARGUS_WARNINGS -Wall -Wextra -Werror -Wpedantic -Wshadow -Wconversion -Wno-s
 if(ARGUS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen stops trusting malloc's 16-byte alignment when it sees __SANITIZE_ADDRESS__ and then
+  # allocates with its own offset scheme; Debian's libceres.a, built without ASan, uses plain
+  # malloc/free. Eigen's allocation templates are inline, and where both sides instantiate them
+  # the linker keeps one: Ceres's covariance code then freed a block our instantiation had
+  # allocated at an offset ("free on address which was not malloc()-ed", first hit by a
+  # parameter block with a manifold, RefineOptions::radial_thrust). Our code keeps Ceres's
+  # setting instead: on x86-64 ASan's malloc returns 16-byte aligned blocks, as the ABI requires.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 # argus_add_library(NAME DEPS ...): the library libs/NAME as target argus_NAME (alias argus::NAME).
