@@ -390,6 +390,9 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
       problem.SetParameterUpperBound(duration, 0, max_duration_s);
       hinges.push_back(problem.AddResidualBlock(new CutoffHinge(window_s), nullptr,
                                                 blocks[time_block], duration));
+      if (options.hold_duration) {
+        problem.SetParameterBlockConstant(duration);
+      }
       if (!options.radial_thrust) {
         // The acceleration block is (a_r, a_t, a_n): a_r stays at its starting zero.
         problem.SetManifold(blocks[time_block + 2], new ceres::SubsetManifold(3, {0}));
@@ -425,7 +428,9 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
     if (e.seconds_since(before.state.epoch) < window_s) ++interleaved_posts;
   }
   const int free_burn_parameters =
-      parameter_count(model) - (!is_impulsive(model) && !options.radial_thrust ? burns : 0);
+      parameter_count(model) - (is_impulsive(model) ? 0
+                                                    : burns * ((options.radial_thrust ? 0 : 1) +
+                                                               (options.hold_duration ? 1 : 0)));
   const int determinable = std::min(free_burn_parameters, 6 * (1 + interleaved_posts));
   result.degrees_of_freedom = 6 * k_posts - determinable;
   result.underdetermined = free_burn_parameters > determinable;
@@ -518,7 +523,8 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
                                                                                    n_params);
   // An underdetermined fit has a flat family of solutions: skip the SVD that would only report
   // (and log) the rank deficiency.
-  const bool have_covariance = !result.underdetermined && covariance.Compute(pairs, &problem) &&
+  const bool have_covariance = !result.underdetermined && !options.hold_duration &&
+                               covariance.Compute(pairs, &problem) &&
                                covariance.GetCovarianceMatrix(const_blocks, ceres_cov.data());
   // A poorly determined fit says why in its notes.
   auto flag_ambiguous = [&result](std::string why) {

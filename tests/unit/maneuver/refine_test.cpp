@@ -342,11 +342,21 @@ TEST(Refine, LongBurnsLastAtMostTheAllowedRevolutions) {
 // acceleration stays exactly zero, the fit has one degree of freedom more, the covariance gives
 // the radial parts no variance, and the burn is recovered when the truth has no radial thrust; a
 // truth with one cannot be fitted so.
+// A long burn along T and N, 2800 s of (0, 2e-4, 0.6e-4) m/s^2 from 1000 s, seen by two
+// noise-free post ODs.
+constexpr double kTandNArc_s = 2800.0;
+Eigen::Vector3d t_and_n_accel_mps2() {
+  return {0.0, 2e-4, 0.6e-4};
+}
+Scenario t_and_n_long_burn() {
+  return make_scenario(orbit_state(6878e3, 0.9),
+                       finite_burns({{1000.0, kTandNArc_s, t_and_n_accel_mps2()}}),
+                       {5000.0, 8000.0}, od_covariance(10.0, 0.01), nullptr);
+}
+
 TEST(Refine, HoldsTheRadialThrustAtZeroWhenAsked) {
-  const Eigen::Vector3d accel{0.0, 2e-4, 0.6e-4};
-  const ManeuverHypothesis truth = finite_burns({{1000.0, 2800.0, accel}});
-  const Scenario s = make_scenario(orbit_state(6878e3, 0.9), truth, {5000.0, 8000.0},
-                                   od_covariance(10.0, 0.01), nullptr);
+  const Eigen::Vector3d accel = t_and_n_accel_mps2();
+  const Scenario s = t_and_n_long_burn();
   const ManeuverHypothesis start =
       finite_burns({{1300.0, 2000.0, Eigen::Vector3d{0.5e-4, 2.4e-4, 0.8e-4}}});
   RefineOptions options = options_for(s);
@@ -388,6 +398,30 @@ TEST(Refine, HoldsTheRadialThrustAtZeroWhenAsked) {
       refine_maneuver(r.force_model, r.before, r.after, radial_truth, radial_options);
   EXPECT_LT(radial_free.chi2, 1e-3);
   EXPECT_GT(radial_held.chi2, 100.0);
+}
+
+// RefineOptions::hold_duration: the arc stays where the start put it, the fit has one degree of
+// freedom more, and no covariance is computed (a stepping stone for model_choice.cpp). Freed
+// from where the held fit ended, the refinement reaches the truth.
+TEST(Refine, HoldsTheDurationWhenAsked) {
+  const Scenario s = t_and_n_long_burn();
+  const ManeuverHypothesis start =
+      finite_burns({{1300.0, 2000.0, Eigen::Vector3d{0.0, 2.4e-4, 0.8e-4}}});
+  RefineOptions options = options_for(s);
+  options.hold_duration = true;
+  const RefinementResult held = refine_maneuver(s.force_model, s.before, s.after, start, options);
+  ASSERT_NE(held.status, RefineStatus::Failed) << held.termination;
+  EXPECT_EQ(held.hypothesis.burns[0].duration_s, 2000.0);
+  EXPECT_FALSE(held.covariance.has_value());
+  EXPECT_TRUE(held.sigmas.empty() || !held.sigmas[0].dv_mps.has_value());
+  EXPECT_GT(held.chi2, 1.0) << "the truth's arc is 2800 s";
+  options.hold_duration = false;
+  const RefinementResult freed =
+      refine_maneuver(s.force_model, s.before, s.after, held.hypothesis, options);
+  ASSERT_EQ(freed.status, RefineStatus::Converged) << freed.termination;
+  EXPECT_EQ(held.degrees_of_freedom, freed.degrees_of_freedom + 1);
+  EXPECT_NEAR(freed.hypothesis.burns[0].duration_s, kTandNArc_s, 0.01 * kTandNArc_s);
+  EXPECT_LT(freed.chi2, 1e-3);
 }
 
 // --- honest uncertainty ------------------------------------------------------------------------

@@ -108,6 +108,15 @@ struct RefineOptions {
   // covariance gives the radial components zero variance. model_choice.cpp uses it to test
   // whether a long burn's radial thrust is significant.
   bool radial_thrust = true;
+  // True: every finite burn's duration stays at its starting value, and the fit has one
+  // parameter fewer per burn. A stepping stone, not a result: the covariance is not computed.
+  // model_choice.cpp fits a long burn at a given arc this way before freeing the arc: with the
+  // arc held, the rest is as well conditioned as an impulse, while a free start far along a
+  // long burn's (duration, dv) valley slides back to the impulse (argus simulate, LEO, a
+  // 0.86 m/s cross-track burn over half a revolution: from the impulse spread over 0.2-0.5
+  // revolution the free fits stopped at 280-360 s and chi-square 35; held at half a revolution,
+  // 5.5).
+  bool hold_duration = false;
 };
 
 // 1-sigma uncertainties of one refined burn; nullopt where the quantity does not apply (an
