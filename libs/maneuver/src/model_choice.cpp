@@ -317,6 +317,9 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
         (choice.notes.empty() ? std::string() : ": " + choice.notes.back()));
   }
   rank_model_fits(choice, options);
+  if (options.widen_dv_over_models) {
+    widen_dv_over_other_models(choice);
+  }
   return choice;
 }
 
@@ -397,6 +400,68 @@ namespace {
 // (exp(-chi2 difference / 2), chi2 difference > 9.2) leaves the sigmas as they are.
 constexpr double kMinOtherMinimumWeight = 0.01;
 
+// The total |dv| sigma of a fit: its burns' |dv| sigmas in quadrature; none when a burn has none.
+std::optional<double> total_dv_sigma_mps(const RefinementResult& fit) {
+  if (fit.sigmas.empty()) {
+    return std::nullopt;
+  }
+  double variance = 0.0;
+  for (const BurnSigmas& burn : fit.sigmas) {
+    if (!burn.dv_mps) {
+      return std::nullopt;
+    }
+    variance += *burn.dv_mps * *burn.dv_mps;
+  }
+  return std::sqrt(variance);
+}
+
+// The |dv| sigma another fit brings into a mixture: its own, unless it is weakly determined or
+// larger than its dv (then the linearisation's flat direction: argus simulate, LEO, a 0.17 m/s
+// long burn of 40 s at +- 3e4 m/s, not flagged by the condition number), when the reported fit's
+// own spread `fallback_mps` stands in and only where the other fit lies counts.
+double mixture_dv_sigma_mps(const RefinementResult& other, double fallback_mps) {
+  const std::optional<double> sigma = total_dv_sigma_mps(other);
+  if (!sigma || other.weakly_determined || !(*sigma <= other.hypothesis.dv_total_mps())) {
+    return fallback_mps;
+  }
+  return *sigma;
+}
+
+// One other fit's total dv, its |dv| sigma and its weight against the reported fit.
+struct WeightedDv {
+  double dv_mps = 0.0;
+  double sigma_mps = 0.0;
+  double weight = 0.0;
+};
+
+// The root mean square deviation of the total dv from the reported fit's `dv0_mps` under the
+// mixture of the reported fit (sigma0_mps, weight 1) and `others` (model_choice.hpp,
+// widen_dv_over_other_models).
+double mixture_dv_spread_mps(double dv0_mps, double sigma0_mps,
+                             const std::vector<WeightedDv>& others) {
+  double sum = sigma0_mps * sigma0_mps;
+  double total_weight = 1.0;
+  for (const WeightedDv& other : others) {
+    const double offset = other.dv_mps - dv0_mps;
+    sum += other.weight * (other.sigma_mps * other.sigma_mps + offset * offset);
+    total_weight += other.weight;
+  }
+  return std::sqrt(sum / total_weight);
+}
+
+// Scales every burn's |dv| sigma of `reported` so that their total is `target_mps`, when that is
+// wider than the total now; returns whether it did.
+bool widen_total_dv_sigma(RefinementResult& reported, double target_mps) {
+  const std::optional<double> now = total_dv_sigma_mps(reported);
+  if (!now || !(*now > 0.0) || !(target_mps > *now)) {
+    return false;
+  }
+  for (BurnSigmas& burn : reported.sigmas) {
+    *burn.dv_mps *= target_mps / *now;
+  }
+  return true;
+}
+
 }  // namespace
 
 // Why (model_choice.hpp has the formula): the linearised covariance of one minimum does not see
@@ -413,6 +478,9 @@ void widen_over_other_minima(RefinementResult& reported,
   Eigen::MatrixXd sum = *reported.covariance;
   double total_weight = 1.0;
   std::vector<std::string> named;
+  const double dv0_mps = reported.hypothesis.dv_total_mps();
+  const std::optional<double> sigma0_mps = total_dv_sigma_mps(reported);
+  std::vector<WeightedDv> dv_mixture;
   for (const RefinementResult* other : others) {
     if (other == nullptr || other->parameters.size() != reported.parameters.size()) {
       continue;
@@ -434,6 +502,10 @@ void widen_over_other_minima(RefinementResult& reported,
         other->covariance ? *other->covariance : *reported.covariance;
     sum += weight * (other_covariance + offset * offset.transpose());
     total_weight += weight;
+    if (sigma0_mps) {
+      dv_mixture.push_back(
+          {other->hypothesis.dv_total_mps(), mixture_dv_sigma_mps(*other, *sigma0_mps), weight});
+    }
     named.push_back(fmt::format(
         "{:.4f} m/s from {} (chi-square {:+.2f}, weight {:.2f})", other->hypothesis.dv_total_mps(),
         other->hypothesis.burns.front().start.to_utc_iso(3), other->chi2 - reported.chi2, weight));
@@ -445,12 +517,57 @@ void widen_over_other_minima(RefinementResult& reported,
   reported.covariance = widened;
   reported.sigmas =
       burn_sigmas_from_covariance(reported.hypothesis.model, reported.parameters, widened);
+  // The covariance's |dv| sigma is linearised at the reported burn: a minimum that differs from
+  // it across the dv direction (the radial thrust of the free fit against the fit that holds it
+  // at zero) changes |dv| through the square of that difference, which the projection does not
+  // see. argus simulate, LEO, random directions: a long burn held at 0.766 m/s, sigma 5.5 mm/s,
+  // against the free fit's 0.812 m/s at weight 0.29. So |dv| also gets the scalar mixture's spread
+  // when that is wider.
+  if (sigma0_mps) {
+    widen_total_dv_sigma(reported, mixture_dv_spread_mps(dv0_mps, *sigma0_mps, dv_mixture));
+  }
   std::string list;
   for (const std::string& one : named) {
     list += (list.empty() ? "" : "; ") + one;
   }
   reported.hypothesis.notes.push_back(fmt::format("{}: other fits {}; the sigmas cover them",
                                                   to_string(reported.hypothesis.model), list));
+}
+
+void widen_dv_over_other_models(ModelChoice& choice) {
+  if (choice.fits.size() < 2) {
+    return;
+  }
+  ModelFit& chosen = choice.fits.front();
+  RefinementResult& reported = chosen.refinement;
+  const std::optional<double> sigma0_mps = total_dv_sigma_mps(reported);
+  if (!sigma0_mps || !(*sigma0_mps > 0.0)) {
+    return;
+  }
+  const double dv0_mps = reported.hypothesis.dv_total_mps();
+  std::vector<WeightedDv> mixture;
+  std::string named;
+  for (std::size_t i = 1; i < choice.fits.size(); ++i) {
+    const ModelFit& other = choice.fits[i];
+    const double dv_mps = other.refinement.hypothesis.dv_total_mps();
+    const double weight = std::exp(-0.5 * (other.bic - chosen.bic));
+    if (other.refinement.status != RefineStatus::Converged || other.refinement.underdetermined ||
+        !(std::abs(dv_mps - dv0_mps) > 1e-3 * dv0_mps) || !(weight >= kMinOtherMinimumWeight)) {
+      continue;
+    }
+    const double sigma_mps = mixture_dv_sigma_mps(other.refinement, *sigma0_mps);
+    mixture.push_back({dv_mps, sigma_mps, weight});
+    named += fmt::format("{}{} {:.4f} +- {:.4f} m/s (BIC {:+.2f}, weight {:.2f})",
+                         named.empty() ? "" : "; ", to_string(other.model), dv_mps, sigma_mps,
+                         other.bic - chosen.bic, weight);
+  }
+  const double widened_mps = mixture_dv_spread_mps(dv0_mps, *sigma0_mps, mixture);
+  if (!mixture.empty() && widen_total_dv_sigma(reported, widened_mps)) {
+    reported.hypothesis.notes.push_back(
+        fmt::format("{}: |dv| sigma {:.4f} -> {:.4f} m/s over the other models' fits, by BIC "
+                    "weight: {}",
+                    to_string(chosen.model), *sigma0_mps, widened_mps, named));
+  }
 }
 
 std::vector<io::Burn> to_report_burns(const ManeuverHypothesis& hypothesis,

@@ -865,6 +865,83 @@ TEST(BurnSigmas, WidenWeighsAFitWithMoreParametersByItsBic) {
   EXPECT_NEAR(*reported.sigmas[0].start_s, std::sqrt((100.0 + w * 10100.0) / (1.0 + w)), 1e-9);
 }
 
+// A minimum that differs from the reported one across its dv direction: the reported long burn
+// holds its radial thrust at zero, the other has 0.27 m/s of it (argus simulate's case, 0.766
+// against 0.812 m/s). The covariance's |dv| sigma, linearised along (0, 1, 0), does not see the
+// radial offset; the scalar mixture of the two |dv| does.
+TEST(BurnSigmas, WidenCoversTheDvOfAMinimumAcrossTheDvDirection) {
+  RefinementResult reported = hand_made_impulse(1000.0, {0.0, 0.766, 0.0}, 5.0);
+  const RefinementResult other = hand_made_impulse(1000.0, {0.27, 0.766, 0.0}, 4.6);
+  widen_over_other_minima(reported, {&other});
+  const double w = std::exp(0.2);
+  const double offset = std::hypot(0.27, 0.766) - 0.766;
+  ASSERT_TRUE(reported.sigmas[0].dv_mps.has_value());
+  EXPECT_NEAR(*reported.sigmas[0].dv_mps,
+              std::sqrt((1e-4 + w * (1e-4 + offset * offset)) / (1.0 + w)), 1e-9);
+  EXPECT_NEAR(reported.sigmas[0].dv_rtn_mps->y(), 0.01, 1e-12) << "components stay linearised";
+}
+
+// widen_dv_over_other_models: the chosen fit's |dv| sigma covers the other models' fits by their
+// BIC weights; a family of exact fits, a fit that did not converge and one of the same dv do not
+// count; a weakly determined fit (or one whose sigma exceeds its dv) counts with the chosen
+// fit's own sigma; a mixture narrower than the chosen fit's own sigma changes nothing.
+TEST(ModelChoice, WidensTheDvSigmaOverTheOtherModelsByTheirBicWeights) {
+  const auto fit = [](ManeuverModel model, double bic, double dv_mps, double sigma_mps) {
+    ModelFit f;
+    f.model = model;
+    f.bic = bic;
+    f.refinement.status = RefineStatus::Converged;
+    f.refinement.hypothesis =
+        model == ManeuverModel::Impulsive1
+            ? impulses({{1000.0, {dv_mps, 0.0, 0.0}}})
+            : finite_burns({{1000.0, 2800.0, Eigen::Vector3d{dv_mps / 2800.0, 0.0, 0.0}}});
+    BurnSigmas sigma;
+    sigma.dv_mps = sigma_mps;
+    f.refinement.sigmas = {sigma};
+    return f;
+  };
+  // The LEO scenario's case: an impulse of 0.32 m/s chosen, tied with a 0.5 m/s half-revolution
+  // radial burn.
+  ModelChoice choice;
+  choice.fits = {fit(ManeuverModel::Impulsive1, 37.5, 0.32, 0.01),
+                 fit(ManeuverModel::LowThrust1, 38.5, 0.50, 0.02)};
+  ModelFit family = fit(ManeuverModel::Impulsive2, 37.0, 0.25, 0.01);
+  family.refinement.underdetermined = true;
+  ModelFit stopped = fit(ManeuverModel::LowThrust2, 37.0, 0.9, 0.01);
+  stopped.refinement.status = RefineStatus::NoConvergence;
+  choice.fits.push_back(family);
+  choice.fits.push_back(stopped);
+  choice.fits.push_back(fit(ManeuverModel::LowThrust2, 37.0, 0.32, 0.01));  // the same dv
+  widen_dv_over_other_models(choice);
+  const double w = std::exp(-0.5);
+  const double expected = std::sqrt((1e-4 + w * (4e-4 + 0.18 * 0.18)) / (1.0 + w));
+  const RefinementResult& chosen = choice.chosen().refinement;
+  EXPECT_NEAR(*chosen.sigmas[0].dv_mps, expected, 1e-12);
+  ASSERT_FALSE(chosen.hypothesis.notes.empty());
+  EXPECT_NE(chosen.hypothesis.notes.back().find("lowthrust-1 0.5000 +- 0.0200 m/s"),
+            std::string::npos)
+      << chosen.hypothesis.notes.back();
+
+  // Weakly determined, and a sigma above the dv: the chosen fit's own 0.01 stands in.
+  for (const bool weak : {true, false}) {
+    ModelChoice flat;
+    flat.fits = {fit(ManeuverModel::Impulsive1, 37.5, 0.32, 0.01),
+                 fit(ManeuverModel::LowThrust1, 38.5, 0.50, weak ? 0.02 : 3e4)};
+    flat.fits[1].refinement.weakly_determined = weak;
+    widen_dv_over_other_models(flat);
+    EXPECT_NEAR(*flat.chosen().refinement.sigmas[0].dv_mps,
+                std::sqrt((1e-4 + w * (1e-4 + 0.18 * 0.18)) / (1.0 + w)), 1e-12);
+  }
+
+  // A close, sharper fit would narrow the mixture: the chosen sigma stays.
+  ModelChoice close;
+  close.fits = {fit(ManeuverModel::Impulsive1, 37.5, 0.32, 0.01),
+                fit(ManeuverModel::LowThrust1, 37.5, 0.321, 0.001)};
+  widen_dv_over_other_models(close);
+  EXPECT_EQ(*close.chosen().refinement.sigmas[0].dv_mps, 0.01);
+  EXPECT_TRUE(close.chosen().refinement.hypothesis.notes.empty());
+}
+
 // --- report conversion ----------------------------------------------------------------------
 
 TEST(ReportBurns, CarriesBurnsAndSigmas) {

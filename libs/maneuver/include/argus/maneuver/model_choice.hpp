@@ -62,6 +62,12 @@ struct ModelChoiceOptions {
   // Last of the search: a converged lowthrust-1 fit is refitted with its radial thrust held at
   // zero (RefineOptions::radial_thrust), and that fit replaces it when its BIC is no worse.
   bool radial_thrust_test = true;
+  // After the choice: the chosen fit's |dv| sigmas widened over the other models' fits by their
+  // BIC weights (widen_dv_over_other_models). The chosen fit's covariance knows nothing of the
+  // models the BIC could not rule out: a 0.70 m/s mostly radial burn over half a revolution was
+  // reported as a 0.49 m/s impulse, +- 4 mm/s (55 sigma off), tied with a 0.67 m/s long burn at
+  // BIC weight 0.62; widened, +- 0.11 m/s.
+  bool widen_dv_over_models = true;
 };
 
 struct ModelFit {
@@ -97,9 +103,10 @@ struct ModelChoice {
 // replaces the impulse when clearly better, or when it fits as well with a smaller dv (then
 // ambiguous, the other named in the notes); from the refined long burn, refined_long_burn_restarts
 // (ModelChoiceOptions::refined_long_burn_restarts). Hypotheses whose refinement throws are skipped
-// with a note. Of distinct minima of one model within bic_ambiguity the smaller dv is kept, and
-// every kept fit's sigmas are widened over the other minima its starts found
-// (widen_over_other_minima). Throws std::invalid_argument when no hypothesis could be fitted.
+// with a note. Of distinct minima of one model within bic_ambiguity the smaller dv is kept, every
+// kept fit's sigmas are widened over the other minima its starts found (widen_over_other_minima),
+// and the chosen fit's |dv| sigmas over the other models' fits (widen_dv_over_other_models). Throws
+// std::invalid_argument when no hypothesis could be fitted.
 ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>& base_model,
                                   const OrbitDetermination& before,
                                   const std::vector<OrbitDetermination>& after,
@@ -124,9 +131,6 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
 // indistinguishable pair. Nothing happens to an empty choice.
 void rank_model_fits(ModelChoice& choice, const ModelChoiceOptions& options);
 
-// The report's burns (DESIGN.md): start, duration_s, dv_rtn_mps (a finite burn's whole delta-v
-// along its RTN thrust direction), accel_mps2 and the 1-sigma block. `sigmas` may be empty (no
-// sigmas) or have one entry per burn.
 // Widens the covariance and burn sigmas of `reported` over `others`, other minima of the same
 // model, with a note naming them: the mean squared deviation from the reported parameters under
 // the mixture of their Laplace approximations, each weighted by its BIC weight
@@ -134,12 +138,35 @@ void rank_model_fits(ModelChoice& choice, const ModelChoiceOptions& options);
 // dk_i the parameters fit i determines beyond the reported one (from degrees_of_freedom; zero but
 // for a long burn's free radial thrust against the reported fit that holds it at zero),
 //   C = (C_reported + sum_i w_i (C_i + d_i d_i^T)) / (1 + sum_i w_i),   d_i = p_i - p_reported
-// (C_i = C_reported when minimum i has none). Minima with w_i < 0.01 (chi-square difference above
-// 9.2) or another parameter vector size are left out; nothing changes when none is left or
-// `reported` has no covariance. Each minimum should appear once.
+// (C_i = C_reported when minimum i has none), and then each burn's |dv| sigma scaled up to the
+// scalar mixture's spread of the total dv when that is wider (as in widen_dv_over_other_models,
+// with the same weights): the projection of C onto |dv| is linearised at the reported burn and
+// misses a minimum that differs from it across the dv direction. Minima with w_i < 0.01
+// (chi-square difference above 9.2) or another parameter vector size are left out; nothing
+// changes when none is left or `reported` has no covariance. Each minimum should appear once.
 void widen_over_other_minima(RefinementResult& reported,
                              const std::vector<const RefinementResult*>& others);
 
+// Widens the chosen fit's |dv| sigmas (choice.fits.front()) over the other models' fits, the last
+// step of choose_maneuver_model, after rank_model_fits: the root mean square deviation of the
+// total dv from the chosen one under the BIC-weighted mixture of the models' fits (Bayesian model
+// averaging with BIC weights, Raftery 1995),
+//   s^2 = (s_0^2 + sum_j w_j (s_j^2 + (dv_j - dv_0)^2)) / (1 + sum_j w_j),
+//   w_j = exp(-(BIC_j - BIC_0) / 2),
+// s_j the fit's total |dv| sigma (the burns' in quadrature). Each burn's |dv| sigma is scaled by
+// s / s_0, with a note naming the fits; the RTN components and the covariance are the chosen
+// model's own. Left out: fits that did not converge, underdetermined ones (a family of exact fits
+// has no dv of its own, its least-dv member is a bound), fits of the same total dv (0.1 %), and
+// weights under 0.01. A weakly determined fit, or one without a |dv| sigma or with one larger than
+// its dv, counts with s_0 in place of its own s_j: its linearised sigma is the flat direction's
+// (3e4 m/s seen for a short long burn, the impulse at the end of its valley), and only where it
+// lies is known. Nothing changes when none is left, when the chosen fit has no |dv| sigmas, or
+// when s would be narrower than s_0.
+void widen_dv_over_other_models(ModelChoice& choice);
+
+// The report's burns (DESIGN.md): start, duration_s, dv_rtn_mps (a finite burn's whole delta-v
+// along its RTN thrust direction), accel_mps2 and the 1-sigma block. `sigmas` may be empty (no
+// sigmas) or have one entry per burn.
 std::vector<io::Burn> to_report_burns(const ManeuverHypothesis& hypothesis,
                                       const std::vector<BurnSigmas>& sigmas);
 
