@@ -314,14 +314,18 @@ TEST_F(DetectScenario, GeoWithSunMoonAndSrpMeetsTheDetectionTargets) {
 // needing 200x the dv was passed over), lowthrust-1 in random directions 15 of 16, along-track
 // 16 of 16 (from 0.05 m/s); GEO impulsive-2 12 of 12, lowthrust-1 along T/N 12 of 12. The long
 // burns' dv is checked against issue 5's estimation bar too (along-track LEO and T/N GEO: 16 of
-// 16 and 12 of 12 within max(2 sigma, 1 %); rms normalised errors 0.61 and 1.02, printed: with
-// 12-16 reports the spread's own sampling error is ~0.2, and LEO seeds 12 and 13 give 15 and 15
-// within, 0.68 and 0.86; 0.56, 1.49 and 1.31 before an insignificant radial thrust was held at
-// zero, ModelChoiceOptions::radial_thrust_test). In random directions 14 of 16 (seeds 12
-// and 13: 15 and 15), rms 1.16; 12 of 16 and 1.98 before the long burn's own restarts
-// (refined_long_burn_restarts): of the two misses, one is a long burn reported as impulsive-2
-// (its chi-square 6.5 above the exact fit's, where the truth's is 10.1 above), one is 2.9 sigma
-// off. Asserted at 0.85 and 1.5 here, under the bar's 0.9, as a guard. Two impulses' dv is not
+// 16 and 12 of 12 within max(2 sigma, 1 %); rms normalised errors 0.57 and 1.01, printed: with
+// 12-16 reports the spread's own sampling error is ~0.2, and LEO seeds 12 and 13 give 16 and 15
+// within, 0.65 and 0.84; 0.56, 1.49 and 1.31 before an insignificant radial thrust was held at
+// zero, ModelChoiceOptions::radial_thrust_test; under 0.7 since, as the sigmas cover the free
+// radial fit by its BIC weight while these truths have none). In random directions 14 of 16
+// (seeds 12 and 13: 15 and 15), rms 1.15 (seeds 12 and 13: 0.93, and 1.17 where it was 3.94
+// before the impulse was spread about its other revolutions and the |dv| sigma covered the other
+// models, ModelChoiceOptions::off_track_spread_restarts and widen_dv_over_models); 12 of 16 and
+// 1.98 before the long burn's own restarts (refined_long_burn_restarts): of the two misses, one
+// is a long burn reported as impulsive-2 (its chi-square 6.5 above the exact fit's, where the
+// truth's is 10.1 above), one is 2.9 sigma off. Asserted at 0.85 and 1.5 here, under the bar's
+// 0.9, as a guard. Two impulses' dv is not
 // checked: with every post OD after both, the ODs fix the post-burn orbit only, a family of burn
 // pairs fits it exactly, and the report gives its least-dv member, flagged underdetermined, without
 // sigmas.
@@ -351,7 +355,7 @@ TEST_F(DetectScenario, TwoBurnAndLowThrustManeuversGetTheirModelInLeo) {
       EXPECT_GE(score.within, 0.9 * score.estimated) << c.model;
     } else if (std::string_view(c.model) == "lowthrust-1") {
       EXPECT_GE(score.within, 0.85 * score.estimated) << "14 of 16 when this was written";
-      EXPECT_LE(score.rms_normalised_error(), 1.5) << "1.16 when this was written";
+      EXPECT_LE(score.rms_normalised_error(), 1.5) << "1.15 when this was written";
     }
   }
 }

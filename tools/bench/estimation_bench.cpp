@@ -196,9 +196,17 @@ void BM_Refine(benchmark::State& state, ManeuverModel truth_model) {
   });
 }
 
+// The truth of the model-choice benchmarks: 0, the long burn; 1, the impulse, whose radial and
+// cross-track parts (0.3 and -0.4 of 1.2 m/s along track) make the choice spread it into long
+// burns at its own and the other revolutions (ModelChoiceOptions::off_track_spread_restarts),
+// the search's costliest path for a maneuver one impulse explains.
+ManeuverModel choice_truth(const benchmark::State& state) {
+  return state.range(1) == 0 ? ManeuverModel::LowThrust1 : ManeuverModel::Impulsive1;
+}
+
 void BM_ModelSelection(benchmark::State& state) {
   const auto model = force_model(static_cast<int>(state.range(0)));
-  const auto cases = make_cases(model, ManeuverModel::LowThrust1, 8);
+  const auto cases = make_cases(model, choice_truth(state), 8);
   argus::maneuver::ModelChoiceOptions options;
   timed_loop(state, [&](std::size_t i) {
     const Case& k = cases[i % cases.size()];
@@ -213,7 +221,7 @@ void BM_ModelSelection(benchmark::State& state) {
 // perturbed truth per model instead, so the restarts' cost shows here.
 void BM_PipelineEstimation(benchmark::State& state) {
   const auto model = force_model(static_cast<int>(state.range(0)));
-  const auto cases = make_cases(model, ManeuverModel::LowThrust1, 8);
+  const auto cases = make_cases(model, choice_truth(state), 8);
   const argus::astro::Propagator propagator(model);
   argus::maneuver::ModelChoiceOptions options;
   options.refine.integrator = propagator.settings();
@@ -252,9 +260,11 @@ BENCHMARK_CAPTURE(BM_Refine, lowthrust1, ManeuverModel::LowThrust1)
     ->UseManualTime()
     ->Iterations(20)
     ->Unit(benchmark::kMillisecond);
-// The whole choice per maneuver, under J2 and the Leo preset, 10 samples.
+// The whole choice per maneuver, under J2 and the Leo preset, for a long burn and an impulse
+// (choice_truth), 10 samples.
 void model_choice_runs(benchmark::internal::Benchmark* b) {
-  b->Arg(0)->Arg(1)->ArgName("leo_preset")->UseManualTime()->Iterations(10);
+  b->Args({0, 0})->Args({1, 0})->Args({0, 1})->Args({1, 1});
+  b->ArgNames({"leo_preset", "impulse_truth"})->UseManualTime()->Iterations(10);
   b->Unit(benchmark::kMillisecond);
 }
 BENCHMARK(BM_ModelSelection)->Apply(model_choice_runs);

@@ -47,6 +47,17 @@ constexpr double kLostLongBurnChi2 = 9.0;
 // factor of a few of the least-dv pair of impulses that mimics it.
 constexpr double kTiedDvRatio = 4.0;
 
+// The impulse's spread into long burns (spread_the_impulse below): an impulse whose radial and
+// cross-track parts together reach this share of its dv is also spread when it explains the ODs
+// (ModelChoiceOptions::off_track_spread_restarts); the arcs are held for at most this many
+// iterations (stepping stones: 7-10 where they converge, 50 where they wander off); of
+// impulse_spread_restarts' arcs (0.2, 0.35, 0.5 revolution) the middle one chooses the centre;
+// and the best two held arcs are freed.
+constexpr double kOffTrackSpreadShare = 0.1;
+constexpr int kHeldArcIterations = 15;
+constexpr std::size_t kMiddleArc = 1;
+constexpr std::size_t kFreedArcStarts = 2;
+
 }  // namespace
 
 ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>& base_model,
@@ -177,11 +188,80 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
            (!impulse_explains(options.refined_impulse_restarts_unless_impulse_p) ||
             long_burn_short_of_impulse());
   };
+  // The refined impulse spread into long burns (impulse_spread_restarts), about its own epoch and,
+  // with spread_at_other_revolutions, about its epoch moved by half and whole revolutions
+  // (impulse_revolution_restarts): a cross-track or radial impulse changes the plane or the
+  // eccentricity vector the same at every revolution (a half on, with R and N reversed), so the
+  // two ODs do not say which one a long burn centres on, and the impulse's own may not be it
+  // (argus simulate, LEO, a 0.86 m/s mostly cross-track burn over half a revolution: the impulse
+  // refined a revolution after the burn's centre; spread about it, the long burns reached
+  // chi-square 35, about the revolution before, 4.2, at the truth). Each arc is first fitted with
+  // its duration held (RefineOptions::hold_duration): freed at once, the same starts slid back
+  // along the (duration, dv) valley to 300 s burns, the impulse again. The middle arc is held at
+  // every centre, the other two at the centre where it fitted best, and the two best held arcs
+  // are freed and kept by the rules of every start. Up to 7 held fits and 2 free ones.
+  std::optional<ManeuverHypothesis> spread_from;  // the impulse the last spread started from
   const auto spread_the_impulse = [&] {
-    for (const ManeuverHypothesis& spread :
-         impulse_spread_restarts(fit_of(ManeuverModel::Impulsive1)->refinement.hypothesis,
-                                 before.state, after.front().state)) {
-      if (auto fit = refine_and_score(spread, options.refine)) {
+    const ManeuverHypothesis impulse = fit_of(ManeuverModel::Impulsive1)->refinement.hypothesis;
+    spread_from = impulse;
+    std::vector<ManeuverHypothesis> centres{impulse};
+    if (options.spread_at_other_revolutions) {
+      for (ManeuverHypothesis& moved :
+           impulse_revolution_restarts(impulse, before.state, after.front().state)) {
+        centres.push_back(std::move(moved));
+      }
+    }
+    struct HeldArc {
+      ManeuverHypothesis start;
+      double chi2 = 0.0;
+      std::size_t centre = 0;
+    };
+    std::vector<HeldArc> held_arcs;
+    RefineOptions held_arc = options.refine;
+    held_arc.hold_duration = true;
+    held_arc.max_iterations = kHeldArcIterations;
+    std::vector<std::vector<ManeuverHypothesis>> arcs_of_centre;
+    for (const ManeuverHypothesis& centre : centres) {
+      arcs_of_centre.push_back(impulse_spread_restarts(centre, before.state, after.front().state));
+      for (ManeuverHypothesis& spread : arcs_of_centre.back()) {
+        if (centre.method != impulse.method) {
+          spread.method = centre.method + ", " + spread.method;
+        }
+      }
+    }
+    const auto hold = [&](std::size_t centre, std::size_t arc) {
+      if (arc >= arcs_of_centre[centre].size()) {
+        return;
+      }
+      ManeuverHypothesis spread = arcs_of_centre[centre][arc];
+      try {
+        const RefinementResult held = refine_maneuver(base_model, before, after, spread, held_arc);
+        if (held.status != RefineStatus::Failed && std::isfinite(held.chi2)) {
+          spread.burns = held.hypothesis.burns;
+          held_arcs.push_back({std::move(spread), held.chi2, centre});
+        }
+      } catch (const std::exception&) {
+        // an arc that cannot be fitted is not a start
+      }
+    };
+    for (std::size_t c = 0; c < centres.size(); ++c) {
+      hold(c, kMiddleArc);
+    }
+    if (!held_arcs.empty()) {
+      const std::size_t best_centre =
+          std::min_element(held_arcs.begin(), held_arcs.end(),
+                           [](const HeldArc& a, const HeldArc& b) { return a.chi2 < b.chi2; })
+              ->centre;
+      for (std::size_t arc = 0; arc < arcs_of_centre[best_centre].size(); ++arc) {
+        if (arc != kMiddleArc) {
+          hold(best_centre, arc);
+        }
+      }
+    }
+    std::stable_sort(held_arcs.begin(), held_arcs.end(),
+                     [](const HeldArc& a, const HeldArc& b) { return a.chi2 < b.chi2; });
+    for (std::size_t i = 0; i < std::min(held_arcs.size(), kFreedArcStarts); ++i) {
+      if (auto fit = refine_and_score(held_arcs[i].start, options.refine)) {
         keep_best(std::move(*fit));
       }
     }
@@ -214,6 +294,32 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
     }
     if (fit_of(ManeuverModel::Impulsive1)->refinement.chi2 != chi2_before_exchange &&
         second_round_wanted()) {
+      spread_the_impulse();
+    }
+  }
+  // An impulse with a radial or cross-track part is spread into long burns even when it explains
+  // the ODs, unless the long burn already fits better than it by ln n (the BIC price of the
+  // burn's duration) or the round above spread this same impulse. Those parts are where an
+  // impulse and a long burn look alike: a burn over an arc dphi changes the eccentricity vector
+  // and the plane as sin(dphi / 2) / (dphi / 2) of its dv at its centre would (seed 001, eq. (4)),
+  // so a radial or cross-track burn over half a revolution is matched by an impulse of 0.64 of
+  // its dv, to first order. The impulse then explains the ODs (chi-square 8.4 for 8 degrees of
+  // freedom, argus simulate, LEO, random directions, a 0.61 m/s mostly radial burn), the second
+  // round is skipped, and the long burn's own fit stops at the impulsive limit; spread, it
+  // reached 3.6 with 0.49 m/s. An along-track impulse is not spread: its arc changes a and e
+  // differently (all of a, the share of e), which the starts from seed 001's guesses find.
+  if (options.off_track_spread_restarts && fit_of(ManeuverModel::Impulsive1) != choice.fits.end()) {
+    const auto impulse = fit_of(ManeuverModel::Impulsive1);
+    const auto long_burn = fit_of(ManeuverModel::LowThrust1);
+    const ManeuverHypothesis& refined_impulse = impulse->refinement.hypothesis;
+    const Eigen::Vector3d& dv = refined_impulse.burns.front().dv_rtn_mps;
+    const bool off_track = std::hypot(dv.x(), dv.z()) >= kOffTrackSpreadShare * dv.norm();
+    const bool long_burn_better =
+        long_burn != choice.fits.end() &&
+        long_burn->refinement.chi2 <= impulse->refinement.chi2 - std::log(n_residuals);
+    const bool spread_already =
+        spread_from && spread_from->burns.front().start == refined_impulse.burns.front().start;
+    if (off_track && !long_burn_better && !spread_already) {
       spread_the_impulse();
     }
   }
@@ -256,11 +362,13 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
   // random directions 42 -> 40 (two burns with a third of their dv radial, unobservable over
   // their half revolution, reported 6 % and 3 % low: what the ODs cannot see, the least-dV rule
   // leaves out). Operators' burns are along T or N; radial thrust is what they avoid. A second
-  // held fit from seed 001's own T/N first guess changed no report and was left out.
+  // held fit from seed 001's own T/N first guess changed no report and was left out. A long burn
+  // that stopped at its iteration limit is tested too: freed from a held arc, a 0.23 m/s
+  // along-track burn crept along its valley to 0.44 m/s with a radial part (chi-square 4.5);
+  // held, it converged to 0.234 m/s.
   if (options.radial_thrust_test) {
     const auto long_burn = fit_of(ManeuverModel::LowThrust1);
-    if (long_burn != choice.fits.end() && converged(*long_burn) &&
-        long_burn->refinement.covariance) {
+    if (long_burn != choice.fits.end() && long_burn->refinement.status != RefineStatus::Failed) {
       RefineOptions in_plane_options = options.refine;
       in_plane_options.radial_thrust = false;
       ManeuverHypothesis start = long_burn->refinement.hypothesis;

@@ -12,6 +12,7 @@
 #include <random>
 
 #include "argus/astro/constants.hpp"
+#include "argus/astro/elements.hpp"
 #include "argus/maneuver/model_choice.hpp"
 
 namespace argus::maneuver {
@@ -641,10 +642,17 @@ TEST(ModelChoice, PrefersOneImpulseWhenItExplainsTheJump) {
   const ModelChoice choice = choose_maneuver_model(
       s.force_model, s.before, s.after,
       {truth, impulses({{1000.0, {0, 0.5, 0}}, {2000.0, {0, 0.5, 0.3}}})}, options);
-  ASSERT_EQ(choice.fits.size(), 2U);
   EXPECT_EQ(choice.chosen().model, ManeuverModel::Impulsive1);
-  EXPECT_TRUE(choice.fits[1].refinement.underdetermined);
-  EXPECT_EQ(choice.alternatives().front().model, "impulsive-2");
+  // The impulse's cross-track part is also spread into long burns (off_track_spread_restarts):
+  // the one fitted there is an alternative, as the family of impulse pairs is.
+  const auto pair = std::find_if(choice.fits.begin(), choice.fits.end(), [](const ModelFit& f) {
+    return f.model == ManeuverModel::Impulsive2;
+  });
+  ASSERT_NE(pair, choice.fits.end());
+  EXPECT_TRUE(pair->refinement.underdetermined);
+  const auto alternatives = choice.alternatives();
+  EXPECT_TRUE(std::any_of(alternatives.begin(), alternatives.end(),
+                          [](const io::ModelAlternative& a) { return a.model == "impulsive-2"; }));
 }
 
 // ModelChoiceOptions::radial_thrust_test: a long burn along T over half a revolution, seen by two
@@ -704,6 +712,45 @@ TEST(ModelChoice, HoldsAnInsignificantRadialThrustAtZero) {
   ASSERT_TRUE(kept.sigmas[0].dv_mps.has_value());
   EXPECT_LT(std::abs(kept.hypothesis.dv_total_mps() - std::hypot(0.056, 0.28)),
             2.0 * *kept.sigmas[0].dv_mps);
+}
+
+// A long cross-track burn over half a revolution, with a small radial part, whose starting
+// impulse lies a revolution later (a cross-track impulse changes the plane the same at any
+// revolution, so two ODs do not fix which). Spread into long burns about its own epoch, the
+// impulse gives no start near the truth (argus simulate, LEO, random directions: chi-square 35
+// against 5.5); about its epoch moved by the revolution, held at each arc and freed from the
+// best, it does (ModelChoiceOptions::spread_at_other_revolutions).
+TEST(ModelChoice, FindsALongCrossTrackBurnARevolutionFromItsImpulse) {
+  const astro::CartesianState prior = orbit_state(6878e3, 0.9);
+  const double period_s = astro::period_s(6878e3);
+  const Eigen::Vector3d accel = Eigen::Vector3d{0.12, -0.03, -0.85} / (0.5 * period_s);
+  const ManeuverHypothesis truth = finite_burns({{200.0, 0.5 * period_s, accel}});
+  std::mt19937_64 rng(5);
+  const Scenario s =
+      make_scenario(prior, truth, {10800.0, 21600.0}, od_covariance(10.0, 0.01), &rng);
+  auto choose = [&](bool other_revolutions) {
+    ModelChoiceOptions options;
+    options.refine = options_for(s);
+    options.spread_at_other_revolutions = other_revolutions;
+    const double centre_s = 200.0 + 0.25 * period_s + period_s;
+    const Eigen::Vector3d impulse_dv = 0.64 * accel * 0.5 * period_s;
+    return choose_maneuver_model(s.force_model, s.before, s.after,
+                                 {impulses({{centre_s, impulse_dv}}),
+                                  finite_burns({{centre_s - 150.0, 300.0, impulse_dv / 300.0}})},
+                                 options);
+  };
+  const ModelChoice found = choose(true);
+  ASSERT_EQ(found.chosen().model, ManeuverModel::LowThrust1);
+  const RefinementResult& fit = found.chosen().refinement;
+  const double true_dv = truth.dv_total_mps();
+  ASSERT_TRUE(fit.sigmas[0].dv_mps.has_value());
+  EXPECT_LT(std::abs(fit.hypothesis.dv_total_mps() - true_dv), 2.0 * *fit.sigmas[0].dv_mps)
+      << fit.hypothesis.dv_total_mps() << " against " << true_dv;
+  EXPECT_NEAR(fit.hypothesis.burns[0].start.seconds_since(kT0), 200.0, 0.1 * period_s);
+  const ModelChoice own_epoch = choose(false);
+  EXPECT_GT(own_epoch.chosen().bic, found.chosen().bic + 2.0)
+      << to_string(own_epoch.chosen().model) << " "
+      << own_epoch.chosen().refinement.hypothesis.dv_total_mps();
 }
 
 // The decision over fitted models (rank_model_fits): of fits the BIC cannot tell apart, the one

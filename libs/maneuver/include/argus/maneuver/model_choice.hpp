@@ -62,6 +62,27 @@ struct ModelChoiceOptions {
   // Last of the search: a converged lowthrust-1 fit is refitted with its radial thrust held at
   // zero (RefineOptions::radial_thrust), and that fit replaces it when its BIC is no worse.
   bool radial_thrust_test = true;
+  // The refined impulse is spread into long burns (impulse_spread_restarts: arcs of 0.2-0.5
+  // revolution, each held at its duration first, the best two then freed) also when it explains
+  // the ODs, if its radial and cross-track parts reach 10 % of its dv and the long burn's fit is
+  // not already better than it by ln n: over an arc those parts act as a smaller impulse at its
+  // centre would (seed 001, eq. (4)), so the impulse explains a long burn's jump and the long
+  // burn's own fit stops at the impulsive limit (model_choice.cpp has the case).
+  bool off_track_spread_restarts = true;
+  // The spread about the impulse's epoch moved by half and whole revolutions too (where the
+  // interval has them), not only about its own: a cross-track or radial impulse does the same at
+  // every revolution, and the long burn may centre on another one.
+  bool spread_at_other_revolutions = true;
+  // Measured, both together, with the held arcs and radial_thrust_test for long burns that
+  // stopped at their iteration limit (argus simulate, LEO, long burns in random directions, one
+  // scenario of 48 burns, seed 11): dv within max(2 sigma, 1 %) 41 -> 42 of 48, right model 43 ->
+  // 44, rms normalised error 2.82 -> 1.01 (a 0.86 m/s cross-track burn reported as two impulses
+  // is now the long burn, 0.845 +- 0.037 m/s; a 0.61 m/s radial burn reported as a 0.33 m/s
+  // impulse 18 sigma off is 2.1 sigma off); seeds 11-13 of the 16-burn scenario: rms 1.15 / 0.93
+  // / 3.90 -> 1.15 / 0.93 / 1.17. model_choice_validation_test's table, both settings:
+  // lowthrust-1 T/N 0.92 -> 0.95, any direction 0.75 -> 0.80, impulsive-1 0.98, impulsive-2 0.91
+  // -> 0.90. estimation_bench's full selection for an impulse with off-track parts (the path's
+  // costliest case, Leo preset): p95 413 ms.
   // After the choice: the chosen fit's |dv| sigmas widened over the other models' fits by their
   // BIC weights (widen_dv_over_other_models). The chosen fit's covariance knows nothing of the
   // models the BIC could not rule out: a 0.70 m/s mostly radial burn over half a revolution was
@@ -102,11 +123,13 @@ struct ModelChoice {
 // ModelChoiceOptions::refined_impulse_restarts, and impulse_radial_exchange_restart, whose fit
 // replaces the impulse when clearly better, or when it fits as well with a smaller dv (then
 // ambiguous, the other named in the notes); from the refined long burn, refined_long_burn_restarts
-// (ModelChoiceOptions::refined_long_burn_restarts). Hypotheses whose refinement throws are skipped
-// with a note. Of distinct minima of one model within bic_ambiguity the smaller dv is kept, every
-// kept fit's sigmas are widened over the other minima its starts found (widen_over_other_minima),
-// and the chosen fit's |dv| sigmas over the other models' fits (widen_dv_over_other_models). Throws
-// std::invalid_argument when no hypothesis could be fitted.
+// (ModelChoiceOptions::refined_long_burn_restarts); from an impulse with radial or cross-track
+// parts, long burns over arcs about it (ModelChoiceOptions::off_track_spread_restarts).
+// Hypotheses whose refinement throws are skipped with a note. Of distinct minima of one model
+// within bic_ambiguity the smaller dv is kept, every kept fit's sigmas are widened over the other
+// minima its starts found (widen_over_other_minima), and the chosen fit's |dv| sigmas over the
+// other models' fits (widen_dv_over_other_models). Throws std::invalid_argument when no hypothesis
+// could be fitted.
 ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>& base_model,
                                   const OrbitDetermination& before,
                                   const std::vector<OrbitDetermination>& after,
