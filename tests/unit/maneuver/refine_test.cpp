@@ -727,7 +727,7 @@ TEST(ModelChoice, FindsALongCrossTrackBurnARevolutionFromItsImpulse) {
   const ManeuverHypothesis truth = finite_burns({{200.0, 0.5 * period_s, accel}});
   std::mt19937_64 rng(5);
   const Scenario s =
-      make_scenario(prior, truth, {10800.0, 21600.0}, od_covariance(10.0, 0.01), &rng);
+      make_scenario(prior, truth, {10800.0, 13000.0}, od_covariance(10.0, 0.01), &rng);
   auto choose = [&](bool other_revolutions) {
     ModelChoiceOptions options;
     options.refine = options_for(s);
@@ -809,6 +809,7 @@ TEST(ModelChoice, RestartsRunOnlyWhenNoImpulseExplainsTheOds) {
   ModelChoiceOptions options;
   options.refine = options_for(s);
   options.refined_long_burn_restarts = false;  // this test is about `restarts` alone
+  options.off_track_spread_restarts = false;
   const std::vector<ManeuverHypothesis> initial = {truth, poor};
   const ModelChoice skipped =
       choose_maneuver_model(s.force_model, s.before, s.after, initial, {restart}, options);
