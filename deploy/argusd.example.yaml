@@ -67,6 +67,12 @@ pipeline:
   # one-burn arc (a thrust fixed in RTN for longer cancels its own radial and cross-track effect).
   # Raise it for objects that thrust along-track for many revolutions.
   max_burn_revolutions: 1
+  # The prior odds that a long burn thrusts radially at all, against along T and N only. Over half
+  # a revolution a radial thrust trades against the arc's centre and length, so the ODs rarely
+  # rule it out; these odds decide. 0.01: operated satellites (none of the 313 burns in the
+  # operators' records of shared/data thrusts radially); 1 for a population with thrust in any
+  # direction (argus simulate --burn-directions random).
+  radial_thrust_prior_odds: 0.01
   # Per-regime uncertainties (defaults shown; the reasons are in libs/maneuver jump_test.hpp).
   # od_*: 1-sigma OD errors in RTN for ODs without covariance; unmodelled_accel: 1-sigma of an
   # unmodelled acceleration (drag, SRP) in RTN, the process noise of the prediction.

@@ -157,8 +157,9 @@ struct ScenarioScore {
 
 class DetectScenario : public ArgusCli {
  protected:
+  // `pipeline_yaml`, when given, is the `pipeline:` mapping of a config file for argus detect.
   ScenarioScore run_scenario(const std::vector<std::string>& extra, int burning, int quiet,
-                             int ods_per_object) {
+                             int ods_per_object, const std::string& pipeline_yaml = {}) {
     const auto sim = dir.path() / "scenario.jsonl";
     const auto truth = dir.path() / "scenario-truth.jsonl";
     const auto reports_path = dir.path() / "scenario-reports.jsonl";
@@ -177,11 +178,14 @@ class DetectScenario : public ArgusCli {
     args.insert(args.end(), extra.begin(), extra.end());
     std::string err;
     EXPECT_EQ(argus(args, nullptr, &err), 0) << err;
-    EXPECT_EQ(argus({"detect", sim.string(), "--out", reports_path.string(), "--events",
-                     events_path.string()},
-                    nullptr, &err),
-              0)
-        << err;
+    std::vector<std::string> detect = {
+        "detect", sim.string(), "--out", reports_path.string(), "--events", events_path.string()};
+    if (!pipeline_yaml.empty()) {
+      const auto config = dir.path() / "scenario-config.yaml";
+      std::ofstream(config) << "pipeline:\n" << pipeline_yaml;
+      detect.insert(detect.end(), {"--config", config.string()});
+    }
+    EXPECT_EQ(argus(detect, nullptr, &err), 0) << err;
     const auto reports = read_jsonl(reports_path);
     const auto events = read_jsonl(events_path);
     ScenarioScore score;
@@ -314,11 +318,18 @@ TEST_F(DetectScenario, GeoWithSunMoonAndSrpMeetsTheDetectionTargets) {
 // needing 200x the dv was passed over), lowthrust-1 in random directions 15 of 16, along-track
 // 16 of 16 (from 0.05 m/s); GEO impulsive-2 12 of 12, lowthrust-1 along T/N 12 of 12. The long
 // burns' dv is checked against issue 5's estimation bar too (along-track LEO and T/N GEO: 16 of
-// 16 and 12 of 12 within max(2 sigma, 1 %); rms normalised errors 0.57 and 1.01, printed: with
-// 12-16 reports the spread's own sampling error is ~0.2, and LEO seeds 12 and 13 give 16 and 15
-// within, 0.65 and 0.84; 0.56, 1.49 and 1.31 before an insignificant radial thrust was held at
-// zero, ModelChoiceOptions::radial_thrust_test; under 0.7 since, as the sigmas cover the free
-// radial fit by its BIC weight while these truths have none). In random directions 14 of 16
+// 16 and 12 of 12 within max(2 sigma, 1 %) then; rms normalised errors 0.57 and 1.01; 0.56, 1.49
+// and 1.31 at seeds 11-13 before an insignificant radial thrust was held at zero,
+// ModelChoiceOptions::radial_thrust_test, and under 0.7 after it, as the sigmas covered the
+// minima with a radial part by their BIC weights while these truths have none). Since the
+// pipeline weighs radial thrust by the operators' prior odds (PipelineConfig::
+// radial_thrust_prior_odds, 0.01): along-track LEO 14 of 16 within, rms 1.19 (seeds 12 and 13:
+// 16 and 15, 1.04 and 1.16; 46 of 48 and 0.97 on a 48-burn scenario), so 0.85 and 0.7-1.5 are
+// asserted (with 16 reports the spread's own sampling error is ~0.2, and two of 16 outside 2
+// sigma is a 1-in-6 draw for calibrated sigmas: both misses here are 2.0 and 2.6 sigma off);
+// GEO T/N 12 of 12, rms 0.93. The random-direction scenarios are detected with odds 1, their
+// population's prior (under 0.01 the radial parts the ODs cannot see are left out: 14 of 16,
+// rms 1.51 at seed 13). In random directions 14 of 16
 // (seeds 12 and 13: 15 and 15), rms 1.15 (seeds 12 and 13: 0.93, and 1.17 where it was 3.94
 // before the impulse was spread about its other revolutions and the |dv| sigma covered the other
 // models, ModelChoiceOptions::off_track_spread_restarts and widen_dv_over_models); 12 of 16 and
@@ -337,11 +348,12 @@ TEST_F(DetectScenario, TwoBurnAndLowThrustManeuversGetTheirModelInLeo) {
   };
   for (const Case c : {Case{"impulsive-2", "random", "0.5"}, Case{"lowthrust-1", "random", "0.5"},
                        Case{"lowthrust-1", "fixed", "0.05"}}) {
+    const bool random = std::string_view(c.directions) == "random";
     const auto score =
         run_scenario({"--regime", "leo", "--days", "3", "--od-interval-hours", "3",
                       "--burn-min-mps", c.min_mps, "--burn-max-mps", "5", "--burn-dv-rtn-mps",
                       "0,1,0", "--burn-model", c.model, "--burn-directions", c.directions},
-                     16, 2, 25);
+                     16, 2, 25, random ? "  radial_thrust_prior_odds: 1\n" : "");
     std::printf(
         "LEO %s (%s directions, from %s m/s): right model %d of %d detected; dv within max(2 "
         "sigma, 1 %%) %d, rms normalised error %.2f\n",
@@ -350,9 +362,11 @@ TEST_F(DetectScenario, TwoBurnAndLowThrustManeuversGetTheirModelInLeo) {
     std::fflush(stdout);  // before the next fork of argus, which would repeat the buffer
     EXPECT_GE(score.strong_detected, 0.95 * score.strong_burns) << c.model;
     EXPECT_GE(score.right_model, 0.8 * score.estimated) << c.model << " " << c.directions;
-    if (std::string_view(c.directions) == "fixed") {
-      // A long along-track burn's dv, issue 5's estimation bar (16 of 16 when this was written).
-      EXPECT_GE(score.within, 0.9 * score.estimated) << c.model;
+    if (!random) {
+      // A long along-track burn's dv, issue 5's estimation bar, as a guard (above).
+      EXPECT_GE(score.within, 0.85 * score.estimated) << "14 of 16 when this was written";
+      EXPECT_GE(score.rms_normalised_error(), 0.7) << "1.19 when this was written";
+      EXPECT_LE(score.rms_normalised_error(), 1.5) << "1.19 when this was written";
     } else if (std::string_view(c.model) == "lowthrust-1") {
       EXPECT_GE(score.within, 0.85 * score.estimated) << "14 of 16 when this was written";
       EXPECT_LE(score.rms_normalised_error(), 1.5) << "1.15 when this was written";
@@ -366,11 +380,12 @@ TEST_F(DetectScenario, TwoBurnAndLowThrustManeuversGetTheirModelInGeo) {
     const char* directions;
   };
   for (const Case c : {Case{"impulsive-2", "random"}, Case{"lowthrust-1", "fixed"}}) {
-    const auto score =
-        run_scenario({"--regime", "geo", "--days", "4", "--od-interval-hours", "8",
-                      "--burn-min-mps", "0.5", "--burn-max-mps", "5", "--burn-dv-rtn-mps",
-                      "0,0.6,0.8", "--burn-model", c.model, "--burn-directions", c.directions},
-                     12, 2, 13);
+    const auto score = run_scenario(
+        {"--regime", "geo", "--days", "4", "--od-interval-hours", "8", "--burn-min-mps", "0.5",
+         "--burn-max-mps", "5", "--burn-dv-rtn-mps", "0,0.6,0.8", "--burn-model", c.model,
+         "--burn-directions", c.directions},
+        12, 2, 13,
+        std::string_view(c.directions) == "random" ? "  radial_thrust_prior_odds: 1\n" : "");
     std::printf(
         "GEO %s (%s directions): right model %d of %d detected; dv within max(2 sigma, 1 %%) %d, "
         "rms normalised error %.2f\n",

@@ -225,6 +225,7 @@ void BM_PipelineEstimation(benchmark::State& state) {
   const argus::astro::Propagator propagator(model);
   argus::maneuver::ModelChoiceOptions options;
   options.refine.integrator = propagator.settings();
+  options.radial_thrust_prior_odds = 0.01;  // PipelineConfig's default
   timed_loop(state, [&](std::size_t i) {
     const Case& k = cases[i % cases.size()];
     const auto guesses =

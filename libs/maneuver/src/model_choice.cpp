@@ -66,8 +66,16 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
                                   const std::vector<ManeuverHypothesis>& initial_hypotheses,
                                   const std::vector<ManeuverHypothesis>& restarts,
                                   const ModelChoiceOptions& options) {
+  if (!(options.radial_thrust_prior_odds > 0.0) ||
+      !std::isfinite(options.radial_thrust_prior_odds)) {
+    throw std::invalid_argument(
+        fmt::format("choose_maneuver_model: radial_thrust_prior_odds {} is not a positive number",
+                    options.radial_thrust_prior_odds));
+  }
   ModelChoice choice;
   const double n_residuals = 6.0 * (1.0 + static_cast<double>(after.size()));
+  // The prior odds of radial thrust as a charge on the BIC of a long burn that has it: -2 ln(odds).
+  const double radial_prior_charge = -2.0 * std::log(options.radial_thrust_prior_odds);
   std::vector<const ManeuverHypothesis*> starts;
   starts.reserve(initial_hypotheses.size() + restarts.size());
   for (const ManeuverHypothesis& initial : initial_hypotheses) {
@@ -365,7 +373,9 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
   // held fit from seed 001's own T/N first guess changed no report and was left out. A long burn
   // that stopped at its iteration limit is tested too: freed from a held arc, a 0.23 m/s
   // along-track burn crept along its valley to 0.44 m/s with a radial part (chi-square 4.5);
-  // held, it converged to 0.234 m/s.
+  // held, it converged to 0.234 m/s. Both comparisons, the test's and the weights of the losing
+  // fit, charge the free radial thrust with its prior odds (radial_thrust_prior_odds); at 1, as in
+  // those measurements, the BIC alone.
   if (options.radial_thrust_test) {
     const auto long_burn = fit_of(ManeuverModel::LowThrust1);
     if (long_burn != choice.fits.end() && long_burn->refinement.status != RefineStatus::Failed) {
@@ -375,12 +385,15 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
       start.method = long_burn->start_method;
       start.notes = long_burn->start_notes;
       std::optional<ModelFit> in_plane = refine_and_score(start, in_plane_options);
-      if (in_plane && in_plane->bic <= long_burn->bic) {
+      if (in_plane && in_plane->bic <= long_burn->bic + radial_prior_charge) {
         in_plane->refinement.hypothesis.notes.push_back(fmt::format(
             "lowthrust-1: radial thrust not significant (chi-square {:+.2f} without it, under "
-            "ln n = {:.2f}): held at zero, thrust along T and N as in seed 001 eqs. (8)-(12); "
-            "with it {:.4f} m/s",
-            in_plane->refinement.chi2 - long_burn->refinement.chi2, std::log(n_residuals),
+            "{}): held at zero, thrust along T and N as in seed 001 eqs. (8)-(12); with it "
+            "{:.4f} m/s",
+            in_plane->refinement.chi2 - long_burn->refinement.chi2,
+            radial_prior_charge > 0.0 ? fmt::format("ln n + 2 ln(1/prior odds) = {:.2f}",
+                                                    std::log(n_residuals) + radial_prior_charge)
+                                      : fmt::format("ln n = {:.2f}", std::log(n_residuals)),
             long_burn->refinement.hypothesis.dv_total_mps()));
         not_kept.push_back(std::move(*long_burn));
         *long_burn = std::move(*in_plane);
@@ -417,7 +430,7 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
     for (const ModelFit* other : others) {
       other_refinements.push_back(&other->refinement);
     }
-    widen_over_other_minima(kept.refinement, other_refinements);
+    widen_over_other_minima(kept.refinement, other_refinements, radial_prior_charge);
   }
   if (choice.fits.empty()) {
     throw std::invalid_argument(
@@ -579,7 +592,8 @@ bool widen_total_dv_sigma(RefinementResult& reported, double target_mps) {
 // Laplace approximation (the ratio of the covariances' determinants) is left out: along the
 // epoch's near-flat direction it says how flat each minimum is, not which one the data favour.
 void widen_over_other_minima(RefinementResult& reported,
-                             const std::vector<const RefinementResult*>& others) {
+                             const std::vector<const RefinementResult*>& others,
+                             double prior_charge_per_parameter) {
   if (!reported.covariance) {
     return;
   }
@@ -600,7 +614,8 @@ void widen_over_other_minima(RefinementResult& reported,
     const double penalty =
         extra_parameters == 0
             ? 0.0
-            : extra_parameters * std::log(static_cast<double>(reported.residual_count));
+            : extra_parameters * (std::log(static_cast<double>(reported.residual_count)) +
+                                  prior_charge_per_parameter);
     const double weight = std::exp(-0.5 * (other->chi2 - reported.chi2 + penalty));
     if (!(weight >= kMinOtherMinimumWeight)) {
       continue;

@@ -660,6 +660,7 @@ void CatalogPipeline::refine_estimate(io::ManeuverReport& report, const TrackOd&
     maneuver::ModelChoiceOptions options;
     options.refine.integrator = propagator.settings();
     options.refine.max_burn_revolutions = config_.max_burn_revolutions;
+    options.radial_thrust_prior_odds = config_.radial_thrust_prior_odds;
     const maneuver::ModelChoice choice = maneuver::choose_maneuver_model(
         propagator.shared_force_model(), prior, posterior, guesses, restarts, options);
     const maneuver::ModelFit& fit = choice.chosen();

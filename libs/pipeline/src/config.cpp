@@ -233,7 +233,8 @@ PipelineConfig parse_pipeline_config(const YAML::Node& node) {
   check_keys(node,
              {"force_model", "false_alarm_probability", "confirm", "pending_timeout_days",
               "history_length", "max_prediction_gap_days", "integrator", "relative_tolerance",
-              "absolute_tolerance", "regimes", "tle", "refine_estimates", "max_burn_revolutions"},
+              "absolute_tolerance", "regimes", "tle", "refine_estimates", "max_burn_revolutions",
+              "radial_thrust_prior_odds"},
              "");
   if (node["force_model"]) {
     const auto text = node["force_model"].as<std::string>();
@@ -269,6 +270,10 @@ PipelineConfig parse_pipeline_config(const YAML::Node& node) {
   if (node["max_burn_revolutions"]) {
     config.max_burn_revolutions =
         positive_number(node["max_burn_revolutions"], "max_burn_revolutions");
+  }
+  if (node["radial_thrust_prior_odds"]) {
+    config.radial_thrust_prior_odds =
+        positive_number(node["radial_thrust_prior_odds"], "radial_thrust_prior_odds");
   }
   if (node["pending_timeout_days"]) {
     config.pending_timeout_s =

@@ -40,6 +40,10 @@ constexpr const char* kSettingsHelp = R"(Settings (YAML file given by --config; 
     history_length: 8             ODs kept per track to check out-of-order ODs
     refine_estimates: true        seed 001 first guesses refined by Ceres, model by BIC;
                                   false: the orbit-intersection impulse alone
+    max_burn_revolutions: 1       the longest finite burn fitted, in revolutions
+    radial_thrust_prior_odds: 0.01
+                                  prior odds that a long burn thrusts radially: 0.01 for
+                                  operated satellites (along T and N), 1: any direction
     regimes: {leo|meo|geo|heo: {od_position_sigma_rtn_m: [R,T,N], od_velocity_sigma_rtn_mps:
               [R,T,N], unmodelled_accel_sigma_rtn_mps2: [R,T,N]}}  OD sigmas for ODs
                                   without covariance; process noise of the prediction

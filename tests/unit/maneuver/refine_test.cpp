@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -660,7 +661,8 @@ TEST(ModelChoice, PrefersOneImpulseWhenItExplainsTheJump) {
 // zero and says so. A burn with a real radial part keeps it. Off, the radial part stays free.
 // Whichever of the two fits loses is another minimum the sigmas are widened over.
 TEST(ModelChoice, HoldsAnInsignificantRadialThrustAtZero) {
-  auto choose = [](const Eigen::Vector3d& accel, bool test, unsigned seed) {
+  auto choose = [](const Eigen::Vector3d& accel, bool test, unsigned seed,
+                   double radial_thrust_prior_odds = 1.0) {
     const ManeuverHypothesis truth = finite_burns({{1000.0, 2800.0, accel}});
     std::mt19937_64 rng(seed);
     const Scenario s = make_scenario(orbit_state(6878e3, 0.9), truth, {5000.0, 8000.0},
@@ -668,6 +670,7 @@ TEST(ModelChoice, HoldsAnInsignificantRadialThrustAtZero) {
     ModelChoiceOptions options;
     options.refine = options_for(s);
     options.radial_thrust_test = test;
+    options.radial_thrust_prior_odds = radial_thrust_prior_odds;
     return choose_maneuver_model(s.force_model, s.before, s.after,
                                  candidate_hypotheses(2400.0, accel * 2800.0, 1400.0), options);
   };
@@ -712,6 +715,33 @@ TEST(ModelChoice, HoldsAnInsignificantRadialThrustAtZero) {
   ASSERT_TRUE(kept.sigmas[0].dv_mps.has_value());
   EXPECT_LT(std::abs(kept.hypothesis.dv_total_mps() - std::hypot(0.056, 0.28)),
             2.0 * *kept.sigmas[0].dv_mps);
+
+  // Under the operators' prior odds of radial thrust (0.01, ModelChoiceOptions::
+  // radial_thrust_prior_odds) the same 3.8 of chi-square is under ln n + 2 ln 100 = 12.1: the
+  // held fit is reported, and the note says what it was charged.
+  const ModelChoice operational = choose(Eigen::Vector3d{2e-5, 1e-4, 0.0}, true, 3, 0.01);
+  ASSERT_EQ(operational.chosen().model, ManeuverModel::LowThrust1);
+  EXPECT_EQ(operational.chosen().refinement.hypothesis.burns[0].dv_rtn_mps.x(), 0.0);
+  const auto& operational_notes = operational.chosen().refinement.hypothesis.notes;
+  EXPECT_TRUE(
+      std::any_of(operational_notes.begin(), operational_notes.end(), [](const std::string& n) {
+        return n.find("radial thrust not significant") != n.npos &&
+               n.find("2 ln(1/prior odds) = 12.10") != n.npos;
+      }));
+  ASSERT_TRUE(operational.chosen().refinement.sigmas[0].dv_mps.has_value());
+  EXPECT_LT(std::abs(operational.chosen().refinement.hypothesis.dv_total_mps() - 0.28),
+            3.0 * *operational.chosen().refinement.sigmas[0].dv_mps);
+}
+
+TEST(ModelChoice, RefusesPriorOddsThatAreNotAPositiveNumber) {
+  ModelChoiceOptions options;
+  for (const double odds : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN(),
+                            std::numeric_limits<double>::infinity()}) {
+    options.radial_thrust_prior_odds = odds;
+    EXPECT_THROW(choose_maneuver_model(nullptr, OrbitDetermination{}, {}, {}, {}, options),
+                 std::invalid_argument)
+        << odds;
+  }
 }
 
 // A long cross-track burn over half a revolution, with a small radial part, whose starting
@@ -911,6 +941,35 @@ TEST(BurnSigmas, WidenWeighsAFitWithMoreParametersByItsBic) {
   widen_over_other_minima(reported, {&richer});
   const double w = std::exp(-0.5 * (-1.0 + std::log(18.0)));
   EXPECT_NEAR(*reported.sigmas[0].start_s, std::sqrt((100.0 + w * 10100.0) / (1.0 + w)), 1e-9);
+
+  // With prior odds 0.2 against the parameter the reported fit holds (radial_thrust_prior_odds):
+  // the charge -2 ln(0.2) joins ln n, and the weight is the prior odds times the BIC's.
+  RefinementResult with_prior = hand_made_impulse(1000.0, {0.0, 3.9, 0.0}, 5.0);
+  with_prior.residual_count = 18;
+  with_prior.degrees_of_freedom = 8;
+  widen_over_other_minima(with_prior, {&richer}, -2.0 * std::log(0.2));
+  const double w_prior = 0.2 * w;
+  EXPECT_NEAR(*with_prior.sigmas[0].start_s,
+              std::sqrt((100.0 + w_prior * 10100.0) / (1.0 + w_prior)), 1e-9);
+  // At the operators' 0.01 the richer fit's weight falls under kMinOtherMinimumWeight's 0.01:
+  // nothing changes.
+  RefinementResult operational = hand_made_impulse(1000.0, {0.0, 3.9, 0.0}, 5.0);
+  operational.residual_count = 18;
+  operational.degrees_of_freedom = 8;
+  widen_over_other_minima(operational, {&richer}, -2.0 * std::log(0.01));
+  EXPECT_DOUBLE_EQ(*operational.sigmas[0].start_s, 10.0);
+  EXPECT_TRUE(operational.hypothesis.notes.empty());
+  // Reported the other way round (the free fit kept, the held one the other minimum), the charge
+  // raises the held fit's weight by the inverse odds.
+  RefinementResult free_kept = hand_made_impulse(900.0, {0.8, 3.9, 0.0}, 4.0);
+  RefinementResult held = hand_made_impulse(1000.0, {0.0, 3.9, 0.0}, 12.0);
+  free_kept.residual_count = held.residual_count = 18;
+  free_kept.degrees_of_freedom = 7;
+  held.degrees_of_freedom = 8;
+  widen_over_other_minima(free_kept, {&held}, -2.0 * std::log(0.2));
+  const double w_held = std::exp(-0.5 * (8.0 - std::log(18.0) + 2.0 * std::log(0.2)));
+  EXPECT_NEAR(*free_kept.sigmas[0].start_s, std::sqrt((100.0 + w_held * 10100.0) / (1.0 + w_held)),
+              1e-9);
 }
 
 // A minimum that differs from the reported one across its dv direction: the reported long burn

@@ -249,7 +249,7 @@ TEST(PipelineConfigYaml, ReadsSettingsAndRejectsUnknownOnes) {
   const auto config = parse_pipeline_config(YAML::Load(
       "force_model: twobody\nfalse_alarm_probability: 1.0e-6\nconfirm: false\n"
       "pending_timeout_days: 2\nhistory_length: 4\nmax_prediction_gap_days: 3\n"
-      "integrator: dop853\nmax_burn_revolutions: 3\n"
+      "integrator: dop853\nmax_burn_revolutions: 3\nradial_thrust_prior_odds: 1\n"
       "regimes:\n  geo:\n    od_position_sigma_rtn_m: [1, 2, 3]\n"
       "    unmodelled_accel_sigma_rtn_mps2: [0, 1.0e-9, 0]\n"
       "tle:\n  false_alarm_probability: 0.01\n  near_earth:\n    semi_major_axis_sigma_m: 15\n"));
@@ -262,6 +262,9 @@ TEST(PipelineConfigYaml, ReadsSettingsAndRejectsUnknownOnes) {
   EXPECT_EQ(config.integrator.method, astro::IntegrationMethod::Dop853);
   EXPECT_DOUBLE_EQ(config.max_burn_revolutions, 3.0);
   EXPECT_DOUBLE_EQ(parse_pipeline_config(YAML::Load("{}")).max_burn_revolutions, 1.0);
+  EXPECT_DOUBLE_EQ(config.radial_thrust_prior_odds, 1.0);
+  EXPECT_DOUBLE_EQ(parse_pipeline_config(YAML::Load("{}")).radial_thrust_prior_odds, 0.01)
+      << "operated satellites by default";
   EXPECT_EQ(parse_pipeline_config(YAML::Load("{}")).integrator.method,
             astro::IntegrationMethod::Automatic);
   EXPECT_EQ(config.test.noise(maneuver::OrbitRegime::Geo).od_position_sigma_rtn_m,
@@ -278,8 +281,8 @@ TEST(PipelineConfigYaml, ReadsSettingsAndRejectsUnknownOnes) {
   for (const char* bad :
        {"position_treshold_m: 3\n", "force_model: nbody\n", "false_alarm_probability: 1.5\n",
         "pending_timeout_days: -1\n", "history_length: 2.5\n", "confirm: maybe\n",
-        "max_burn_revolutions: 0\n", "integrator: rk4\n", "regimes: {lunar: {}}\n",
-        "regimes: {leo: {od_position_sigma_rtn_m: [1, 2]}}\n",
+        "max_burn_revolutions: 0\n", "radial_thrust_prior_odds: 0\n", "integrator: rk4\n",
+        "regimes: {lunar: {}}\n", "regimes: {leo: {od_position_sigma_rtn_m: [1, 2]}}\n",
         "regimes: {leo: {od_position_sigma_rtn_m: [0, 1, 1]}}\n", "tle: {far: 1}\n"}) {
     EXPECT_THROW(parse_pipeline_config(YAML::Load(bad)), std::invalid_argument) << bad;
   }

@@ -467,6 +467,7 @@ TEST(PipelineConfigYaml, TheExampleConfigParsesToTheDefaults) {
   EXPECT_EQ(config.pending_timeout_s, defaults.pending_timeout_s);
   EXPECT_EQ(config.history_length, defaults.history_length);
   EXPECT_EQ(config.max_burn_revolutions, defaults.max_burn_revolutions);
+  EXPECT_EQ(config.radial_thrust_prior_odds, defaults.radial_thrust_prior_odds);
   for (const auto regime : {maneuver::OrbitRegime::Leo, maneuver::OrbitRegime::Meo,
                             maneuver::OrbitRegime::Geo, maneuver::OrbitRegime::Heo}) {
     const auto& a = config.test.noise(regime);

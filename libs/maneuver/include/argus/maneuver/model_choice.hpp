@@ -62,6 +62,20 @@ struct ModelChoiceOptions {
   // Last of the search: a converged lowthrust-1 fit is refitted with its radial thrust held at
   // zero (RefineOptions::radial_thrust), and that fit replaces it when its BIC is no worse.
   bool radial_thrust_test = true;
+  // Prior odds that a long burn thrusts radially at all, against thrust along T and N only (seed
+  // 001's long burns, eqs. (2)-(12)). 1: no preference, the BIC alone decides (the prior for
+  // thrust in any direction). Below 1, a long-burn fit with free radial thrust is charged
+  // 2 ln(1/odds) beyond the BIC's ln n for that parameter, in radial_thrust_test and in its
+  // minimum's weight in the sigmas (widen_over_other_minima): Bayes' rule with a point prior at
+  // zero radial thrust. Why it matters: over an arc of half a revolution a radial thrust trades
+  // against the arc's centre and length (model_choice.cpp), so along-track burns have minima with
+  // a radial part and 10 % more |dv| at chi-square +1, and the BIC alone keeps them at weights of
+  // 0.1-0.4. The operators' records in shared/data/tle-maneuvers (CryoSat-2, Jason-2, SARAL, 313
+  // burns of at least 0.01 m/s, dv in radial, along-track, cross-track) have none with more than
+  // 1.2 % of its dv radial (CryoSat-2 1.15 % median, its thrusters' alignment; Jason-2 and SARAL
+  // 0): for operated satellites the odds are at most 3/313 ~ 0.01 (the rule of three's 95 %
+  // bound on an event not seen in 313 trials), PipelineConfig's default.
+  double radial_thrust_prior_odds = 1.0;
   // The refined impulse is spread into long burns (impulse_spread_restarts: arcs of 0.2-0.5
   // revolution, each held at its duration first, the best two then freed) also when it explains
   // the ODs, if its radial and cross-track parts reach 10 % of its dv and the long burn's fit is
@@ -167,8 +181,12 @@ void rank_model_fits(ModelChoice& choice, const ModelChoiceOptions& options);
 // misses a minimum that differs from it across the dv direction. Minima with w_i < 0.01
 // (chi-square difference above 9.2) or another parameter vector size are left out; nothing
 // changes when none is left or `reported` has no covariance. Each minimum should appear once.
+// `prior_charge_per_parameter`, -2 ln of the prior odds of a parameter the reported fit holds
+// (ModelChoiceOptions::radial_thrust_prior_odds), is added to ln n per extra parameter dk_i (and
+// taken off per parameter fewer).
 void widen_over_other_minima(RefinementResult& reported,
-                             const std::vector<const RefinementResult*>& others);
+                             const std::vector<const RefinementResult*>& others,
+                             double prior_charge_per_parameter = 0.0);
 
 // Widens the chosen fit's |dv| sigmas (choice.fits.front()) over the other models' fits, the last
 // step of choose_maneuver_model, after rank_model_fits: the root mean square deviation of the

@@ -64,6 +64,11 @@ struct PipelineConfig {
   // 001's one-burn arc; raise it for objects that thrust along-track for many revolutions
   // (electric orbit raising).
   double max_burn_revolutions = 1.0;
+  // The prior odds that a long burn thrusts radially (maneuver::ModelChoiceOptions::
+  // radial_thrust_prior_odds; YAML radial_thrust_prior_odds). 0.01: operated satellites thrust
+  // along T and N (none of 313 burns in the operators' records radially, model_choice.hpp); 1 for
+  // a population with thrust in any direction (argus simulate --burn-directions random).
+  double radial_thrust_prior_odds = 0.01;
   // Two ODs of one object at one epoch whose states agree within this are duplicates.
   double duplicate_position_tolerance_m = 1e-3;
   double duplicate_velocity_tolerance_mps = 1e-6;
