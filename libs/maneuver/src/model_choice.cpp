@@ -208,10 +208,10 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
   // along the (duration, dv) valley to 300 s burns, the impulse again. The middle arc is held at
   // every centre, the other two at the centre where it fitted best, and the two best held arcs
   // are freed and kept by the rules of every start. Up to 7 held fits and 2 free ones.
-  std::optional<ManeuverHypothesis> spread_from;  // the impulse the last spread started from
+  std::optional<astro::Epoch> spread_from;  // the epoch of the impulse last spread
   const auto spread_the_impulse = [&] {
     const ManeuverHypothesis impulse = fit_of(ManeuverModel::Impulsive1)->refinement.hypothesis;
-    spread_from = impulse;
+    spread_from = impulse.burns.front().start;
     std::vector<ManeuverHypothesis> centres{impulse};
     if (options.spread_at_other_revolutions) {
       for (ManeuverHypothesis& moved :
@@ -325,8 +325,7 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
     const bool long_burn_better =
         long_burn != choice.fits.end() &&
         long_burn->refinement.chi2 <= impulse->refinement.chi2 - std::log(n_residuals);
-    const bool spread_already =
-        spread_from && spread_from->burns.front().start == refined_impulse.burns.front().start;
+    const bool spread_already = spread_from && *spread_from == refined_impulse.burns.front().start;
     if (off_track && !long_burn_better && !spread_already) {
       spread_the_impulse();
     }
