@@ -390,9 +390,9 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
             "{}): held at zero, thrust along T and N as in seed 001 eqs. (8)-(12); with it "
             "{:.4f} m/s",
             in_plane->refinement.chi2 - long_burn->refinement.chi2,
-            radial_prior_charge > 0.0 ? fmt::format("ln n + 2 ln(1/prior odds) = {:.2f}",
-                                                    std::log(n_residuals) + radial_prior_charge)
-                                      : fmt::format("ln n = {:.2f}", std::log(n_residuals)),
+            radial_prior_charge != 0.0 ? fmt::format("ln n + 2 ln(1/prior odds) = {:.2f}",
+                                                     std::log(n_residuals) + radial_prior_charge)
+                                       : fmt::format("ln n = {:.2f}", std::log(n_residuals)),
             long_burn->refinement.hypothesis.dv_total_mps()));
         not_kept.push_back(std::move(*long_burn));
         *long_burn = std::move(*in_plane);
