@@ -4,17 +4,19 @@
 // Objects 90001..9000N (--burning-objects, default 1) fly near-circular LEO (or GEO: --regime)
 // orbits and make one maneuver each, of the model --burn-model (one impulse by default; two
 // impulses, or one or two long burns, over --burn-span-minutes, all inside one OD gap, which
-// is where argus detect looks for them); the objects after them fly quiet orbits. ODs are
-// sampled at a fixed interval from the truth propagated with the regime's force model (LEO:
-// EGM96 12x12, drag, Sun, Moon; GEO: EGM96 8x8, Sun, Moon, SRP; --force-model overrides),
-// perturbed by Gaussian noise drawn from the covariance each OD reports. --outliers replaces that
-// many ODs of quiet objects by bad ones (displaced by --outlier-offset-m in a random direction).
+// is where argus detect looks for them, or two impulses with ODs between them); the objects after
+// them fly quiet orbits. ODs are sampled at a fixed interval from the truth propagated with the
+// regime's force model (LEO: EGM96 12x12, drag, Sun, Moon; GEO: EGM96 8x8, Sun, Moon, SRP;
+// --force-model overrides), perturbed by Gaussian noise drawn from the covariance each OD
+// reports. --outliers replaces that many ODs of quiet objects by bad ones (displaced by
+// --outlier-offset-m in a random direction).
 // The truth file lists every burn, with "effect_sigma": the burn's effect on the first OD after
 // it, as a Mahalanobis distance against the covariance the detector uses (what a burn "exceeds
 // 5 sigma after one OD gap" means), and every outlier.
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <optional>
@@ -175,12 +177,18 @@ int run_simulate(const SimulateOptions& o) {
         std::sqrt(std::pow(orbit(0, true).position_m.norm(), 3) / astro::constants::kEarthMu_m3s2);
     span_s = o.burn_span_minutes >= 0.0 ? o.burn_span_minutes * 60.0
                                         : std::min(0.5 * period_s, 0.8 * interval_s);
-    if (!(span_s > 0.0) || span_s > interval_s - 2.0 * margin_s) {
-      spdlog::error("--burn-span-minutes {:.1f} does not fit in one OD gap of {:.1f} min",
-                    span_s / 60.0, interval_s / 60.0);
+    // Two impulses may straddle ODs (then the ODs between them see the first alone); a long
+    // burn may not contain one.
+    const bool straddles_ods_allowed = *burn_model == maneuver::ManeuverModel::Impulsive2;
+    if (!(span_s > 0.0) || (span_s > interval_s - 2.0 * margin_s && !straddles_ods_allowed)) {
+      spdlog::error(
+          "--burn-span-minutes {:.1f} does not fit in one OD gap of {:.1f} min (only "
+          "impulsive-2's two impulses may have ODs between them)",
+          span_s / 60.0, interval_s / 60.0);
       return kExitBadInput;
     }
   }
+  const bool span_straddles_ods = span_s > interval_s - 2.0 * margin_s;
   // The burns of --burn-model from `first` over span_s, `dv_rtn` split equally between two:
   // two impulses at the span's ends; long burns over the whole span, or over its first and last
   // quarters (two in-plane arcs half a span apart, the shape of seed 001's eq. (13)).
@@ -215,11 +223,23 @@ int run_simulate(const SimulateOptions& o) {
     }
     return m;
   };
-  // A start moved back, if need be, so that the span ends inside the gap it starts in.
+  // A start moved back, if need be, so that the span ends inside the gap it starts in; a span
+  // that straddles ODs keeps both its impulses a margin away from them.
   auto fitted_in_gap = [&](double start_s) {
     const double gap_start_s = std::floor(start_s / interval_s) * interval_s;
-    return std::max(gap_start_s + margin_s,
-                    std::min(start_s, gap_start_s + interval_s - margin_s - span_s));
+    if (!span_straddles_ods) {
+      return std::max(gap_start_s + margin_s,
+                      std::min(start_s, gap_start_s + interval_s - margin_s - span_s));
+    }
+    double first_s =
+        std::clamp(start_s, gap_start_s + margin_s, gap_start_s + interval_s - margin_s);
+    const double last_offset_s = std::fmod(first_s + span_s, interval_s);
+    if (last_offset_s < margin_s) {
+      first_s += margin_s - last_offset_s;
+    } else if (last_offset_s > interval_s - margin_s) {
+      first_s -= last_offset_s - (interval_s - margin_s);
+    }
+    return first_s;
   };
   std::vector<SimObject> objects;
   const int burning = std::max(o.burning_objects, 0);
@@ -240,7 +260,8 @@ int run_simulate(const SimulateOptions& o) {
         // the end, so that an OD follows to confirm.
         const double fraction = static_cast<double>(k) / static_cast<double>(burning - 1);
         const double dv = o.burn_min_mps * std::pow(o.burn_max_mps / o.burn_min_mps, fraction);
-        const double latest_s = std::max(interval_s, duration_s - 2.0 * interval_s);
+        const double latest_s = std::max(
+            interval_s, duration_s - 2.0 * interval_s - (span_straddles_ods ? span_s : 0.0));
         const double start_s = interval_s + uniform(rng) * (latest_s - interval_s);
         object.maneuver =
             maneuver_from(start.plus_seconds(span_s > 0.0 ? fitted_in_gap(start_s) : start_s),
@@ -273,14 +294,26 @@ int run_simulate(const SimulateOptions& o) {
       bool burned_now = false;
       astro::CartesianState unburned;
       const maneuver::ManeuverHypothesis* m = object.maneuver ? &*object.maneuver : nullptr;
-      if (m != nullptr && object.state.epoch < m->burns.front().start &&
-          m->burns.back().end() <= epoch) {
+      // The burns since the last OD that have ended by this one: all of them, or the first of
+      // two impulses that straddle ODs (the second comes at a later OD).
+      maneuver::ManeuverHypothesis since_last_od;
+      if (m != nullptr) {
+        since_last_od.model = m->model;
+        for (const auto& burn : m->burns) {
+          if (object.state.epoch < burn.start && burn.end() <= epoch) {
+            since_last_od.burns.push_back(burn);
+          }
+        }
+      }
+      if (!since_last_od.burns.empty()) {
         // Through the burns (impulses in the RTN frame of the state at their epoch, long burns
-        // as RTN thrust), as the estimator models them.
+        // as RTN thrust), as the estimator models them. The truth line and the effect are the
+        // first burn's OD's: the jump the detector has to see.
+        burned_now = since_last_od.burns.front().start == m->burns.front().start;
         unburned = propagator.propagate_to(object.state, epoch);
-        object.state = maneuver::propagate_through_maneuver(
-            propagator.shared_force_model(), astro::IntegratorSettings{}, object.state, *m, epoch);
-        burned_now = true;
+        object.state = maneuver::propagate_through_maneuver(propagator.shared_force_model(),
+                                                            astro::IntegratorSettings{},
+                                                            object.state, since_last_od, epoch);
       } else {
         object.state = propagator.propagate_to(object.state, epoch);
       }
@@ -418,8 +451,9 @@ void add_simulate_command(CLI::App& root, int& exit_code) {
                   "span), lowthrust-2 (over its first and last quarters)")
       ->capture_default_str();
   cmd->add_option("--burn-span-minutes", o->burn_span_minutes,
-                  "First burn's start to last burn's end [min], inside one OD gap; default half "
-                  "a revolution or 0.8 of --od-interval-hours, whichever is shorter");
+                  "First burn's start to last burn's end [min], inside one OD gap (impulsive-2: "
+                  "longer spans put ODs between the two impulses); default half a revolution or "
+                  "0.8 of --od-interval-hours, whichever is shorter");
   cmd->add_option("--burn-directions", o->burn_directions,
                   "fixed: every burn along --burn-dv-rtn-mps; random: each burn in its own "
                   "random direction, with its share of the magnitude")
