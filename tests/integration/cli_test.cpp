@@ -305,7 +305,9 @@ TEST_F(DetectScenario, GeoWithSunMoonAndSrpMeetsTheDetectionTargets) {
 // of cases") on argus simulate scenarios through argus detect: the whole pipeline, detection and
 // confirmation included. Every maneuver lies inside one OD gap, so the post ODs follow all its
 // burns and fix only the post-burn orbit (six numbers); what tells the models apart there is in
-// model_choice_validation_test.cpp. Two conditions make a scenario one where the data can tell:
+// model_choice_validation_test.cpp (two impulses with an OD between them:
+// TwoImpulsesWithAnOdBetweenThemAreOneObservedPair below). Two conditions make a scenario one where
+// the data can tell:
 // * burns of 0.5-5 m/s: below that the signature of a long burn or of the second impulse sinks
 //   towards the OD noise (from 0.05 m/s, impulsive-2 with random directions: 7 of 12 right);
 // * two impulses in different directions (--burn-directions random). Two equal along-track
@@ -400,6 +402,51 @@ TEST_F(DetectScenario, TwoBurnAndLowThrustManeuversGetTheirModelInGeo) {
   }
 }
 
+// Two impulses with an OD between them (argus simulate --burn-span-minutes of one OD gap: the
+// second impulse one gap after the first, so exactly one OD sees the first alone). The jump's
+// next OD continues neither orbit, and the pipeline fits both impulses through the three ODs
+// (straddling_impulses.hpp); the OD between makes the split observable, so here, unlike two
+// impulses inside one gap, the total dv is determined and its sigma is checked. Measured when
+// this was written (seeds 11-13 in LEO, 3 h ODs, random directions: 47 of 48 within max(2 sigma,
+// 1 %), rms normalised error 0.98 / 0.92 / 0.98, 48 of 48 right; along T, seeds 11-13: 48 of 48,
+// rms 0.57 / 0.67 / 0.96; GEO, 8 h ODs, seeds 11-16: 95 of 96, rms 0.82 / 0.94 / 1.30 / 1.05 /
+// 0.87 / 0.88; with 12 burns over 4 days, seed 11, 0.66: 12 values' spread has a sampling error
+// of ~0.2). Before, every one of these was a cross-tag event and no report.
+TEST_F(DetectScenario, TwoImpulsesWithAnOdBetweenThemAreOneObservedPair) {
+  struct Case {
+    const char* regime;
+    const char* od_interval_hours;
+    const char* span_minutes;
+    const char* days;
+    int burning;
+    int ods_per_object;
+  };
+  for (const Case c :
+       {Case{"leo", "3", "180", "3", 16, 25}, Case{"geo", "8", "480", "3", 16, 10}}) {
+    const auto score = run_scenario(
+        {"--regime", c.regime, "--days", c.days, "--od-interval-hours", c.od_interval_hours,
+         "--burn-min-mps", "0.5", "--burn-max-mps", "5", "--burn-model", "impulsive-2",
+         "--burn-directions", "random", "--burn-span-minutes", c.span_minutes},
+        c.burning, 2, c.ods_per_object);
+    int cross_tags = 0;
+    for (const auto& e : read_jsonl(dir.path() / "scenario-events.jsonl")) {
+      cross_tags += e["kind"] == "cross-tag" ? 1 : 0;
+    }
+    std::printf(
+        "%s impulsive-2, an OD between the impulses: right model %d of %d detected; dv within "
+        "max(2 sigma, 1 %%) %d, rms normalised error %.2f; %d cross-tags\n",
+        c.regime, score.right_model, score.estimated, score.within, score.rms_normalised_error(),
+        cross_tags);
+    std::fflush(stdout);  // before the next fork of argus, which would repeat the buffer
+    EXPECT_GE(score.strong_detected, 0.95 * score.strong_burns) << c.regime;
+    EXPECT_EQ(cross_tags, 0) << c.regime;
+    EXPECT_GE(score.right_model, 0.8 * score.estimated) << c.regime;
+    EXPECT_GE(score.within, 0.9 * score.estimated) << c.regime;
+    EXPECT_GE(score.rms_normalised_error(), 0.7) << c.regime;
+    EXPECT_LE(score.rms_normalised_error(), 1.5) << c.regime;
+  }
+}
+
 TEST_F(ArgusCli, DetectRejectsBadLinesWithLineNumbersAndGoesOn) {
   const auto input = dir.path() / "bad.jsonl";
   {
@@ -437,7 +484,8 @@ TEST_F(ArgusCli, ExitCodesFollowTheContract) {
                   nullptr, &err),
             2);
   EXPECT_NE(err.find("position_treshold_m"), std::string::npos) << err;
-  // A maneuver model simulate does not know, and a span longer than the OD gap it must fit in.
+  // A maneuver model simulate does not know, and a long burn's span longer than the OD gap it
+  // must fit in (only two impulses may have ODs between them).
   EXPECT_EQ(
       argus({"simulate", "--out", sim.string(), "--burn-model", "impulsive-3"}, nullptr, &err), 2);
   EXPECT_NE(err.find("impulsive-3"), std::string::npos) << err;

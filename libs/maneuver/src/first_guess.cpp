@@ -304,6 +304,26 @@ ManeuverHypothesis first_guess_impulsive1(const astro::Propagator& propagator,
   return h;
 }
 
+ManeuverHypothesis first_guess_straddling_impulses(const astro::Propagator& propagator,
+                                                   const astro::CartesianState& before,
+                                                   const astro::CartesianState& between,
+                                                   const astro::CartesianState& after,
+                                                   const FirstGuessOptions& options) {
+  if (!(before.epoch < between.epoch) || !(between.epoch < after.epoch)) {
+    throw std::invalid_argument(
+        "first_guess_straddling_impulses: the three ODs' epochs must increase");
+  }
+  const ManeuverHypothesis first = first_guess_impulsive1(propagator, before, between, options);
+  const ManeuverHypothesis second = first_guess_impulsive1(propagator, between, after, options);
+  ManeuverHypothesis h;
+  h.model = ManeuverModel::Impulsive2;
+  h.burns = {first.burns.front(), second.burns.front()};
+  h.method = std::string(kOrbitIntersectionMethod) + " of each OD pair, an OD between the impulses";
+  h.notes.push_back(fmt::format("first impulse: {}; second impulse: {}", first.notes.front(),
+                                second.notes.front()));
+  return h;
+}
+
 ManeuverHypothesis first_guess_impulsive2(const ReferenceArc& arc,
                                           const astro::CartesianState& after,
                                           const FirstGuessOptions& options) {

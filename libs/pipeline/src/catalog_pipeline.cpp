@@ -13,9 +13,11 @@
 #include "argus/io/json_writer.hpp"
 #include "argus/io/report_jsonl.hpp"
 #include "argus/io/state_jsonl.hpp"
+#include "argus/maneuver/chi_square.hpp"
 #include "argus/maneuver/first_guess.hpp"
 #include "argus/maneuver/model_choice.hpp"
 #include "argus/maneuver/single_impulse.hpp"
+#include "argus/maneuver/straddling_impulses.hpp"
 #include "argus/maneuver/tle_delta_v.hpp"
 #include "argus/pipeline/validate.hpp"
 #include "frame_conversion.hpp"
@@ -630,7 +632,8 @@ io::ManeuverReport CatalogPipeline::estimate_maneuver(const TrackOd& before, con
 }
 
 void CatalogPipeline::refine_estimate(io::ManeuverReport& report, const TrackOd& before,
-                                      const std::vector<const TrackOd*>& after) const {
+                                      const std::vector<const TrackOd*>& after,
+                                      BurnPlacement placement) const {
   if (!config_.refine_estimates || after.empty()) {
     return;
   }
@@ -651,16 +654,27 @@ void CatalogPipeline::refine_estimate(io::ManeuverReport& report, const TrackOd&
     for (const TrackOd* od : after) {
       posterior.push_back({od->od.state, detector_.od_covariance(sample_of(od->od))});
     }
-    // First guesses from the pair the detector saw (seed 001 works on two states), and more
-    // starting points for long burns; the refinement then uses every post-maneuver OD.
-    const auto guesses =
-        maneuver::first_guesses(propagator, before.od.state, after.front()->od.state);
-    const auto restarts =
-        maneuver::lowthrust1_restarts(guesses, before.od.state, after.front()->od.state);
     maneuver::ModelChoiceOptions options;
     options.refine.integrator = propagator.settings();
     options.refine.max_burn_revolutions = config_.max_burn_revolutions;
     options.radial_thrust_prior_odds = config_.radial_thrust_prior_odds;
+    std::vector<maneuver::ManeuverHypothesis> guesses;
+    std::vector<maneuver::ManeuverHypothesis> restarts;
+    if (placement == BurnPlacement::StraddlingFirstPostOd) {
+      // One impulse in each OD gap; the OD between them makes their split observable.
+      if (after.size() < 2) {
+        throw std::invalid_argument("two impulses about an OD need the OD after them too");
+      }
+      guesses =
+          maneuver::straddling_impulse_starts(propagator.shared_force_model(), propagator, prior,
+                                              posterior[0], posterior[1], options.refine);
+      options.refine.burns_before_first_post_od = false;
+    } else {
+      // First guesses from the pair the detector saw (seed 001 works on two states), and more
+      // starting points for long burns; the refinement then uses every post-maneuver OD.
+      guesses = maneuver::first_guesses(propagator, before.od.state, after.front()->od.state);
+      restarts = maneuver::lowthrust1_restarts(guesses, before.od.state, after.front()->od.state);
+    }
     const maneuver::ModelChoice choice = maneuver::choose_maneuver_model(
         propagator.shared_force_model(), prior, posterior, guesses, restarts, options);
     const maneuver::ModelFit& fit = choice.chosen();
@@ -679,6 +693,9 @@ void CatalogPipeline::refine_estimate(io::ManeuverReport& report, const TrackOd&
     notes.insert(notes.end(), refined.hypothesis.notes.begin(), refined.hypothesis.notes.end());
     estimation["refined"] = true;
     estimation["post_ods"] = after.size();
+    if (placement == BurnPlacement::StraddlingFirstPostOd) {
+      estimation["od_between_impulses"] = after.front()->od.state.epoch.to_utc_iso(6);
+    }
     estimation["status"] = std::string(maneuver::to_string(refined.status));
     estimation["bic"] = fit.bic;
     estimation["degrees_of_freedom"] = refined.degrees_of_freedom;
@@ -694,8 +711,9 @@ void CatalogPipeline::refine_estimate(io::ManeuverReport& report, const TrackOd&
 }
 
 void CatalogPipeline::finish_estimate(io::ManeuverReport& report, const TrackOd& before,
-                                      const std::vector<const TrackOd*>& after) const {
-  refine_estimate(report, before, after);
+                                      const std::vector<const TrackOd*>& after,
+                                      BurnPlacement placement) const {
+  refine_estimate(report, before, after, placement);
   if (report.post_state.frame != astro::Frame::GCRF || after.empty()) {
     return;
   }
@@ -712,6 +730,20 @@ void CatalogPipeline::finish_estimate(io::ManeuverReport& report, const TrackOd&
     report.extensions["reentry"] = {
         {"error", std::string("reentry prediction failed: ") + e.what()}};
   }
+}
+
+bool CatalogPipeline::explains_its_ods(const io::ManeuverReport& report) const {
+  const auto estimation = report.extensions.find("estimation");
+  // A fit at its iteration limit counts by its chi-square: the question is whether the two
+  // impulses explain the ODs, and an along-track impulse's epoch is a flat valley (its 1-sigma
+  // ~10 min in LEO) along which Ceres may still be creeping.
+  if (estimation == report.extensions.end() || !estimation->value("refined", false) ||
+      estimation->value("status", std::string()) == "failed") {
+    return false;
+  }
+  const int dof = estimation->value("degrees_of_freedom", 0);
+  return dof > 0 && report.fit.chi2_after <= maneuver::chi_square_quantile_upper(
+                                                 config_.test.false_alarm_probability, dof);
 }
 
 StepResult CatalogPipeline::compare_with_track(Track& track, TrackOd od) {
@@ -967,9 +999,28 @@ StepResult CatalogPipeline::resolve_pending(Track& track, TrackOd od) {
       advance_head(track, std::move(pending.jump));
       track.pending = PendingJump{std::move(od), std::move(next_report)};
     }
+  } else if (std::optional<io::ManeuverReport> pair =
+                 !tle_pair && !continues_old ? two_impulses_about(old_head, pending, od)
+                                             : std::nullopt) {
+    // The object burned again after the jump OD: one fit of two impulses, the jump OD between
+    // them, explains the three ODs (argus simulate, LEO, two impulses 3 h apart with ODs every
+    // 3 h: 16 of 16 cross-tags, and no maneuver, before this). The OD between makes the split
+    // observable, which post ODs after both impulses cannot.
+    post_jump.verdict = "maneuver-second-impulse";
+    old_track.verdict = "not-continued";
+    pair->confirmed = true;
+    pair->extensions["detection"]["confirmation"] = {
+        {"status", "confirmed-second-impulse"},
+        {"by_epoch", od.od.state.epoch.to_utc_iso(6)},
+        {"by_origin", od.origin},
+        {"distance", post_jump.test.distance},
+        {"old_track_distance", old_track.test.distance}};
+    result.reports.push_back(std::move(*pair));
+    advance_head(track, std::move(pending.jump));
+    advance_head(track, std::move(od));
   } else {
-    // Neither orbit explains the next OD: the ODs are not of one object (cross-tag), or the
-    // object moved again. The track restarts at the new OD.
+    // Neither orbit explains the next OD, nor two impulses about the jump OD: the ODs are not of
+    // one object (cross-tag), or the object moved again. The track restarts at the new OD.
     post_jump.verdict = "cross-tag";
     old_track.verdict = "cross-tag";
     result.events.push_back(make_event(
@@ -987,6 +1038,21 @@ StepResult CatalogPipeline::resolve_pending(Track& track, TrackOd od) {
   result.decisions.push_back(std::move(post_jump));
   result.updated_track = track;
   return result;
+}
+
+std::optional<io::ManeuverReport> CatalogPipeline::two_impulses_about(const TrackOd& before,
+                                                                      const PendingJump& pending,
+                                                                      const TrackOd& next) const {
+  if (!config_.refine_estimates) {
+    return std::nullopt;
+  }
+  io::ManeuverReport report = pending.report;
+  finish_estimate(report, before, {&pending.jump, &next}, BurnPlacement::StraddlingFirstPostOd);
+  if (!explains_its_ods(report)) {
+    return std::nullopt;
+  }
+  report.detected_after = next.od.state.epoch;  // the second impulse came after the jump OD
+  return report;
 }
 
 void CatalogPipeline::report_unconfirmed(Track& track, const std::string& why, StepResult& result) {

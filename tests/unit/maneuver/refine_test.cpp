@@ -11,10 +11,14 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <stdexcept>
 
 #include "argus/astro/constants.hpp"
 #include "argus/astro/elements.hpp"
+#include "argus/maneuver/chi_square.hpp"
+#include "argus/maneuver/first_guess.hpp"
 #include "argus/maneuver/model_choice.hpp"
+#include "argus/maneuver/straddling_impulses.hpp"
 
 namespace argus::maneuver {
 namespace {
@@ -616,6 +620,65 @@ TEST(ModelChoice, AnOdBetweenTheBurnsMakesTheirSplitObservable) {
     EXPECT_LT((burns[i].dv_rtn_mps - truth.burns[i].dv_rtn_mps).norm(),
               5e-4 * truth.burns[i].dv_rtn_mps.norm());
   }
+}
+
+// straddling_impulse_starts: two impulses with an OD between them, the first mostly radial (as
+// in argus simulate's case, 0.70 m/s radial of 0.73), seen by noisy ODs. Each start is an
+// impulsive-2 pair with one impulse in each OD gap; the gap-by-gap start lies near the truth,
+// and the refinement from the starts recovers both impulses, with sigmas that cover them.
+TEST(StraddlingImpulses, StartsOneImpulseInEachOdGapAndRecoverBoth) {
+  const ManeuverHypothesis truth =
+      impulses({{1500.0, {-0.70, 0.20, -0.05}}, {4300.0, {-0.37, 0.56, -0.29}}});
+  std::mt19937_64 rng(7);
+  const Scenario s = make_scenario(orbit_state(6878e3, 0.9), truth, {3000.0, 6500.0},
+                                   od_covariance(10.0, 0.01), &rng);
+  const astro::Propagator propagator(s.force_model, s.settings);
+  const std::vector<ManeuverHypothesis> starts = straddling_impulse_starts(
+      s.force_model, propagator, s.before, s.after[0], s.after[1], options_for(s));
+  ASSERT_EQ(starts.size(), 2u);
+  for (const ManeuverHypothesis& start : starts) {
+    ASSERT_EQ(start.model, ManeuverModel::Impulsive2);
+    ASSERT_EQ(start.burns.size(), 2u);
+    EXPECT_LT(start.burns[0].start, s.after[0].state.epoch) << start.method;
+    EXPECT_GT(start.burns[1].start, s.after[0].state.epoch) << start.method;
+  }
+  // A start, in the truth's basin: each gap's fit has only its end OD (the second impulse's
+  // prior is the noisy OD between, 1 cm/s per axis), so its dv is off by up to ~0.1 m/s here.
+  const ManeuverHypothesis& gap_by_gap = starts[1];
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_NEAR(gap_by_gap.burns[i].start.seconds_since(truth.burns[i].start), 0.0, 120.0) << i;
+    EXPECT_LT((gap_by_gap.burns[i].dv_rtn_mps - truth.burns[i].dv_rtn_mps).norm(), 0.2) << i;
+  }
+  ModelChoiceOptions options;
+  options.refine = options_for(s);
+  options.refine.burns_before_first_post_od = false;
+  const ModelChoice choice =
+      choose_maneuver_model(s.force_model, s.before, s.after, starts, {}, options);
+  const RefinementResult& best = choice.chosen().refinement;
+  ASSERT_EQ(choice.chosen().model, ManeuverModel::Impulsive2);
+  EXPECT_FALSE(best.underdetermined);
+  EXPECT_EQ(best.degrees_of_freedom, 4);
+  EXPECT_LT(best.chi2, chi_square_quantile_upper(1e-3, 4));
+  ASSERT_EQ(best.sigmas.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    ASSERT_TRUE(best.sigmas[i].dv_mps.has_value());
+    EXPECT_LT(
+        std::abs(best.hypothesis.burns[i].dv_rtn_mps.norm() - truth.burns[i].dv_rtn_mps.norm()),
+        4.0 * *best.sigmas[i].dv_mps)
+        << i;
+  }
+}
+
+TEST(StraddlingImpulses, RefusesEpochsOutOfOrder) {
+  const Scenario s = make_scenario(orbit_state(6878e3, 0.9), impulses({{1500.0, {0.0, 0.5, 0.0}}}),
+                                   {3000.0, 6500.0}, od_covariance(10.0, 0.01), nullptr);
+  const astro::Propagator propagator(s.force_model, s.settings);
+  EXPECT_THROW(first_guess_straddling_impulses(propagator, s.before.state, s.after[1].state,
+                                               s.after[0].state),
+               std::invalid_argument);
+  EXPECT_THROW(straddling_impulse_starts(s.force_model, propagator, s.before, s.before, s.after[1],
+                                         options_for(s)),
+               std::invalid_argument);
 }
 
 TEST(ModelChoice, PicksOneLowThrustBurnForALongBurn) {

@@ -134,6 +134,51 @@ TEST_F(Confirmation, NextOdOnNeitherOrbitIsACrossTag) {
   EXPECT_FALSE(pipeline.track("3")->pending);
 }
 
+// Two impulses with the jump OD between them: the next OD continues neither orbit, and one fit
+// of both impulses through the three ODs explains it. Reported as one confirmed impulsive-2
+// maneuver spanning both OD gaps, each impulse recovered (the OD between makes the split
+// observable), the track going on from the next OD.
+TEST_F(Confirmation, NextOdAfterASecondImpulseConfirmsBothImpulses) {
+  const Eigen::Vector3d second_dv_rtn_mps{0.1, 0.2, -0.4};
+  const auto twice_burned_at = [&](double t_s) {
+    auto at_burn = burned_at(14 * kHour);
+    const Eigen::Matrix3d to_rtn = astro::rtn_frame(at_burn.position_m, at_burn.velocity_mps);
+    at_burn.velocity_mps += to_rtn.transpose() * second_dv_rtn_mps;
+    return truth.propagate_to(at_burn, start.epoch.plus_seconds(t_s));
+  };
+  CatalogPipeline pipeline(config);
+  pipeline.ingest(od("6", at(0)), "f:1");
+  pipeline.ingest(od("6", at(6 * kHour)), "f:2");
+  EXPECT_TRUE(pipeline.ingest(od("6", burned_at(12 * kHour)), "f:3").reports.empty());
+  const auto step = pipeline.ingest(od("6", twice_burned_at(18 * kHour)), "f:4");
+  EXPECT_TRUE(step.events.empty()) << step.events.front().detail;
+  ASSERT_EQ(step.reports.size(), 1u);
+  const io::ManeuverReport& report = step.reports[0];
+  EXPECT_TRUE(report.confirmed);
+  EXPECT_EQ(report.model, "impulsive-2");
+  EXPECT_EQ(report.extensions["detection"]["confirmation"]["status"], "confirmed-second-impulse");
+  EXPECT_EQ(report.extensions["estimation"]["od_between_impulses"],
+            at(12 * kHour).epoch.to_utc_iso(6));
+  EXPECT_EQ(report.detected_before, at(6 * kHour).epoch);
+  EXPECT_EQ(report.detected_after, at(18 * kHour).epoch);
+  EXPECT_EQ(report.report_id, make_report_id("6", at(6 * kHour).epoch, at(12 * kHour).epoch));
+  ASSERT_EQ(report.burns.size(), 2u);
+  // An along-track impulse's epoch is fixed only to the OD noise's valley (minutes); the second
+  // impulse, mostly cross-track, to seconds.
+  EXPECT_NEAR(report.burns[0].start.seconds_since(start.epoch), 8 * kHour, 600.0);
+  EXPECT_NEAR(report.burns[0].dv_rtn_mps.norm(), 0.5, 0.01);
+  EXPECT_NEAR(report.burns[1].start.seconds_since(start.epoch), 14 * kHour, 30.0);
+  EXPECT_LT((report.burns[1].dv_rtn_mps - second_dv_rtn_mps).norm(), 0.01)
+      << report.burns[1].dv_rtn_mps.transpose();
+  EXPECT_EQ(step.decisions.back().verdict, "maneuver-second-impulse");
+  EXPECT_EQ(pipeline.track("6")->last_od.state.epoch, at(18 * kHour).epoch);
+  EXPECT_FALSE(pipeline.track("6")->pending);
+  // And the track goes on from the twice-burned orbit.
+  const auto after = pipeline.ingest(od("6", twice_burned_at(24 * kHour)), "f:5");
+  ASSERT_EQ(after.decisions.size(), 1u);
+  EXPECT_EQ(after.decisions[0].verdict, "consistent");
+}
+
 TEST_F(Confirmation, PendingJumpsAreReportedUnconfirmedAtTimeoutAndAtEndOfInput) {
   config.pending_timeout_s = 24 * kHour;
   // The subject is when a pending jump is reported, not its estimate: the first guess alone

@@ -244,6 +244,18 @@ std::vector<ManeuverHypothesis> first_guesses(const astro::Propagator& propagato
                                               const astro::CartesianState& after,
                                               const FirstGuessOptions& options = {});
 
+// Two impulses with an OD between them: `between` was made after the first and before the
+// second. Each OD pair (before -> between, between -> after) holds one impulse, so each gets its
+// own impulsive-1 guess, and the two make one impulsive-2 hypothesis. For a refinement with
+// RefineOptions::burns_before_first_post_od false, where the OD between the impulses makes their
+// split observable (seed 001's two-impulse sweep, eq. (1), assumes it is not). Throws
+// std::invalid_argument unless the epochs increase.
+ManeuverHypothesis first_guess_straddling_impulses(const astro::Propagator& propagator,
+                                                   const astro::CartesianState& before,
+                                                   const astro::CartesianState& between,
+                                                   const astro::CartesianState& after,
+                                                   const FirstGuessOptions& options = {});
+
 // More starting points for the lowthrust-1 refinement, beside seed 001's guess among `guesses`
 // (first_guesses' output): the refinement from that guess alone ends in another basin for a
 // quarter to a half of simulated long burns (tests/validation/model_choice_validation_test.cpp):

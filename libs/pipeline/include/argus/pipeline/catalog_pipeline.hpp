@@ -9,13 +9,15 @@
 // Confirmation (PipelineConfig::confirm, the default): a jump is held as *pending* until the
 // object's next OD. If that OD continues the post-jump orbit, the jump was a maneuver (reported,
 // confirmed); if it continues the old track, the jump OD was an outlier (TrackEvent "outlier",
-// the track goes on from the old orbit); if neither, the pair is a cross-tag or the track is lost
-// (TrackEvent "cross-tag", the track restarts at the new OD). TLE tracks read "neither" as the
-// orbit moving on (a first set fitted across the burn, or the next burn of a campaign): the
-// pending jump is reported as a maneuver (status "confirmed-old-orbit-left") and the new set's
-// jump is held pending in turn. A pending jump whose object sends
-// no OD within pending_timeout_s (flush_expired), or that is still pending when an offline input
-// ends (finish), is reported as an unconfirmed maneuver (confirmed = false): never dropped.
+// the track goes on from the old orbit); if neither, the object burned again before that OD (two
+// impulses with the jump OD between them, when one fit of both through the three ODs explains
+// them: reported confirmed, status "confirmed-second-impulse"), or the pair is a cross-tag or the
+// track is lost (TrackEvent "cross-tag", the track restarts at the new OD). TLE tracks read
+// "neither" as the orbit moving on (a first set fitted across the burn, or the next burn of a
+// campaign): the pending jump is reported as a maneuver (status "confirmed-old-orbit-left") and the
+// new set's jump is held pending in turn. A pending jump whose object sends no OD within
+// pending_timeout_s (flush_expired), or that is still pending when an offline input ends (finish),
+// is reported as an unconfirmed maneuver (confirmed = false): never dropped.
 #include <cstdint>
 #include <deque>
 #include <map>
@@ -73,8 +75,9 @@ struct Decision {
   std::string comparison = "track";
   maneuver::JumpTestResult test;               // both paths fill it (TLE: distance^2 as chi2)
   std::optional<maneuver::TleJumpResult> tle;  // the TLE path's details
-  // "consistent" | "jump-pending" | "jump" (no-confirm) | "maneuver-confirmed" | "outlier" |
-  // "cross-tag" | "not-continued" | "out-of-order-consistent" | "out-of-order-inconsistent"
+  // "consistent" | "jump-pending" | "jump" (no-confirm) | "maneuver-confirmed" |
+  // "maneuver-second-impulse" (the next OD after a second impulse) | "outlier" | "cross-tag" |
+  // "not-continued" | "out-of-order-consistent" | "out-of-order-inconsistent"
   std::string verdict;
 };
 
@@ -137,13 +140,29 @@ class CatalogPipeline {
   // report's model, burns, fit, alternatives and post state, and records how in its
   // "estimation" block; a failed refinement keeps the provisional estimate and says why. TLE
   // pairs keep the provisional estimate (TLEs carry no covariance to weigh a fit with).
+  // With BurnPlacement::StraddlingFirstPostOd (`after` holds the jump OD and the next one), the
+  // hypothesis is two impulses with the jump OD between them (first_guess_straddling_impulses),
+  // the only model fitted.
+  enum class BurnPlacement { BeforeFirstPostOd, StraddlingFirstPostOd };
   void refine_estimate(io::ManeuverReport& report, const TrackOd& before,
-                       const std::vector<const TrackOd*>& after) const;
+                       const std::vector<const TrackOd*>& after,
+                       BurnPlacement placement = BurnPlacement::BeforeFirstPostOd) const;
   // refine_estimate, then, when the post-maneuver orbit's perigee is below the entry interface
   // (a de-orbit, a failed raise), the report's "reentry" block: seed 000's prediction of where
   // and when the object comes down (libs/entry reentry_prediction.hpp).
   void finish_estimate(io::ManeuverReport& report, const TrackOd& before,
-                       const std::vector<const TrackOd*>& after) const;
+                       const std::vector<const TrackOd*>& after,
+                       BurnPlacement placement = BurnPlacement::BeforeFirstPostOd) const;
+  // Whether a report refined with BurnPlacement::StraddlingFirstPostOd explains its ODs: a fit
+  // (converged or at its iteration limit) whose chi-square is under the jump test's quantile (its
+  // false-alarm probability) for the fit's degrees of freedom.
+  bool explains_its_ods(const io::ManeuverReport& report) const;
+  // The pending jump's report refined as two impulses about its jump OD, the second before
+  // `next` (BurnPlacement::StraddlingFirstPostOd), when that fit explains the three ODs; none
+  // otherwise, or when estimates are not refined.
+  std::optional<io::ManeuverReport> two_impulses_about(const TrackOd& before,
+                                                       const PendingJump& pending,
+                                                       const TrackOd& next) const;
 
   // The epoch (TAI ns) of the track's pending jump OD, if it has one.
   static std::optional<std::int64_t> pending_epoch_tai_ns(const Track& track);
