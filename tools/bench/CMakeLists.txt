@@ -19,7 +19,8 @@ argus_add_benchmark(propagation_bench LIBS argus::astro)
 # run both with sgp4_compare.sh).
 argus_add_benchmark(sgp4_bench LIBS argus::astro argus::io)
 # Maneuver estimation: analytic first guess and Ceres refinement time per maneuver (issue 5).
-argus_add_benchmark(estimation_bench LIBS argus::maneuver)
+# argus::pipeline for PipelineConfig's defaults: the pipeline path runs with the daemon's settings.
+argus_add_benchmark(estimation_bench LIBS argus::maneuver argus::pipeline)
 # Jump detection: OD pairs and TLE pairs tested per second, detection curve (issue 4).
 argus_add_benchmark(detection_bench LIBS argus::pipeline argus::maneuver argus::io)
 # Atmospheric entry: analytic against numeric time per trajectory (issue 8).

@@ -22,6 +22,7 @@
 #include "argus/maneuver/first_guess.hpp"
 #include "argus/maneuver/model_choice.hpp"
 #include "argus/maneuver/refine.hpp"
+#include "argus/pipeline/config.hpp"
 
 namespace {
 
@@ -225,7 +226,7 @@ void BM_PipelineEstimation(benchmark::State& state) {
   const argus::astro::Propagator propagator(model);
   argus::maneuver::ModelChoiceOptions options;
   options.refine.integrator = propagator.settings();
-  options.radial_thrust_prior_odds = 0.01;  // PipelineConfig's default
+  options.radial_thrust_prior_odds = argus::pipeline::PipelineConfig{}.radial_thrust_prior_odds;
   timed_loop(state, [&](std::size_t i) {
     const Case& k = cases[i % cases.size()];
     const auto guesses =
