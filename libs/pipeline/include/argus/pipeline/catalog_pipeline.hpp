@@ -141,8 +141,8 @@ class CatalogPipeline {
   // "estimation" block; a failed refinement keeps the provisional estimate and says why. TLE
   // pairs keep the provisional estimate (TLEs carry no covariance to weigh a fit with).
   // With BurnPlacement::StraddlingFirstPostOd (`after` holds the jump OD and the next one), the
-  // hypothesis is two impulses with the jump OD between them (first_guess_straddling_impulses),
-  // the only model fitted.
+  // hypothesis is two impulses with the jump OD between them, the only model fitted, from
+  // maneuver::straddling_impulse_starts.
   enum class BurnPlacement { BeforeFirstPostOd, StraddlingFirstPostOd };
   void refine_estimate(io::ManeuverReport& report, const TrackOd& before,
                        const std::vector<const TrackOd*>& after,
