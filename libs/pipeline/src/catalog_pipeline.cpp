@@ -905,6 +905,19 @@ astro::Epoch settling_window_start(const PendingJump& pending) {
   return pending.jump.od.state.epoch;
 }
 
+// A pending report confirmed by the OD `by`: `status` and the two tests' distances, in the report's
+// detection.confirmation.
+void mark_confirmed(io::ManeuverReport& report, const std::string& status, const TrackOd& by,
+                    const Decision& post_jump, const Decision& old_track) {
+  report.confirmed = true;
+  report.extensions["detection"]["confirmation"] = {
+      {"status", status},
+      {"by_epoch", by.od.state.epoch.to_utc_iso(6)},
+      {"by_origin", by.origin},
+      {"distance", post_jump.test.distance},
+      {"old_track_distance", old_track.test.distance}};
+}
+
 }  // namespace
 
 StepResult CatalogPipeline::resolve_pending(Track& track, TrackOd od) {
@@ -929,13 +942,7 @@ StepResult CatalogPipeline::resolve_pending(Track& track, TrackOd od) {
     old_track.verdict = "not-continued";
     io::ManeuverReport report = std::move(pending.report);
     finish_estimate(report, old_head, {&pending.jump, &od});
-    report.confirmed = true;
-    report.extensions["detection"]["confirmation"] = {
-        {"status", "confirmed"},
-        {"by_epoch", od.od.state.epoch.to_utc_iso(6)},
-        {"by_origin", od.origin},
-        {"distance", post_jump.test.distance},
-        {"old_track_distance", old_track.test.distance}};
+    mark_confirmed(report, "confirmed", od, post_jump, old_track);
     result.reports.push_back(std::move(report));
     advance_head(track, std::move(pending.jump));
     advance_head(track, std::move(od));
@@ -983,13 +990,7 @@ StepResult CatalogPipeline::resolve_pending(Track& track, TrackOd od) {
     post_jump.verdict = continues_old ? "maneuver-returned" : "jump-pending";
     io::ManeuverReport report = std::move(pending.report);
     finish_estimate(report, old_head, {&pending.jump});
-    report.confirmed = true;
-    report.extensions["detection"]["confirmation"] = {
-        {"status", "confirmed-old-orbit-left"},
-        {"by_epoch", od.od.state.epoch.to_utc_iso(6)},
-        {"by_origin", od.origin},
-        {"distance", post_jump.test.distance},
-        {"old_track_distance", old_track.test.distance}};
+    mark_confirmed(report, "confirmed-old-orbit-left", od, post_jump, old_track);
     result.reports.push_back(std::move(report));
     if (continues_old) {
       advance_head(track, std::move(pending.jump));
@@ -1008,13 +1009,7 @@ StepResult CatalogPipeline::resolve_pending(Track& track, TrackOd od) {
     // observable, which post ODs after both impulses cannot.
     post_jump.verdict = "maneuver-second-impulse";
     old_track.verdict = "not-continued";
-    pair->confirmed = true;
-    pair->extensions["detection"]["confirmation"] = {
-        {"status", "confirmed-second-impulse"},
-        {"by_epoch", od.od.state.epoch.to_utc_iso(6)},
-        {"by_origin", od.origin},
-        {"distance", post_jump.test.distance},
-        {"old_track_distance", old_track.test.distance}};
+    mark_confirmed(*pair, "confirmed-second-impulse", od, post_jump, old_track);
     result.reports.push_back(std::move(*pair));
     advance_head(track, std::move(pending.jump));
     advance_head(track, std::move(od));
