@@ -711,9 +711,13 @@ void CatalogPipeline::refine_estimate(io::ManeuverReport& report, const TrackOd&
 }
 
 void CatalogPipeline::finish_estimate(io::ManeuverReport& report, const TrackOd& before,
-                                      const std::vector<const TrackOd*>& after,
-                                      BurnPlacement placement) const {
-  refine_estimate(report, before, after, placement);
+                                      const std::vector<const TrackOd*>& after) const {
+  refine_estimate(report, before, after);
+  add_reentry_prediction(report, after);
+}
+
+void CatalogPipeline::add_reentry_prediction(io::ManeuverReport& report,
+                                             const std::vector<const TrackOd*>& after) const {
   if (report.post_state.frame != astro::Frame::GCRF || after.empty()) {
     return;
   }
@@ -1042,10 +1046,12 @@ std::optional<io::ManeuverReport> CatalogPipeline::two_impulses_about(const Trac
     return std::nullopt;
   }
   io::ManeuverReport report = pending.report;
-  finish_estimate(report, before, {&pending.jump, &next}, BurnPlacement::StraddlingFirstPostOd);
+  const std::vector<const TrackOd*> after{&pending.jump, &next};
+  refine_estimate(report, before, after, BurnPlacement::StraddlingFirstPostOd);
   if (!explains_its_ods(report)) {
-    return std::nullopt;
+    return std::nullopt;  // a cross-tag: no entry prediction for a fit that is not the orbit
   }
+  add_reentry_prediction(report, after);
   report.detected_after = next.od.state.epoch;  // the second impulse came after the jump OD
   return report;
 }

@@ -147,12 +147,14 @@ class CatalogPipeline {
   void refine_estimate(io::ManeuverReport& report, const TrackOd& before,
                        const std::vector<const TrackOd*>& after,
                        BurnPlacement placement = BurnPlacement::BeforeFirstPostOd) const;
-  // refine_estimate, then, when the post-maneuver orbit's perigee is below the entry interface
-  // (a de-orbit, a failed raise), the report's "reentry" block: seed 000's prediction of where
-  // and when the object comes down (libs/entry reentry_prediction.hpp).
+  // refine_estimate, then add_reentry_prediction.
   void finish_estimate(io::ManeuverReport& report, const TrackOd& before,
-                       const std::vector<const TrackOd*>& after,
-                       BurnPlacement placement = BurnPlacement::BeforeFirstPostOd) const;
+                       const std::vector<const TrackOd*>& after) const;
+  // When the report's post-maneuver orbit has its perigee below the entry interface (a de-orbit,
+  // a failed raise), its "reentry" block: seed 000's prediction of where and when the object
+  // comes down (libs/entry reentry_prediction.hpp), with the drag of the last OD in `after`.
+  void add_reentry_prediction(io::ManeuverReport& report,
+                              const std::vector<const TrackOd*>& after) const;
   // Whether a report refined with BurnPlacement::StraddlingFirstPostOd explains its ODs: a fit
   // (converged or at its iteration limit) whose chi-square is under the jump test's quantile (its
   // false-alarm probability) for the fit's degrees of freedom.
