@@ -2,6 +2,13 @@
 
 # Warnings are errors for Argus's own code (never for generated or third-party code).
 set(ARGUS_WARNINGS -Wall -Wextra -Werror -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(ARGUS_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC's -Wmaybe-uninitialized is flow-sensitive, and the sanitizers' instrumentation at -O1
+  # (the dev preset) hides the initialisation from it: GCC 12 flagged the Eigen vector inside a
+  # std::optional that io::Burn's sigmas hold, a false positive the release build (-O2, no
+  # sanitizer) does not see. The release build, which CI runs first, keeps the warning.
+  list(APPEND ARGUS_WARNINGS -Wno-maybe-uninitialized)
+endif()
 
 if(ARGUS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

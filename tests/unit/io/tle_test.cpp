@@ -203,7 +203,8 @@ TEST(TleFile, HistoryFileWithThousandsOfSetsAndErrorsWithLineNumbers) {
   std::size_t line = 0;
   std::size_t bad_checksum_line = 0, missing_line = 0;
   for (int i = 0; i < kSets; ++i) {
-    char epoch[16];
+    // Room for any int in both fields: GCC at -O1 (the sanitizer build) cannot bound them.
+    char epoch[32];
     std::snprintf(epoch, sizeof epoch, "%03d.%08d", 1 + i / 20, (i % 20) * 5000000);
     char set_number[8];
     std::snprintf(set_number, sizeof set_number, "%4d", i % 10000);
