@@ -402,48 +402,54 @@ TEST_F(DetectScenario, TwoBurnAndLowThrustManeuversGetTheirModelInGeo) {
   }
 }
 
-// Two impulses with an OD between them (argus simulate --burn-span-minutes of one OD gap: the
-// second impulse one gap after the first, so exactly one OD sees the first alone). The jump's
-// next OD continues neither orbit, and the pipeline fits both impulses through the three ODs
-// (straddling_impulses.hpp); the OD between makes the split observable, so here, unlike two
-// impulses inside one gap, the total dv is determined and its sigma is checked. Measured when
-// this was written (seeds 11-13 in LEO, 3 h ODs, random directions: 47 of 48 within max(2 sigma,
-// 1 %), rms normalised error 0.98 / 0.92 / 0.98, 48 of 48 right; along T, seeds 11-13: 48 of 48,
-// rms 0.57 / 0.67 / 0.96; GEO, 8 h ODs, seeds 11-16: 95 of 96, rms 0.82 / 0.94 / 1.30 / 1.05 /
-// 0.87 / 0.88; with 12 burns over 4 days, seed 11, 0.66: 12 values' spread has a sampling error
-// of ~0.2). Before, every one of these was a cross-tag event and no report.
-TEST_F(DetectScenario, TwoImpulsesWithAnOdBetweenThemAreOneObservedPair) {
+// Maneuvers with an OD inside them (argus simulate --burn-span-minutes of one OD gap): two
+// impulses one gap apart, so exactly one OD sees the first alone, and long burns of one gap,
+// each with one OD inside. The jump's next OD continues neither orbit, and the pipeline fits the
+// maneuver through the three ODs (straddling_maneuvers.hpp); the OD inside makes the split
+// observable, so here, unlike maneuvers inside one gap, the total dv is determined and its sigma
+// is checked. Measured when this was written, random directions:
+// * impulsive-2, LEO with 3 h ODs, seeds 11-13: 47 of 48 within max(2 sigma, 1 %), rms
+//   normalised error 0.98 / 0.92 / 0.98, 48 of 48 right (along T: 48 of 48, rms 0.57 / 0.67 /
+//   0.96); GEO with 8 h ODs, seeds 11-16: 95 of 96, rms 0.82 / 0.94 / 1.30 / 1.05 / 0.87 / 0.88,
+//   96 of 96 right. Before, every one was a cross-tag event and no report.
+// * lowthrust-1, LEO with 1 h ODs and 60 min burns, seeds 11-13: 47 of 48 within, rms 0.97 /
+//   0.72 / 0.85, 47 of 48 right (along T: 47 of 47, rms 0.66 / 1.10 / 1.05); GEO with 8 h ODs and
+//   8 h burns, seeds 11-12: 31 of 32 within, rms 1.04 / 0.80, 31 of 32 right (along T: 32 of 32,
+//   31 right). Before, 16 of 16 cross-tags per scenario (LEO, along T).
+TEST_F(DetectScenario, AManeuverWithAnOdInsideIsOneObservedManeuver) {
   struct Case {
+    const char* model;
     const char* regime;
     const char* od_interval_hours;
     const char* span_minutes;
-    const char* days;
-    int burning;
     int ods_per_object;
   };
-  for (const Case c :
-       {Case{"leo", "3", "180", "3", 16, 25}, Case{"geo", "8", "480", "3", 16, 10}}) {
+  for (const Case c : {Case{"impulsive-2", "leo", "3", "180", 25},
+                       Case{"impulsive-2", "geo", "8", "480", 10},
+                       Case{"lowthrust-1", "leo", "1", "60", 73},
+                       Case{"lowthrust-1", "geo", "8", "480", 10}}) {
     const auto score = run_scenario(
-        {"--regime", c.regime, "--days", c.days, "--od-interval-hours", c.od_interval_hours,
-         "--burn-min-mps", "0.5", "--burn-max-mps", "5", "--burn-model", "impulsive-2",
+        {"--regime", c.regime, "--days", "3", "--od-interval-hours", c.od_interval_hours,
+         "--burn-min-mps", "0.5", "--burn-max-mps", "5", "--burn-model", c.model,
          "--burn-directions", "random", "--burn-span-minutes", c.span_minutes},
-        c.burning, 2, c.ods_per_object);
+        16, 2, c.ods_per_object);
     int cross_tags = 0;
     for (const auto& e : read_jsonl(dir.path() / "scenario-events.jsonl")) {
       cross_tags += e["kind"] == "cross-tag" ? 1 : 0;
     }
     std::printf(
-        "%s impulsive-2, an OD between the impulses: right model %d of %d detected; dv within "
+        "%s %s, an OD inside each maneuver: right model %d of %d detected; dv within "
         "max(2 sigma, 1 %%) %d, rms normalised error %.2f; %d cross-tags\n",
-        c.regime, score.right_model, score.estimated, score.within, score.rms_normalised_error(),
-        cross_tags);
+        c.regime, c.model, score.right_model, score.estimated, score.within,
+        score.rms_normalised_error(), cross_tags);
     std::fflush(stdout);  // before the next fork of argus, which would repeat the buffer
-    EXPECT_GE(score.strong_detected, 0.95 * score.strong_burns) << c.regime;
-    EXPECT_EQ(cross_tags, 0) << c.regime;
-    EXPECT_GE(score.right_model, 0.8 * score.estimated) << c.regime;
-    EXPECT_GE(score.within, 0.9 * score.estimated) << c.regime;
-    EXPECT_GE(score.rms_normalised_error(), 0.7) << c.regime;
-    EXPECT_LE(score.rms_normalised_error(), 1.5) << c.regime;
+    const std::string which = std::string(c.regime) + " " + c.model;
+    EXPECT_GE(score.strong_detected, 0.95 * score.strong_burns) << which;
+    EXPECT_EQ(cross_tags, 0) << which;
+    EXPECT_GE(score.right_model, 0.8 * score.estimated) << which;
+    EXPECT_GE(score.within, 0.9 * score.estimated) << which;
+    EXPECT_GE(score.rms_normalised_error(), 0.7) << which;
+    EXPECT_LE(score.rms_normalised_error(), 1.5) << which;
   }
 }
 
@@ -484,16 +490,15 @@ TEST_F(ArgusCli, ExitCodesFollowTheContract) {
                   nullptr, &err),
             2);
   EXPECT_NE(err.find("position_treshold_m"), std::string::npos) << err;
-  // A maneuver model simulate does not know, and a long burn's span longer than the OD gap it
-  // must fit in (only two impulses may have ODs between them).
+  // A maneuver model simulate does not know, and a maneuver of several burns with no span.
   EXPECT_EQ(
       argus({"simulate", "--out", sim.string(), "--burn-model", "impulsive-3"}, nullptr, &err), 2);
   EXPECT_NE(err.find("impulsive-3"), std::string::npos) << err;
   EXPECT_EQ(argus({"simulate", "--out", sim.string(), "--burn-model", "lowthrust-1",
-                   "--od-interval-hours", "1", "--burn-span-minutes", "90"},
+                   "--burn-span-minutes", "0"},
                   nullptr, &err),
             2);
-  EXPECT_NE(err.find("does not fit in one OD gap"), std::string::npos) << err;
+  EXPECT_NE(err.find("--burn-span-minutes must be positive"), std::string::npos) << err;
   std::string help;
   EXPECT_EQ(argus({"--help"}, &help), 0);
   for (const char* command : {"propagate", "detect", "replay", "query", "simulate"}) {

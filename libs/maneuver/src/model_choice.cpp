@@ -72,7 +72,14 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
         fmt::format("choose_maneuver_model: radial_thrust_prior_odds {} is not a positive number",
                     options.radial_thrust_prior_odds));
   }
+  if (after.empty()) {
+    throw std::invalid_argument("choose_maneuver_model: no post-maneuver OD");
+  }
   ModelChoice choice;
+  // Where the restarts below may put burns: up to the OD the refinement allows them before
+  // (RefineOptions::burns_before_first_post_od).
+  const astro::CartesianState& burn_window_end =
+      options.refine.burns_before_first_post_od ? after.front().state : after.back().state;
   const double n_residuals = 6.0 * (1.0 + static_cast<double>(after.size()));
   // The prior odds of radial thrust as a charge on the BIC of a long burn that has it: -2 ln(odds).
   const double radial_prior_charge = -2.0 * std::log(options.radial_thrust_prior_odds);
@@ -215,7 +222,7 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
     std::vector<ManeuverHypothesis> centres{impulse};
     if (options.spread_at_other_revolutions) {
       for (ManeuverHypothesis& moved :
-           impulse_revolution_restarts(impulse, before.state, after.front().state)) {
+           impulse_revolution_restarts(impulse, before.state, burn_window_end)) {
         centres.push_back(std::move(moved));
       }
     }
@@ -230,7 +237,7 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
     held_arc.max_iterations = kHeldArcIterations;
     std::vector<std::vector<ManeuverHypothesis>> arcs_of_centre;
     for (const ManeuverHypothesis& centre : centres) {
-      arcs_of_centre.push_back(impulse_spread_restarts(centre, before.state, after.front().state));
+      arcs_of_centre.push_back(impulse_spread_restarts(centre, before.state, burn_window_end));
       for (ManeuverHypothesis& spread : arcs_of_centre.back()) {
         if (centre.method != impulse.method) {
           spread.method = centre.method + ", " + spread.method;
@@ -277,7 +284,7 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
   if (second_round_wanted()) {
     for (const ManeuverHypothesis& moved :
          impulse_revolution_restarts(fit_of(ManeuverModel::Impulsive1)->refinement.hypothesis,
-                                     before.state, after.front().state)) {
+                                     before.state, burn_window_end)) {
       if (auto fit = refine_and_score(moved, options.refine)) {
         keep_best(std::move(*fit));
       }
@@ -294,8 +301,7 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
   if (fit_of(ManeuverModel::Impulsive1) != choice.fits.end()) {
     const double chi2_before_exchange = fit_of(ManeuverModel::Impulsive1)->refinement.chi2;
     const ManeuverHypothesis current = fit_of(ManeuverModel::Impulsive1)->refinement.hypothesis;
-    if (auto exchanged =
-            impulse_radial_exchange_restart(current, before.state, after.front().state)) {
+    if (auto exchanged = impulse_radial_exchange_restart(current, before.state, burn_window_end)) {
       if (auto fit = refine_and_score(*exchanged, options.refine)) {
         keep_best(std::move(*fit));
       }
@@ -340,7 +346,7 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
     if (long_burn != choice.fits.end()) {
       const ManeuverHypothesis current = long_burn->refinement.hypothesis;
       for (const ManeuverHypothesis& arc :
-           refined_long_burn_restarts(current, before.state, after.front().state)) {
+           refined_long_burn_restarts(current, before.state, burn_window_end)) {
         if (auto fit = refine_and_score(arc, options.refine)) {
           keep_best(std::move(*fit));
         }

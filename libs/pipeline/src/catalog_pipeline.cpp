@@ -17,7 +17,7 @@
 #include "argus/maneuver/first_guess.hpp"
 #include "argus/maneuver/model_choice.hpp"
 #include "argus/maneuver/single_impulse.hpp"
-#include "argus/maneuver/straddling_impulses.hpp"
+#include "argus/maneuver/straddling_maneuvers.hpp"
 #include "argus/maneuver/tle_delta_v.hpp"
 #include "argus/pipeline/validate.hpp"
 #include "frame_conversion.hpp"
@@ -661,13 +661,20 @@ void CatalogPipeline::refine_estimate(io::ManeuverReport& report, const TrackOd&
     std::vector<maneuver::ManeuverHypothesis> guesses;
     std::vector<maneuver::ManeuverHypothesis> restarts;
     if (placement == BurnPlacement::StraddlingFirstPostOd) {
-      // One impulse in each OD gap; the OD between them makes their split observable.
+      // One impulse in each OD gap, or one long burn through the OD; the OD inside makes the
+      // split observable.
       if (after.size() < 2) {
-        throw std::invalid_argument("two impulses about an OD need the OD after them too");
+        throw std::invalid_argument("a maneuver about an OD needs the OD after it too");
       }
       guesses =
           maneuver::straddling_impulse_starts(propagator.shared_force_model(), propagator, prior,
                                               posterior[0], posterior[1], options.refine);
+      // The one-part long burns are restarts: refined only when the lowthrust-1 fit from the
+      // whole ones has not reached a determined minimum.
+      maneuver::StraddlingLongBurnStarts long_burns = maneuver::straddling_long_burn_starts(
+          guesses, prior.state, posterior[0].state.epoch, posterior[1].state.epoch);
+      guesses.insert(guesses.end(), long_burns.whole.begin(), long_burns.whole.end());
+      restarts = std::move(long_burns.one_part);
       options.refine.burns_before_first_post_od = false;
     } else {
       // First guesses from the pair the detector saw (seed 001 works on two states), and more
@@ -694,7 +701,8 @@ void CatalogPipeline::refine_estimate(io::ManeuverReport& report, const TrackOd&
     estimation["refined"] = true;
     estimation["post_ods"] = after.size();
     if (placement == BurnPlacement::StraddlingFirstPostOd) {
-      estimation["od_between_impulses"] = after.front()->od.state.epoch.to_utc_iso(6);
+      estimation[maneuver::is_impulsive(fit.model) ? "od_between_impulses" : "od_during_burn"] =
+          after.front()->od.state.epoch.to_utc_iso(6);
     }
     estimation["status"] = std::string(maneuver::to_string(refined.status));
     estimation["bic"] = fit.bic;
@@ -1004,21 +1012,24 @@ StepResult CatalogPipeline::resolve_pending(Track& track, TrackOd od) {
       advance_head(track, std::move(pending.jump));
       track.pending = PendingJump{std::move(od), std::move(next_report)};
     }
-  } else if (std::optional<io::ManeuverReport> pair =
-                 !tle_pair && !continues_old ? two_impulses_about(old_head, pending, od)
+  } else if (std::optional<io::ManeuverReport> through =
+                 !tle_pair && !continues_old ? maneuver_about_jump_od(old_head, pending, od)
                                              : std::nullopt) {
-    // The object burned again after the jump OD: one fit of two impulses, the jump OD between
-    // them, explains the three ODs (argus simulate, LEO, two impulses 3 h apart with ODs every
-    // 3 h: 16 of 16 cross-tags, and no maneuver, before this). The OD between makes the split
-    // observable, which post ODs after both impulses cannot.
-    post_jump.verdict = "maneuver-second-impulse";
+    // The object burned again, or went on burning, after the jump OD: one fit of two impulses
+    // with the jump OD between them, or of one long burn through it, explains the three ODs
+    // (argus simulate, LEO: two impulses 3 h apart with ODs every 3 h, 16 of 16 cross-tags and
+    // no maneuver before this; 80 min along-track burns with ODs every hour, the same). The OD
+    // inside makes the split observable, which post ODs after the whole maneuver cannot.
+    const bool impulses = through->model == "impulsive-2";
+    post_jump.verdict = impulses ? "maneuver-second-impulse" : "maneuver-burn-through-od";
     old_track.verdict = "not-continued";
-    mark_confirmed(*pair, "confirmed-second-impulse", od, post_jump, old_track);
-    result.reports.push_back(std::move(*pair));
+    mark_confirmed(*through, impulses ? "confirmed-second-impulse" : "confirmed-burn-through-od",
+                   od, post_jump, old_track);
+    result.reports.push_back(std::move(*through));
     advance_head(track, std::move(pending.jump));
     advance_head(track, std::move(od));
   } else {
-    // Neither orbit explains the next OD, nor two impulses about the jump OD: the ODs are not of
+    // Neither orbit explains the next OD, nor a maneuver about the jump OD: the ODs are not of
     // one object (cross-tag), or the object moved again. The track restarts at the new OD.
     post_jump.verdict = "cross-tag";
     old_track.verdict = "cross-tag";
@@ -1039,9 +1050,8 @@ StepResult CatalogPipeline::resolve_pending(Track& track, TrackOd od) {
   return result;
 }
 
-std::optional<io::ManeuverReport> CatalogPipeline::two_impulses_about(const TrackOd& before,
-                                                                      const PendingJump& pending,
-                                                                      const TrackOd& next) const {
+std::optional<io::ManeuverReport> CatalogPipeline::maneuver_about_jump_od(
+    const TrackOd& before, const PendingJump& pending, const TrackOd& next) const {
   if (!config_.refine_estimates) {
     return std::nullopt;
   }
@@ -1052,7 +1062,7 @@ std::optional<io::ManeuverReport> CatalogPipeline::two_impulses_about(const Trac
     return std::nullopt;  // a cross-tag: no entry prediction for a fit that is not the orbit
   }
   add_reentry_prediction(report, after);
-  report.detected_after = next.od.state.epoch;  // the second impulse came after the jump OD
+  report.detected_after = next.od.state.epoch;  // the maneuver went on after the jump OD
   return report;
 }
 

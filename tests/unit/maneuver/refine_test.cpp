@@ -18,7 +18,7 @@
 #include "argus/maneuver/chi_square.hpp"
 #include "argus/maneuver/first_guess.hpp"
 #include "argus/maneuver/model_choice.hpp"
-#include "argus/maneuver/straddling_impulses.hpp"
+#include "argus/maneuver/straddling_maneuvers.hpp"
 
 namespace argus::maneuver {
 namespace {
@@ -679,6 +679,45 @@ TEST(StraddlingImpulses, RefusesEpochsOutOfOrder) {
   EXPECT_THROW(straddling_impulse_starts(s.force_model, propagator, s.before, s.before, s.after[1],
                                          options_for(s)),
                std::invalid_argument);
+}
+
+// The impulse pairs about an OD read as one long burn the OD cuts: with the OD at m = 2000 s and
+// impulses at 1400 s and 2300 s (the centres of the parts), the burn runs 800-2600 s with their
+// summed dv; each part alone runs on a hundredth of the other gap past the OD at its own thrust.
+// A pair with both impulses on one side of the OD, or not a pair, gives no start.
+TEST(StraddlingLongBurns, ReadEachImpulsePairAsOneBurnThatTheOdCuts) {
+  const astro::CartesianState before = orbit_state(6878e3, 0.9);
+  const astro::Epoch between = kT0.plus_seconds(2000.0);
+  const astro::Epoch after = kT0.plus_seconds(5000.0);
+  const ManeuverHypothesis pair =
+      impulses({{1400.0, {0.0, 0.3, 0.1}}, {2300.0, {0.0, 0.15, 0.05}}});
+  const StraddlingLongBurnStarts starts = straddling_long_burn_starts(
+      {pair, impulses({{500.0, {0.0, 0.1, 0.0}}, {900.0, {0.0, 0.1, 0.0}}}),
+       impulses({{1400.0, {0.0, 0.3, 0.0}}})},
+      before, between, after);
+  ASSERT_EQ(starts.whole.size(), 1u);
+  const BurnHypothesis& whole = starts.whole[0].burns.at(0);
+  EXPECT_EQ(starts.whole[0].model, ManeuverModel::LowThrust1);
+  EXPECT_NEAR(whole.start.seconds_since(kT0), 800.0, 1e-6);
+  EXPECT_NEAR(whole.duration_s, 1800.0, 1e-6);
+  EXPECT_LT((whole.dv_rtn_mps - Eigen::Vector3d(0.0, 0.45, 0.15)).norm(), 1e-12);
+  ASSERT_EQ(starts.one_part.size(), 2u);
+  // The first part, 800-2000 s, carried 30 s past the OD: 1230 s at 0.3 m/s per 1200 s.
+  const BurnHypothesis& first = starts.one_part[0].burns.at(0);
+  EXPECT_NEAR(first.start.seconds_since(kT0), 800.0, 1e-6);
+  EXPECT_NEAR(first.duration_s, 1230.0, 1e-6);
+  EXPECT_NEAR(first.dv_rtn_mps.y(), 0.3 * 1230.0 / 1200.0, 1e-12);
+  // The second, 2000-2600 s, begun 20 s before it: 620 s at 0.15 m/s per 600 s.
+  const BurnHypothesis& second = starts.one_part[1].burns.at(0);
+  EXPECT_NEAR(second.start.seconds_since(kT0), 1980.0, 1e-6);
+  EXPECT_NEAR(second.duration_s, 620.0, 1e-6);
+  EXPECT_NEAR(second.dv_rtn_mps.y(), 0.15 * 620.0 / 600.0, 1e-12);
+  // Kept inside the interval: impulses at 300 s and 4800 s would give -1400-7600 s.
+  const StraddlingLongBurnStarts clamped = straddling_long_burn_starts(
+      {impulses({{300.0, {0.0, 0.2, 0.0}}, {4800.0, {0.0, 0.2, 0.0}}})}, before, between, after);
+  ASSERT_EQ(clamped.whole.size(), 1u);
+  EXPECT_NEAR(clamped.whole[0].burns[0].start.seconds_since(kT0), 0.0, 1e-6);
+  EXPECT_NEAR(clamped.whole[0].burns[0].duration_s, 5000.0, 1e-6);
 }
 
 TEST(ModelChoice, PicksOneLowThrustBurnForALongBurn) {

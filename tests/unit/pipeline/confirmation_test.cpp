@@ -14,6 +14,7 @@
 #include "argus/astro/frames.hpp"
 #include "argus/astro/sgp4.hpp"
 #include "argus/io/tle.hpp"
+#include "argus/maneuver/maneuver_model.hpp"
 #include "argus/maneuver/tle_delta_v.hpp"
 #include "argus/pipeline/catalog_pipeline.hpp"
 #include "argus/pipeline/config.hpp"
@@ -53,6 +54,30 @@ class Confirmation : public ::testing::Test {
     const Eigen::Matrix3d to_rtn = astro::rtn_frame(at_burn.position_m, at_burn.velocity_mps);
     at_burn.velocity_mps += to_rtn.transpose() * Eigen::Vector3d(0.0, 0.5, 0.0);
     return truth.propagate_to(at_burn, start.epoch.plus_seconds(t_s));
+  }
+  // Feeds object `id`'s ODs at 0 h and 6 h, then `jump_od`, which is held pending, and
+  // `next_od`, which continues neither orbit: a maneuver with the jump OD inside, expected
+  // reported at once, confirmed, as `model` with confirmation `status`. The last step.
+  StepResult ingest_maneuver_about_jump_od(CatalogPipeline& pipeline, const std::string& id,
+                                           const astro::CartesianState& jump_od,
+                                           const astro::CartesianState& next_od,
+                                           const std::string& model,
+                                           const std::string& status) const {
+    pipeline.ingest(od(id, at(0)), "f:1");
+    pipeline.ingest(od(id, at(6 * kHour)), "f:2");
+    EXPECT_TRUE(pipeline.ingest(od(id, jump_od), "f:3").reports.empty());
+    StepResult step = pipeline.ingest(od(id, next_od), "f:4");
+    EXPECT_TRUE(step.events.empty()) << step.events.front().detail;
+    EXPECT_EQ(step.reports.size(), 1u);
+    for (const io::ManeuverReport& report : step.reports) {
+      EXPECT_TRUE(report.confirmed);
+      EXPECT_EQ(report.model, model);
+      EXPECT_EQ(report.extensions["detection"]["confirmation"]["status"], status);
+      EXPECT_EQ(report.detected_before, at(6 * kHour).epoch);
+      EXPECT_EQ(report.detected_after, next_od.epoch);
+      EXPECT_EQ(report.report_id, make_report_id(id, at(6 * kHour).epoch, jump_od.epoch));
+    }
+    return step;
   }
   PipelineConfig config;
   astro::Propagator truth{astro::make_force_model(astro::ForceModelPreset::J2)};
@@ -147,21 +172,13 @@ TEST_F(Confirmation, NextOdAfterASecondImpulseConfirmsBothImpulses) {
     return truth.propagate_to(at_burn, start.epoch.plus_seconds(t_s));
   };
   CatalogPipeline pipeline(config);
-  pipeline.ingest(od("6", at(0)), "f:1");
-  pipeline.ingest(od("6", at(6 * kHour)), "f:2");
-  EXPECT_TRUE(pipeline.ingest(od("6", burned_at(12 * kHour)), "f:3").reports.empty());
-  const auto step = pipeline.ingest(od("6", twice_burned_at(18 * kHour)), "f:4");
-  EXPECT_TRUE(step.events.empty()) << step.events.front().detail;
+  const auto step = ingest_maneuver_about_jump_od(pipeline, "6", burned_at(12 * kHour),
+                                                  twice_burned_at(18 * kHour), "impulsive-2",
+                                                  "confirmed-second-impulse");
   ASSERT_EQ(step.reports.size(), 1u);
   const io::ManeuverReport& report = step.reports[0];
-  EXPECT_TRUE(report.confirmed);
-  EXPECT_EQ(report.model, "impulsive-2");
-  EXPECT_EQ(report.extensions["detection"]["confirmation"]["status"], "confirmed-second-impulse");
   EXPECT_EQ(report.extensions["estimation"]["od_between_impulses"],
             at(12 * kHour).epoch.to_utc_iso(6));
-  EXPECT_EQ(report.detected_before, at(6 * kHour).epoch);
-  EXPECT_EQ(report.detected_after, at(18 * kHour).epoch);
-  EXPECT_EQ(report.report_id, make_report_id("6", at(6 * kHour).epoch, at(12 * kHour).epoch));
   ASSERT_EQ(report.burns.size(), 2u);
   // An along-track impulse's epoch is fixed only to the OD noise's valley (minutes); the second
   // impulse, mostly cross-track, to seconds.
@@ -175,6 +192,40 @@ TEST_F(Confirmation, NextOdAfterASecondImpulseConfirmsBothImpulses) {
   EXPECT_FALSE(pipeline.track("6")->pending);
   // And the track goes on from the twice-burned orbit.
   const auto after = pipeline.ingest(od("6", twice_burned_at(24 * kHour)), "f:5");
+  ASSERT_EQ(after.decisions.size(), 1u);
+  EXPECT_EQ(after.decisions[0].verdict, "consistent");
+}
+
+// A long burn the jump OD falls in: the burn goes on after it, so the next OD continues neither
+// orbit, and one long burn through the three ODs explains them (the fit from the impulse pair
+// read as the burn's two parts). Reported as one confirmed lowthrust-1 maneuver spanning both OD
+// gaps, its ignition, duration and dv recovered (the OD inside fixes how far the burn had got).
+TEST_F(Confirmation, NextOdAfterALongBurnThroughTheJumpOdConfirmsOneBurn) {
+  // 70 min along track at 0.1 mm/s^2 (0.42 m/s) from 11:30, the jump OD at 12:00.
+  const Eigen::Vector3d accel_rtn_mps2{0.0, 1e-4, 0.0};
+  const auto thrusting = [&](const astro::CartesianState& from, double to_s, double burn_s) {
+    maneuver::ManeuverHypothesis part;
+    part.model = maneuver::ManeuverModel::LowThrust1;
+    part.burns = {{from.epoch, burn_s, accel_rtn_mps2 * burn_s}};
+    return maneuver::propagate_through_maneuver(truth.shared_force_model(), truth.settings(), from,
+                                                part, start.epoch.plus_seconds(to_s));
+  };
+  const auto jump_od = thrusting(at(11.5 * kHour), 12 * kHour, 1800.0);
+  const auto next_od = thrusting(jump_od, 18 * kHour, 2400.0);
+  CatalogPipeline pipeline(config);
+  const auto step = ingest_maneuver_about_jump_od(pipeline, "7", jump_od, next_od, "lowthrust-1",
+                                                  "confirmed-burn-through-od");
+  ASSERT_EQ(step.reports.size(), 1u);
+  const io::ManeuverReport& report = step.reports[0];
+  EXPECT_EQ(report.extensions["estimation"]["od_during_burn"], jump_od.epoch.to_utc_iso(6));
+  ASSERT_EQ(report.burns.size(), 1u);
+  EXPECT_NEAR(report.burns[0].start.seconds_since(start.epoch), 11.5 * kHour, 60.0);
+  EXPECT_NEAR(report.burns[0].duration_s, 4200.0, 60.0);
+  EXPECT_NEAR(report.dv_total_mps, 0.42, 0.005);
+  EXPECT_EQ(step.decisions.back().verdict, "maneuver-burn-through-od");
+  EXPECT_EQ(pipeline.track("7")->last_od.state.epoch, next_od.epoch);
+  const auto after =
+      pipeline.ingest(od("7", truth.propagate_to(next_od, at(24 * kHour).epoch)), "f:5");
   ASSERT_EQ(after.decisions.size(), 1u);
   EXPECT_EQ(after.decisions[0].verdict, "consistent");
 }

@@ -3,9 +3,8 @@
 //
 // Objects 90001..9000N (--burning-objects, default 1) fly near-circular LEO (or GEO: --regime)
 // orbits and make one maneuver each, of the model --burn-model (one impulse by default; two
-// impulses, or one or two long burns, over --burn-span-minutes, all inside one OD gap, which
-// is where argus detect looks for them, or two impulses with ODs between them); the objects after
-// them fly quiet orbits. ODs are sampled at a fixed interval from the truth propagated with the
+// impulses, or one or two long burns, over --burn-span-minutes: inside one OD gap by default,
+// or over ODs, which then see the maneuver so far); the objects after them fly quiet orbits. ODs are sampled at a fixed interval from the truth propagated with the
 // regime's force model (LEO: EGM96 12x12, drag, Sun, Moon; GEO: EGM96 8x8, Sun, Moon, SRP;
 // --force-model overrides), perturbed by Gaussian noise drawn from the covariance each OD
 // reports. --outliers replaces that many ODs of quiet objects by bad ones (displaced by
@@ -177,14 +176,10 @@ int run_simulate(const SimulateOptions& o) {
         std::sqrt(std::pow(orbit(0, true).position_m.norm(), 3) / astro::constants::kEarthMu_m3s2);
     span_s = o.burn_span_minutes >= 0.0 ? o.burn_span_minutes * 60.0
                                         : std::min(0.5 * period_s, 0.8 * interval_s);
-    // Two impulses may straddle ODs (then the ODs between them see the first alone); a long
-    // burn may not contain one.
-    const bool straddles_ods_allowed = *burn_model == maneuver::ManeuverModel::Impulsive2;
-    if (!(span_s > 0.0) || (span_s > interval_s - 2.0 * margin_s && !straddles_ods_allowed)) {
-      spdlog::error(
-          "--burn-span-minutes {:.1f} does not fit in one OD gap of {:.1f} min (only "
-          "impulsive-2's two impulses may have ODs between them)",
-          span_s / 60.0, interval_s / 60.0);
+    // A span longer than the OD gap puts ODs between two impulses, or inside long burns (each
+    // OD then sees the maneuver so far).
+    if (!(span_s > 0.0)) {
+      spdlog::error("--burn-span-minutes must be positive for {}", o.burn_model);
       return kExitBadInput;
     }
   }
@@ -224,7 +219,7 @@ int run_simulate(const SimulateOptions& o) {
     return m;
   };
   // A start moved back, if need be, so that the span ends inside the gap it starts in; a span
-  // that straddles ODs keeps both its impulses a margin away from them.
+  // that straddles ODs keeps its start and end a margin away from them.
   auto fitted_in_gap = [&](double start_s) {
     const double gap_start_s = std::floor(start_s / interval_s) * interval_s;
     if (!span_straddles_ods) {
@@ -294,14 +289,29 @@ int run_simulate(const SimulateOptions& o) {
       bool burned_now = false;
       astro::CartesianState unburned;
       const maneuver::ManeuverHypothesis* m = object.maneuver ? &*object.maneuver : nullptr;
-      // The burns since the last OD that have ended by this one: all of them, or the first of
-      // two impulses that straddle ODs (the second comes at a later OD).
+      // What of the maneuver lies between the last OD and this one: every impulse in the gap,
+      // and each long burn's part in it (its constant RTN acceleration over the overlap, so the
+      // part's dv is the burn's in proportion): an OD inside a maneuver sees it so far.
       maneuver::ManeuverHypothesis since_last_od;
       if (m != nullptr) {
         since_last_od.model = m->model;
         for (const auto& burn : m->burns) {
+          if (burn.is_impulsive()) {
+            if (object.state.epoch < burn.start && burn.start <= epoch) {
+              since_last_od.burns.push_back(burn);
+            }
+            continue;
+          }
           if (object.state.epoch < burn.start && burn.end() <= epoch) {
-            since_last_od.burns.push_back(burn);
+            since_last_od.burns.push_back(burn);  // the whole burn in this gap
+            continue;
+          }
+          const astro::Epoch from = std::max(burn.start, object.state.epoch);
+          const astro::Epoch to = std::min(burn.end(), epoch);
+          if (from < to) {
+            const double part_s = to.seconds_since(from);
+            since_last_od.burns.push_back(
+                {from, part_s, burn.dv_rtn_mps * (part_s / burn.duration_s)});
           }
         }
       }
@@ -451,9 +461,9 @@ void add_simulate_command(CLI::App& root, int& exit_code) {
                   "span), lowthrust-2 (over its first and last quarters)")
       ->capture_default_str();
   cmd->add_option("--burn-span-minutes", o->burn_span_minutes,
-                  "First burn's start to last burn's end [min], inside one OD gap (impulsive-2: "
-                  "longer spans put ODs between the two impulses); default half a revolution or "
-                  "0.8 of --od-interval-hours, whichever is shorter");
+                  "First burn's start to last burn's end [min]; longer than an OD gap, it puts ODs "
+                  "between two impulses or inside long burns; default half a revolution or 0.8 "
+                  "of --od-interval-hours, whichever is shorter");
   cmd->add_option("--burn-directions", o->burn_directions,
                   "fixed: every burn along --burn-dv-rtn-mps; random: each burn in its own "
                   "random direction, with its share of the magnitude")

@@ -9,9 +9,10 @@
 // Confirmation (PipelineConfig::confirm, the default): a jump is held as *pending* until the
 // object's next OD. If that OD continues the post-jump orbit, the jump was a maneuver (reported,
 // confirmed); if it continues the old track, the jump OD was an outlier (TrackEvent "outlier",
-// the track goes on from the old orbit); if neither, the object burned again before that OD (two
-// impulses with the jump OD between them, when one fit of both through the three ODs explains
-// them: reported confirmed, status "confirmed-second-impulse"), or the pair is a cross-tag or the
+// the track goes on from the old orbit); if neither, the object burned again, or went on
+// burning, before that OD (two impulses with the jump OD between them, or one long burn through
+// it, when one fit through the three ODs explains them: reported confirmed, status
+// "confirmed-second-impulse" or "confirmed-burn-through-od"), or the pair is a cross-tag or the
 // track is lost (TrackEvent "cross-tag", the track restarts at the new OD). TLE tracks read
 // "neither" as the orbit moving on (a first set fitted across the burn, or the next burn of a
 // campaign): the pending jump is reported as a maneuver (status "confirmed-old-orbit-left") and the
@@ -76,7 +77,8 @@ struct Decision {
   maneuver::JumpTestResult test;               // both paths fill it (TLE: distance^2 as chi2)
   std::optional<maneuver::TleJumpResult> tle;  // the TLE path's details
   // "consistent" | "jump-pending" | "jump" (no-confirm) | "maneuver-confirmed" |
-  // "maneuver-second-impulse" (the next OD after a second impulse) | "outlier" | "cross-tag" |
+  // "maneuver-second-impulse" (the next OD after a second impulse) | "maneuver-burn-through-od"
+  // (the next OD after a long burn the jump OD fell in) | "outlier" | "cross-tag" |
   // "not-continued" | "out-of-order-consistent" | "out-of-order-inconsistent"
   std::string verdict;
 };
@@ -141,8 +143,9 @@ class CatalogPipeline {
   // "estimation" block; a failed refinement keeps the provisional estimate and says why. TLE
   // pairs keep the provisional estimate (TLEs carry no covariance to weigh a fit with).
   // With BurnPlacement::StraddlingFirstPostOd (`after` holds the jump OD and the next one), the
-  // hypothesis is two impulses with the jump OD between them, the only model fitted, from
-  // maneuver::straddling_impulse_starts.
+  // maneuver has the jump OD inside it: two impulses with the jump OD between them, or one long
+  // burn the jump OD falls in, the only models fitted, from maneuver::straddling_impulse_starts
+  // and straddling_long_burn_starts.
   enum class BurnPlacement { BeforeFirstPostOd, StraddlingFirstPostOd };
   void refine_estimate(io::ManeuverReport& report, const TrackOd& before,
                        const std::vector<const TrackOd*>& after,
@@ -159,12 +162,12 @@ class CatalogPipeline {
   // (converged or at its iteration limit) whose chi-square is under the jump test's quantile (its
   // false-alarm probability) for the fit's degrees of freedom.
   bool explains_its_ods(const io::ManeuverReport& report) const;
-  // The pending jump's report refined as two impulses about its jump OD, the second before
+  // The pending jump's report refined as a maneuver with its jump OD inside, ended before
   // `next` (BurnPlacement::StraddlingFirstPostOd), when that fit explains the three ODs; none
   // otherwise, or when estimates are not refined.
-  std::optional<io::ManeuverReport> two_impulses_about(const TrackOd& before,
-                                                       const PendingJump& pending,
-                                                       const TrackOd& next) const;
+  std::optional<io::ManeuverReport> maneuver_about_jump_od(const TrackOd& before,
+                                                           const PendingJump& pending,
+                                                           const TrackOd& next) const;
 
   // The epoch (TAI ns) of the track's pending jump OD, if it has one.
   static std::optional<std::int64_t> pending_epoch_tai_ns(const Track& track);

@@ -1,0 +1,97 @@
+// Maneuvers with an OD inside them: starting points (straddling_maneuvers.hpp).
+#include "argus/maneuver/straddling_maneuvers.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "argus/maneuver/first_guess.hpp"
+
+namespace argus::maneuver {
+
+std::vector<ManeuverHypothesis> straddling_impulse_starts(
+    const std::shared_ptr<const astro::ForceModel>& base_model, const astro::Propagator& propagator,
+    const OrbitDetermination& before, const OrbitDetermination& between,
+    const OrbitDetermination& after, const RefineOptions& refine) {
+  const ManeuverHypothesis analytic =
+      first_guess_straddling_impulses(propagator, before.state, between.state, after.state);
+  // One gap's impulse: its analytic guess (the analytic pair's burn `index`) and that guess
+  // moved by half and whole revolutions, each refined against the gap's end OD, the best kept.
+  const auto refined_in_gap = [&](const OrbitDetermination& from, const OrbitDetermination& to,
+                                  std::size_t index) {
+    ManeuverHypothesis guess;
+    guess.model = ManeuverModel::Impulsive1;
+    guess.burns = {analytic.burns[index]};
+    std::vector<ManeuverHypothesis> starts{guess};
+    for (ManeuverHypothesis& moved : impulse_revolution_restarts(guess, from.state, to.state)) {
+      starts.push_back(std::move(moved));
+    }
+    BurnHypothesis best = guess.burns.front();
+    double best_chi2 = std::numeric_limits<double>::infinity();
+    for (const ManeuverHypothesis& start : starts) {
+      try {
+        const RefinementResult fit = refine_maneuver(base_model, from, {to}, start, refine);
+        if (fit.status != RefineStatus::Failed && fit.chi2 < best_chi2) {
+          best_chi2 = fit.chi2;
+          best = fit.hypothesis.burns.front();
+        }
+      } catch (const std::exception&) {
+        // a start that cannot be refined is no candidate
+      }
+    }
+    return best;
+  };
+  ManeuverHypothesis gap_by_gap;
+  gap_by_gap.model = ManeuverModel::Impulsive2;
+  gap_by_gap.burns = {refined_in_gap(before, between, 0), refined_in_gap(between, after, 1)};
+  gap_by_gap.method = "impulses refined one OD gap at a time, an OD between them";
+  return {analytic, gap_by_gap};
+}
+
+StraddlingLongBurnStarts straddling_long_burn_starts(
+    const std::vector<ManeuverHypothesis>& impulse_pairs, const astro::CartesianState& before,
+    astro::Epoch between, astro::Epoch after) {
+  const double between_s = between.seconds_since(before.epoch);
+  const double span_s = after.seconds_since(before.epoch);
+  StraddlingLongBurnStarts starts;
+  for (const ManeuverHypothesis& pair : impulse_pairs) {
+    if (pair.model != ManeuverModel::Impulsive2 || pair.burns.size() != 2) {
+      continue;
+    }
+    const double first_s = pair.burns[0].start.seconds_since(before.epoch);
+    const double second_s = pair.burns[1].start.seconds_since(before.epoch);
+    if (!(first_s < between_s && between_s < second_s)) {
+      continue;
+    }
+    const double ignition_s = std::max(2.0 * first_s - between_s, 0.0);
+    const double cutoff_s = std::min(2.0 * second_s - between_s, span_s);
+    const auto add = [&](std::vector<ManeuverHypothesis>& to, double from_s, double to_s,
+                         const Eigen::Vector3d& dv_rtn_mps, const std::string& what) {
+      if (!(to_s > from_s) || !dv_rtn_mps.allFinite() || dv_rtn_mps.norm() == 0.0) {
+        return;
+      }
+      ManeuverHypothesis burn;
+      burn.model = ManeuverModel::LowThrust1;
+      burn.burns = {{before.epoch.plus_seconds(from_s), to_s - from_s, dv_rtn_mps}};
+      burn.method = what + pair.method;
+      to.push_back(std::move(burn));
+    };
+    add(starts.whole, ignition_s, cutoff_s, pair.burns[0].dv_rtn_mps + pair.burns[1].dv_rtn_mps,
+        "one long burn through the OD from ");
+    const double overrun_first_s = 0.01 * (span_s - between_s);
+    add(starts.one_part, ignition_s, between_s + overrun_first_s,
+        pair.burns[0].dv_rtn_mps * (between_s + overrun_first_s - ignition_s) /
+            std::max(between_s - ignition_s, 1.0),
+        "the first impulse's part through the OD, from ");
+    const double overrun_second_s = 0.01 * between_s;
+    add(starts.one_part, between_s - overrun_second_s, cutoff_s,
+        pair.burns[1].dv_rtn_mps * (cutoff_s - between_s + overrun_second_s) /
+            std::max(cutoff_s - between_s, 1.0),
+        "the second impulse's part through the OD, from ");
+  }
+  return starts;
+}
+
+}  // namespace argus::maneuver
