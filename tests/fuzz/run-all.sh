@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Runs every libFuzzer target of the fuzz build for SECONDS each, on its seed corpus.
+# Runs every libFuzzer target of the fuzz build for SECONDS each, on its seed corpus, FUZZ_JOBS
+# (default: the number of cores) at a time.
 #
 #   tests/fuzz/run-all.sh SECONDS [BUILD_DIR]      (BUILD_DIR default: build/fuzz)
 #
@@ -31,9 +32,9 @@ if [[ ${#targets[@]} -eq 0 ]]; then
   exit 2
 fi
 
-failed=()
-for binary in "${targets[@]}"; do
-  [[ -x $binary && -f $binary ]] || continue
+# One target's run; its report goes to stdout in one piece, its verdict to $artifacts.status.
+run_target() {
+  local binary=$1 name seeds work artifacts args corpora log marker report
   name=$(basename "$binary")
   seeds=$here/corpus/$name
   work=$build/fuzz-corpus/$name
@@ -51,7 +52,6 @@ for binary in "${targets[@]}"; do
   if [[ -d $seeds ]]; then
     corpora+=("$seeds")
   fi
-  echo "=== $name: ${seconds}s"
   log=$build/fuzz-artifacts/$name.log
   marker=$artifacts/.run-started
   touch "$marker"
@@ -59,15 +59,36 @@ for binary in "${targets[@]}"; do
   # where libFuzzer itself may exit 0.
   if "$binary" "${args[@]}" "${corpora[@]}" >"$log" 2>&1 &&
     [[ -z $(find "$artifacts" -type f ! -name .run-started -newer "$marker" -print -quit) ]]; then
-    grep -E '^(stat::|#[0-9]+.*DONE|Done|INFO: fuzzed for)' "$log" || true
-    echo "=== $name: ok"
+    report=$(grep -E '^(stat::|#[0-9]+.*DONE|Done|INFO: fuzzed for)' "$log" || true)
+    printf '=== %s: %ss\n%s\n=== %s: ok\n' "$name" "$seconds" "$report" "$name"
+    echo ok >"$artifacts.status"
   else
-    tail -n 40 "$log"
-    echo "=== $name: FAILED (log: $log, inputs: $artifacts/)"
-    failed+=("$name")
+    report=$(tail -n 40 "$log")
+    printf '=== %s: %ss\n%s\n=== %s: FAILED (log: %s, inputs: %s/)\n' "$name" "$seconds" \
+      "$report" "$name" "$log" "$artifacts"
+    echo failed >"$artifacts.status"
   fi
-done
+}
 
+# FUZZ_JOBS targets at a time (default: the number of cores), each fuzzing for SECONDS on its
+# own core: the same work per target as one after another, in less wall time.
+max_jobs=${FUZZ_JOBS:-$(nproc)}
+names=()
+for binary in "${targets[@]}"; do
+  [[ -x $binary && -f $binary ]] || continue
+  names+=("$(basename "$binary")")
+  rm -f "$build/fuzz-artifacts/${names[-1]}.status"
+  run_target "$binary" &
+  while (($(jobs -rp | wc -l) >= max_jobs)); do
+    wait -n || true
+  done
+done
+wait
+
+failed=()
+for name in "${names[@]}"; do
+  [[ $(cat "$build/fuzz-artifacts/$name.status" 2>/dev/null) == ok ]] || failed+=("$name")
+done
 if [[ ${#failed[@]} -gt 0 ]]; then
   echo "crashes in: ${failed[*]}" >&2
   exit 1
