@@ -155,6 +155,26 @@ struct ScenarioScore {
   }
 };
 
+// One scenario of maneuvers with an OD inside (16 burns of 0.5-5 m/s over 3 days, each over one
+// OD gap): DetectScenario::expect_od_inside_bars.
+struct OdInsideCase {
+  const char* model;
+  const char* directions;
+  const char* regime;
+  const char* od_interval_hours;
+  const char* span_minutes;
+  int ods_per_object;
+};
+// What such a scenario must reach: fractions of the strong burns detected and of the detected
+// within max(2 sigma, 1 %), the most cross-tags, whether the sigmas' calibration is checked.
+// The right model in 80 % of the detected, always.
+struct OdInsideBars {
+  double detected;
+  int cross_tags;
+  double within;
+  bool calibrated;
+};
+
 class DetectScenario : public ArgusCli {
  protected:
   // `pipeline_yaml`, when given, is the `pipeline:` mapping of a config file for argus detect.
@@ -247,6 +267,33 @@ class DetectScenario : public ArgusCli {
     }
     score.quiet_pairs = quiet * (ods_per_object - 1);
     return score;
+  }
+  // One OdInsideCase scenario, scored, printed and held to `bars`.
+  void expect_od_inside_bars(const OdInsideCase& c, const OdInsideBars& bars) {
+    const auto score = run_scenario(
+        {"--regime", c.regime, "--days", "3", "--od-interval-hours", c.od_interval_hours,
+         "--burn-min-mps", "0.5", "--burn-max-mps", "5", "--burn-model", c.model,
+         "--burn-directions", c.directions, "--burn-span-minutes", c.span_minutes},
+        16, 2, c.ods_per_object);
+    int cross_tags = 0;
+    for (const auto& e : read_jsonl(dir.path() / "scenario-events.jsonl")) {
+      cross_tags += e["kind"] == "cross-tag" ? 1 : 0;
+    }
+    const std::string name = std::string(c.regime) + " " + c.model;
+    std::printf(
+        "%s, %s directions, an OD inside each maneuver: right model %d of %d detected; dv within "
+        "max(2 sigma, 1 %%) %d, rms normalised error %.2f; %d cross-tags\n",
+        name.c_str(), c.directions, score.right_model, score.estimated, score.within,
+        score.rms_normalised_error(), cross_tags);
+    std::fflush(stdout);  // before the next fork of argus, which would repeat the buffer
+    EXPECT_GE(score.strong_detected, bars.detected * score.strong_burns) << name;
+    EXPECT_LE(cross_tags, bars.cross_tags) << name;
+    EXPECT_GE(score.right_model, 0.8 * score.estimated) << name;
+    EXPECT_GE(score.within, bars.within * score.estimated) << name;
+    if (bars.calibrated) {
+      EXPECT_GE(score.rms_normalised_error(), 0.7) << name;
+      EXPECT_LE(score.rms_normalised_error(), 1.5) << name;
+    }
   }
 };
 
@@ -409,47 +456,38 @@ TEST_F(DetectScenario, TwoBurnAndLowThrustManeuversGetTheirModelInGeo) {
 // observable, so here, unlike maneuvers inside one gap, the total dv is determined and its sigma
 // is checked. Measured when this was written, random directions:
 // * impulsive-2, LEO with 3 h ODs, seeds 11-13: 47 of 48 within max(2 sigma, 1 %), rms
-//   normalised error 0.98 / 0.92 / 0.98, 48 of 48 right (along T: 48 of 48, rms 0.57 / 0.67 /
-//   0.96); GEO with 8 h ODs, seeds 11-16: 95 of 96, rms 0.82 / 0.94 / 1.30 / 1.05 / 0.87 / 0.88,
-//   96 of 96 right. Before, every one was a cross-tag event and no report.
+//   normalised error 1.18 / 0.92 / 0.98 (seed 11: 0.98 until one pair, at chi-square 20.7 for 4
+//   degrees of freedom, waited for the OD after the next), 48 of 48 right (along T: 48 of 48,
+//   rms 0.57 / 0.67 / 0.96); GEO with 8 h ODs, seeds 11-16: 95 of 96, rms 0.82 / 0.94 / 1.30 / 1.05
+//   / 0.87 / 0.88, 96 of 96 right. Before, every one was a cross-tag event and no report.
 // * lowthrust-1, LEO with 1 h ODs and 60 min burns, seeds 11-13: 47 of 48 within, rms 0.97 /
 //   0.72 / 0.85, 47 of 48 right (along T: 47 of 47, rms 0.66 / 1.10 / 1.05); GEO with 8 h ODs and
 //   8 h burns, seeds 11-12: 31 of 32 within, rms 1.04 / 0.80, 31 of 32 right (along T: 32 of 32,
 //   31 right). Before, 16 of 16 cross-tags per scenario (LEO, along T).
 TEST_F(DetectScenario, AManeuverWithAnOdInsideIsOneObservedManeuver) {
-  struct Case {
-    const char* model;
-    const char* regime;
-    const char* od_interval_hours;
-    const char* span_minutes;
-    int ods_per_object;
-  };
-  for (const Case c : {Case{"impulsive-2", "leo", "3", "180", 25},
-                       Case{"impulsive-2", "geo", "8", "480", 10},
-                       Case{"lowthrust-1", "leo", "1", "60", 73},
-                       Case{"lowthrust-1", "geo", "8", "480", 10}}) {
-    const auto score = run_scenario(
-        {"--regime", c.regime, "--days", "3", "--od-interval-hours", c.od_interval_hours,
-         "--burn-min-mps", "0.5", "--burn-max-mps", "5", "--burn-model", c.model,
-         "--burn-directions", "random", "--burn-span-minutes", c.span_minutes},
-        16, 2, c.ods_per_object);
-    int cross_tags = 0;
-    for (const auto& e : read_jsonl(dir.path() / "scenario-events.jsonl")) {
-      cross_tags += e["kind"] == "cross-tag" ? 1 : 0;
-    }
-    std::printf(
-        "%s %s, an OD inside each maneuver: right model %d of %d detected; dv within "
-        "max(2 sigma, 1 %%) %d, rms normalised error %.2f; %d cross-tags\n",
-        c.regime, c.model, score.right_model, score.estimated, score.within,
-        score.rms_normalised_error(), cross_tags);
-    std::fflush(stdout);  // before the next fork of argus, which would repeat the buffer
-    const std::string which = std::string(c.regime) + " " + c.model;
-    EXPECT_GE(score.strong_detected, 0.95 * score.strong_burns) << which;
-    EXPECT_EQ(cross_tags, 0) << which;
-    EXPECT_GE(score.right_model, 0.8 * score.estimated) << which;
-    EXPECT_GE(score.within, 0.9 * score.estimated) << which;
-    EXPECT_GE(score.rms_normalised_error(), 0.7) << which;
-    EXPECT_LE(score.rms_normalised_error(), 1.5) << which;
+  for (const OdInsideCase c : {OdInsideCase{"impulsive-2", "random", "leo", "3", "180", 25},
+                               OdInsideCase{"impulsive-2", "random", "geo", "8", "480", 10},
+                               OdInsideCase{"lowthrust-1", "random", "leo", "1", "60", 73},
+                               OdInsideCase{"lowthrust-1", "random", "geo", "8", "480", 10}}) {
+    expect_od_inside_bars(c, {0.95, 0, 0.9, true});
+  }
+}
+
+// Two long burns with an OD inside (lowthrust-2 along T, seed 001's two in-plane burns, eq.
+// (13), each arc a quarter of the span): two post ODs leave their 12 parameters no degree of
+// freedom, so the next OD is held and the OD after it confirms them (resolve_after_next).
+// Measured when this was written: GEO with 8 h ODs, seed 11: 14 of 15 within max(2 sigma, 1 %),
+// 15 of 15 right, one cross-tag (a burn whose first arc the jump OD cut 14 min in); LEO with 2 h
+// ODs, seeds 11-12: 26 of 29 within, 29 of 29 right, one cross-tag. Calibration is not checked:
+// a third of the fits have no covariance (rank-deficient: an arc's duration against its thrust),
+// and the rest are wide (rms 0.50 / 0.66 in LEO, 0.86 in GEO). Before, 9 and 12 of 16 were
+// cross-tags (LEO with 1 h ODs, GEO) and the rest impulsive-2. With random directions the arcs'
+// radial thrust, which the lowthrust-2 fit holds at zero, is not met: GEO 10 of 15 within, 12
+// right.
+TEST_F(DetectScenario, TwoLongBurnsWithAnOdInsideAreConfirmedByTheOdAfterNext) {
+  for (const OdInsideCase c : {OdInsideCase{"lowthrust-2", "fixed", "leo", "2", "120", 37},
+                               OdInsideCase{"lowthrust-2", "fixed", "geo", "8", "480", 10}}) {
+    expect_od_inside_bars(c, {0.9, 1, 0.85, false});
   }
 }
 

@@ -41,7 +41,7 @@ store::TrackRecord to_track_record(const pipeline::Track& track) {
   record.pipeline_state_json = pipeline::track_state_json(track);
   record.pipeline_state_version = pipeline::kTrackStateVersion;
   if (track.pending) {
-    record.pending_epoch = track.pending->jump.od.state.epoch;
+    record.pending_epoch = track.pending->latest().od.state.epoch;
   }
   return record;
 }

@@ -77,9 +77,12 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
   }
   ModelChoice choice;
   // Where the restarts below may put burns: up to the OD the refinement allows them before
-  // (RefineOptions::burns_before_first_post_od).
-  const astro::CartesianState& burn_window_end =
-      options.refine.burns_before_first_post_od ? after.front().state : after.back().state;
+  // (RefineOptions::burns_before_post_od).
+  const astro::Epoch window_end_epoch = burn_window_end(after, options.refine);
+  const astro::CartesianState& window_end =
+      std::find_if(after.begin(), after.end(), [&](const OrbitDetermination& od) {
+        return od.state.epoch == window_end_epoch;
+      })->state;
   const double n_residuals = 6.0 * (1.0 + static_cast<double>(after.size()));
   // The prior odds of radial thrust as a charge on the BIC of a long burn that has it: -2 ln(odds).
   const double radial_prior_charge = -2.0 * std::log(options.radial_thrust_prior_odds);
@@ -222,7 +225,7 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
     std::vector<ManeuverHypothesis> centres{impulse};
     if (options.spread_at_other_revolutions) {
       for (ManeuverHypothesis& moved :
-           impulse_revolution_restarts(impulse, before.state, burn_window_end)) {
+           impulse_revolution_restarts(impulse, before.state, window_end)) {
         centres.push_back(std::move(moved));
       }
     }
@@ -237,7 +240,7 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
     held_arc.max_iterations = kHeldArcIterations;
     std::vector<std::vector<ManeuverHypothesis>> arcs_of_centre;
     for (const ManeuverHypothesis& centre : centres) {
-      arcs_of_centre.push_back(impulse_spread_restarts(centre, before.state, burn_window_end));
+      arcs_of_centre.push_back(impulse_spread_restarts(centre, before.state, window_end));
       for (ManeuverHypothesis& spread : arcs_of_centre.back()) {
         if (centre.method != impulse.method) {
           spread.method = centre.method + ", " + spread.method;
@@ -282,9 +285,8 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
     }
   };
   if (second_round_wanted()) {
-    for (const ManeuverHypothesis& moved :
-         impulse_revolution_restarts(fit_of(ManeuverModel::Impulsive1)->refinement.hypothesis,
-                                     before.state, burn_window_end)) {
+    for (const ManeuverHypothesis& moved : impulse_revolution_restarts(
+             fit_of(ManeuverModel::Impulsive1)->refinement.hypothesis, before.state, window_end)) {
       if (auto fit = refine_and_score(moved, options.refine)) {
         keep_best(std::move(*fit));
       }
@@ -301,7 +303,7 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
   if (fit_of(ManeuverModel::Impulsive1) != choice.fits.end()) {
     const double chi2_before_exchange = fit_of(ManeuverModel::Impulsive1)->refinement.chi2;
     const ManeuverHypothesis current = fit_of(ManeuverModel::Impulsive1)->refinement.hypothesis;
-    if (auto exchanged = impulse_radial_exchange_restart(current, before.state, burn_window_end)) {
+    if (auto exchanged = impulse_radial_exchange_restart(current, before.state, window_end)) {
       if (auto fit = refine_and_score(*exchanged, options.refine)) {
         keep_best(std::move(*fit));
       }
@@ -346,7 +348,7 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
     if (long_burn != choice.fits.end()) {
       const ManeuverHypothesis current = long_burn->refinement.hypothesis;
       for (const ManeuverHypothesis& arc :
-           refined_long_burn_restarts(current, before.state, burn_window_end)) {
+           refined_long_burn_restarts(current, before.state, window_end)) {
         if (auto fit = refine_and_score(arc, options.refine)) {
           keep_best(std::move(*fit));
         }

@@ -289,6 +289,20 @@ std::string_view to_string(RefineStatus status) {
   return "failed";
 }
 
+astro::Epoch burn_window_end(const std::vector<OrbitDetermination>& after,
+                             const RefineOptions& options) {
+  if (after.empty() || options.burns_before_post_od == 0) {
+    throw std::invalid_argument("burn_window_end: no post OD, or burns_before_post_od is 0");
+  }
+  std::vector<astro::Epoch> epochs;
+  epochs.reserve(after.size());
+  for (const OrbitDetermination& od : after) {
+    epochs.push_back(od.state.epoch);
+  }
+  std::sort(epochs.begin(), epochs.end());
+  return epochs[std::min(options.burns_before_post_od, epochs.size()) - 1];
+}
+
 RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>& base_model,
                                  const OrbitDetermination& before,
                                  const std::vector<OrbitDetermination>& after,
@@ -310,7 +324,6 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
   context.prior = before.state;
   context.prior_sqrt = cholesky_lower(before.covariance, "prior OD");
   context.layout = make_layout(model);
-  astro::Epoch first_post = after.front().state.epoch;
   astro::Epoch last_post = after.front().state.epoch;
   for (std::size_t k = 0; k < after.size(); ++k) {
     const OrbitDetermination& od = after[k];
@@ -319,7 +332,6 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
           fmt::format("refine_maneuver: post OD {} at {} is not after the prior OD at {}", k,
                       od.state.epoch.to_utc_iso(), before.state.epoch.to_utc_iso()));
     }
-    first_post = std::min(first_post, od.state.epoch);
     last_post = std::max(last_post, od.state.epoch);
     context.epochs.push_back(od.state.epoch);
     context.observed.push_back(od.state.as_vector());
@@ -327,8 +339,7 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
     context.whitening.push_back(
         l.triangularView<Eigen::Lower>().solve(astro::Matrix6d::Identity()));
   }
-  const double window_s = (options.burns_before_first_post_od ? first_post : last_post)
-                              .seconds_since(before.state.epoch);
+  const double window_s = burn_window_end(after, options).seconds_since(before.state.epoch);
 
   // A finite burn lasts at most max_burn_revolutions of the prior orbit (and the window).
   double max_duration_s = window_s;

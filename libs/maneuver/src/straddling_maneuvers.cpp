@@ -1,12 +1,16 @@
 // Maneuvers with an OD inside them: starting points (straddling_maneuvers.hpp).
 #include "argus/maneuver/straddling_maneuvers.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
 
+#include "argus/astro/constants.hpp"
+#include "argus/astro/elements.hpp"
 #include "argus/maneuver/first_guess.hpp"
 
 namespace argus::maneuver {
@@ -56,6 +60,10 @@ StraddlingLongBurnStarts straddling_long_burn_starts(
   const double between_s = between.seconds_since(before.epoch);
   const double span_s = after.seconds_since(before.epoch);
   StraddlingLongBurnStarts starts;
+  const double inverse_a_per_m =
+      2.0 / before.position_m.norm() -
+      before.velocity_mps.squaredNorm() / astro::constants::kEarthMu_m3s2;
+  const double period_s = inverse_a_per_m > 0.0 ? astro::period_s(1.0 / inverse_a_per_m) : 0.0;
   for (const ManeuverHypothesis& pair : impulse_pairs) {
     if (pair.model != ManeuverModel::Impulsive2 || pair.burns.size() != 2) {
       continue;
@@ -90,6 +98,31 @@ StraddlingLongBurnStarts straddling_long_burn_starts(
         pair.burns[1].dv_rtn_mps * (cutoff_s - between_s + overrun_second_s) /
             std::max(cutoff_s - between_s, 1.0),
         "the second impulse's part through the OD, from ");
+    for (const double revolutions : {0.1, 0.25}) {
+      const double width_s = revolutions * period_s;
+      // One impulse spread over `width_s` about its epoch, inside [from_s, to_s].
+      const auto spread = [&](const BurnHypothesis& impulse, double at_s, double from_s,
+                              double to_s) -> std::optional<BurnHypothesis> {
+        const double duration_s = std::min(width_s, to_s - from_s);
+        if (!(duration_s > 0.0)) {
+          return std::nullopt;
+        }
+        const double start_s = std::clamp(at_s - 0.5 * duration_s, from_s, to_s - duration_s);
+        return BurnHypothesis{before.epoch.plus_seconds(start_s), duration_s, impulse.dv_rtn_mps};
+      };
+      const auto first = spread(pair.burns[0], first_s, 0.0, between_s);
+      const auto second = spread(pair.burns[1], second_s, between_s, span_s);
+      if (!first || !second || pair.burns[0].dv_rtn_mps.norm() == 0.0 ||
+          pair.burns[1].dv_rtn_mps.norm() == 0.0) {
+        continue;
+      }
+      ManeuverHypothesis burns;
+      burns.model = ManeuverModel::LowThrust2;
+      burns.burns = {*first, *second};
+      burns.method =
+          fmt::format("each impulse spread over {} revolution, from {}", revolutions, pair.method);
+      starts.two_burns.push_back(std::move(burns));
+    }
   }
   return starts;
 }

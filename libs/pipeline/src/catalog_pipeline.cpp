@@ -218,6 +218,14 @@ std::string track_state_json(const Track& track) {
     write_track_od(w, track.pending->jump);
     w.key("report");
     w.string(io::format_report_line(track.pending->report));
+    if (track.pending->next) {
+      w.key("next");
+      write_track_od(w, *track.pending->next);
+    }
+    if (track.pending->through_jump_od) {
+      w.key("through_jump_od");
+      w.string(io::format_report_line(*track.pending->through_jump_od));
+    }
     w.end_object();
   }
   if (!track.tle_residuals.empty()) {
@@ -263,7 +271,15 @@ void restore_track_state(Track& track, const nlohmann::json& state, int version)
     if (state.contains("pending")) {
       const auto& pending = state.at("pending");
       track.pending = PendingJump{track_od_from_json(pending.at("jump")),
-                                  io::parse_report_line(pending.at("report").get<std::string>())};
+                                  io::parse_report_line(pending.at("report").get<std::string>()),
+                                  std::nullopt, std::nullopt};
+      if (pending.contains("next")) {
+        track.pending->next = track_od_from_json(pending.at("next"));
+      }
+      if (pending.contains("through_jump_od")) {
+        track.pending->through_jump_od =
+            io::parse_report_line(pending.at("through_jump_od").get<std::string>());
+      }
     }
     track.tle_residuals.clear();
     if (version >= 2 && state.contains("tle_residuals")) {
@@ -288,8 +304,8 @@ CatalogPipeline::CatalogPipeline(PipelineConfig config)
 
 void CatalogPipeline::restore_track(Track track) {
   auto newest = track.last_od.state.epoch;
-  if (track.pending && track.pending->jump.od.state.epoch > newest) {
-    newest = track.pending->jump.od.state.epoch;
+  if (track.pending && track.pending->latest().od.state.epoch > newest) {
+    newest = track.pending->latest().od.state.epoch;
   }
   if (!latest_epoch_ || newest > *latest_epoch_) {
     latest_epoch_ = newest;
@@ -307,7 +323,7 @@ std::optional<std::int64_t> CatalogPipeline::pending_epoch_tai_ns(const Track& t
   if (!track.pending) {
     return std::nullopt;
   }
-  return track.pending->jump.od.state.epoch.tai_ns();
+  return track.pending->latest().od.state.epoch.tai_ns();
 }
 
 void CatalogPipeline::reindex_pending(const Track& track, std::optional<std::int64_t> before) {
@@ -666,6 +682,7 @@ void CatalogPipeline::refine_estimate(io::ManeuverReport& report, const TrackOd&
       if (after.size() < 2) {
         throw std::invalid_argument("a maneuver about an OD needs the OD after it too");
       }
+      // Burns before the OD after the jump OD (after[1]); a third post OD is after the maneuver.
       guesses =
           maneuver::straddling_impulse_starts(propagator.shared_force_model(), propagator, prior,
                                               posterior[0], posterior[1], options.refine);
@@ -675,7 +692,10 @@ void CatalogPipeline::refine_estimate(io::ManeuverReport& report, const TrackOd&
           guesses, prior.state, posterior[0].state.epoch, posterior[1].state.epoch);
       guesses.insert(guesses.end(), long_burns.whole.begin(), long_burns.whole.end());
       restarts = std::move(long_burns.one_part);
-      options.refine.burns_before_first_post_od = false;
+      if (after.size() >= 3) {
+        guesses.insert(guesses.end(), long_burns.two_burns.begin(), long_burns.two_burns.end());
+      }
+      options.refine.burns_before_post_od = 2;
     } else {
       // First guesses from the pair the detector saw (seed 001 works on two states), and more
       // starting points for long burns; the refinement then uses every post-maneuver OD.
@@ -701,8 +721,11 @@ void CatalogPipeline::refine_estimate(io::ManeuverReport& report, const TrackOd&
     estimation["refined"] = true;
     estimation["post_ods"] = after.size();
     if (placement == BurnPlacement::StraddlingFirstPostOd) {
-      estimation[maneuver::is_impulsive(fit.model) ? "od_between_impulses" : "od_during_burn"] =
-          after.front()->od.state.epoch.to_utc_iso(6);
+      const std::string jump_od_epoch = after.front()->od.state.epoch.to_utc_iso(6);
+      estimation["od_inside_maneuver"] = jump_od_epoch;
+      if (fit.model == maneuver::ManeuverModel::Impulsive2) {
+        estimation["od_between_impulses"] = jump_od_epoch;  // its name before long burns came
+      }
     }
     estimation["status"] = std::string(maneuver::to_string(refined.status));
     estimation["bic"] = fit.bic;
@@ -744,7 +767,7 @@ void CatalogPipeline::add_reentry_prediction(io::ManeuverReport& report,
   }
 }
 
-bool CatalogPipeline::explains_its_ods(const io::ManeuverReport& report) const {
+bool CatalogPipeline::explains_its_ods(const io::ManeuverReport& report, double p) const {
   const auto estimation = report.extensions.find("estimation");
   // A fit at its iteration limit counts by its chi-square: the question is whether the two
   // impulses explain the ODs, and an along-track impulse's epoch is a flat valley (its 1-sigma
@@ -754,8 +777,7 @@ bool CatalogPipeline::explains_its_ods(const io::ManeuverReport& report) const {
     return false;
   }
   const int dof = estimation->value("degrees_of_freedom", 0);
-  return dof > 0 && report.fit.chi2_after <= maneuver::chi_square_quantile_upper(
-                                                 config_.test.false_alarm_probability, dof);
+  return dof > 0 && report.fit.chi2_after <= maneuver::chi_square_quantile_upper(p, dof);
 }
 
 StepResult CatalogPipeline::compare_with_track(Track& track, TrackOd od) {
@@ -765,7 +787,7 @@ StepResult CatalogPipeline::compare_with_track(Track& track, TrackOd od) {
   // A pending jump whose timeout passed before this OD arrived is reported first; the new OD
   // then continues from the jump OD like any other.
   if (track.pending &&
-      epoch.seconds_since(track.pending->jump.od.state.epoch) > config_.pending_timeout_s) {
+      epoch.seconds_since(track.pending->latest().od.state.epoch) > config_.pending_timeout_s) {
     report_unconfirmed(track, "timeout", result);
   }
 
@@ -775,6 +797,9 @@ StepResult CatalogPipeline::compare_with_track(Track& track, TrackOd od) {
   held.push_back(&head);
   if (track.pending) {
     held.push_back(&track.pending->jump);
+    if (track.pending->next) {
+      held.push_back(&*track.pending->next);
+    }
   }
   for (const auto& h : track.history) {
     held.push_back(&h);
@@ -802,7 +827,7 @@ StepResult CatalogPipeline::compare_with_track(Track& track, TrackOd od) {
   }
 
   const astro::Epoch head_epoch =
-      track.pending ? track.pending->jump.od.state.epoch : track.last_od.state.epoch;
+      track.pending ? track.pending->latest().od.state.epoch : track.last_od.state.epoch;
   if (epoch < head_epoch) {
     auto history_result = check_against_history(track, od);
     for (auto& event : result.events) {  // a timeout report made above comes first
@@ -842,7 +867,8 @@ StepResult CatalogPipeline::compare_with_track(Track& track, TrackOd od) {
     advance_head(track, std::move(od));
   } else if (config_.confirm) {
     decision.verdict = "jump-pending";
-    track.pending = PendingJump{od, estimate_maneuver(head, od, decision)};
+    track.pending =
+        PendingJump{od, estimate_maneuver(head, od, decision), std::nullopt, std::nullopt};
   } else {
     decision.verdict = "jump";
     io::ManeuverReport report = estimate_maneuver(head, od, decision);
@@ -895,6 +921,15 @@ StepResult CatalogPipeline::check_against_history(Track& track, const TrackOd& o
 
 namespace {
 
+// A fit through the jump OD and the next one is reported at once when its chi-square is under
+// this upper-tail quantile; one that explains the ODs only at the jump test's false-alarm
+// probability (1e-4 by default) waits for the OD after the next, where two long burns with the
+// jump OD inside, which two post ODs cannot test, may fit better. argus simulate, GEO, two 2 h
+// burns 6 h apart with 8 h ODs (lowthrust-2 over one OD gap): the impulse pairs fitted at
+// chi-square 18-22 for 4 degrees of freedom (p ~ 2e-4 - 1e-3) were reported as impulsive-2 at
+// once. At 0.01 a true maneuver with the jump OD inside waits one OD in a hundred.
+constexpr double kThroughOdAtOnceP = 0.01;
+
 // Where a TLE settling chain's window (TleJumpSettings::settling_days) begins: the chain's first
 // jump set. Read from the pending report's detection.settling, which the store keeps with the
 // pending jump, so that a restarted daemon times the chain the same way; a report without it
@@ -937,6 +972,9 @@ StepResult CatalogPipeline::resolve_pending(Track& track, TrackOd od) {
   result.accepted = true;
   PendingJump pending = std::move(*track.pending);
   track.pending.reset();
+  if (pending.next) {
+    return resolve_after_next(track, std::move(pending), std::move(od));
+  }
   const TrackOd old_head{track.last_od, track.last_tle, track.last_origin};
   Decision post_jump = test_pair(pending.jump, od, "post-jump", track);
   Decision old_track = test_pair(old_head, od, "old-track", track);
@@ -990,7 +1028,7 @@ StepResult CatalogPipeline::resolve_pending(Track& track, TrackOd od) {
         {"sets", previous.value("sets", 1) + 1},
         {"first_jump_epoch", previous.value("first_jump_epoch", std::string())}};
     track.accepted_count += 1;
-    track.pending = PendingJump{std::move(od), std::move(report)};
+    track.pending = PendingJump{std::move(od), std::move(report), std::nullopt, std::nullopt};
   } else if (tle_pair) {
     // TLEs of one catalog number: a set that continues neither orbit is not a cross-tag but the
     // orbit moving on: the first sets after a burn are often fitted across it, and a campaign
@@ -1010,43 +1048,131 @@ StepResult CatalogPipeline::resolve_pending(Track& track, TrackOd od) {
     } else {
       io::ManeuverReport next_report = estimate_maneuver(pending.jump, od, post_jump);
       advance_head(track, std::move(pending.jump));
-      track.pending = PendingJump{std::move(od), std::move(next_report)};
+      track.pending =
+          PendingJump{std::move(od), std::move(next_report), std::nullopt, std::nullopt};
     }
   } else if (std::optional<io::ManeuverReport> through =
                  !tle_pair && !continues_old ? maneuver_about_jump_od(old_head, pending, od)
-                                             : std::nullopt) {
+                                             : std::nullopt;
+             through && explains_its_ods(*through, kThroughOdAtOnceP)) {
     // The object burned again, or went on burning, after the jump OD: one fit of two impulses
     // with the jump OD between them, or of one long burn through it, explains the three ODs
     // (argus simulate, LEO: two impulses 3 h apart with ODs every 3 h, 16 of 16 cross-tags and
-    // no maneuver before this; 80 min along-track burns with ODs every hour, the same). The OD
+    // no maneuver before this; 60 min along-track burns with ODs every hour, the same). The OD
     // inside makes the split observable, which post ODs after the whole maneuver cannot.
-    const bool impulses = through->model == "impulsive-2";
-    post_jump.verdict = impulses ? "maneuver-second-impulse" : "maneuver-burn-through-od";
+    report_maneuver_about_jump_od(track, pending, std::move(od), std::move(*through), post_jump,
+                                  old_track, result);
+  } else if (!tle_pair && config_.refine_estimates) {
+    // Neither orbit explains the next OD, nor a maneuver about the jump OD ending before it: the
+    // ODs are not of one object (cross-tag), or the maneuver needs more ODs (two long burns with
+    // the jump OD inside have 12 parameters, which two post ODs fit exactly whatever they are).
+    // The OD is held for the one after it (resolve_after_next), with the fit through the jump OD
+    // if it explains the ODs, though too poorly to report at once.
+    post_jump.verdict = "jump-pending";
     old_track.verdict = "not-continued";
-    mark_confirmed(*through, impulses ? "confirmed-second-impulse" : "confirmed-burn-through-od",
-                   od, post_jump, old_track);
-    result.reports.push_back(std::move(*through));
-    advance_head(track, std::move(pending.jump));
-    advance_head(track, std::move(od));
+    pending.through_jump_od = std::move(through);
+    pending.next = std::move(od);
+    track.pending = std::move(pending);
   } else {
-    // Neither orbit explains the next OD, nor a maneuver about the jump OD: the ODs are not of
-    // one object (cross-tag), or the object moved again. The track restarts at the new OD.
+    // Neither orbit explains the next OD: the ODs are not of one object (cross-tag), or the
+    // object moved again. The track restarts at the new OD.
     post_jump.verdict = "cross-tag";
     old_track.verdict = "cross-tag";
-    result.events.push_back(make_event(
-        od.od, "cross-tag", "neither-orbit-continues",
-        fmt::format("after the jump at {} (from {}), this OD continues neither the old track "
-                    "(distance {:.2f}) nor the jump (distance {:.2f}, threshold {:.2f}); track "
-                    "restarted here",
-                    pending.jump.od.state.epoch.to_utc_iso(), pending.jump.origin,
-                    old_track.test.distance, post_jump.test.distance,
-                    std::sqrt(post_jump.test.threshold_chi2)),
-        od.origin));
+    result.events.push_back(cross_tag_event(pending.jump, od, old_track, post_jump));
     advance_head(track, std::move(od));
   }
   result.decisions.push_back(std::move(old_track));
   result.decisions.push_back(std::move(post_jump));
   result.updated_track = track;
+  return result;
+}
+
+void CatalogPipeline::report_maneuver_about_jump_od(Track& track, PendingJump& pending,
+                                                    TrackOd next, io::ManeuverReport through,
+                                                    Decision& post_jump, Decision& old_track,
+                                                    StepResult& result) const {
+  const bool impulses = through.model == "impulsive-2";
+  post_jump.verdict = impulses ? "maneuver-second-impulse" : "maneuver-burn-through-od";
+  old_track.verdict = "not-continued";
+  mark_confirmed(through, impulses ? "confirmed-second-impulse" : "confirmed-burn-through-od", next,
+                 post_jump, old_track);
+  result.reports.push_back(std::move(through));
+  advance_head(track, std::move(pending.jump));
+  advance_head(track, std::move(next));
+}
+
+void CatalogPipeline::settle_held_od(Track& track, PendingJump pending, StepResult& result) const {
+  const TrackOd old_head{track.last_od, track.last_tle, track.last_origin};
+  TrackOd next = std::move(*pending.next);
+  pending.next.reset();
+  // The decisions on the held OD went out when it came; these only settle its verdict.
+  Decision old_track = test_pair(old_head, next, "old-track", track);
+  Decision post_jump = test_pair(pending.jump, next, "post-jump", track);
+  if (pending.through_jump_od) {
+    io::ManeuverReport through = std::move(*pending.through_jump_od);
+    report_maneuver_about_jump_od(track, pending, std::move(next), std::move(through), post_jump,
+                                  old_track, result);
+  } else {
+    result.events.push_back(cross_tag_event(pending.jump, next, old_track, post_jump));
+    advance_head(track, std::move(next));
+  }
+}
+
+io::TrackEvent CatalogPipeline::cross_tag_event(const TrackOd& jump, const TrackOd& next,
+                                                const Decision& old_track,
+                                                const Decision& post_jump) const {
+  return make_event(
+      next.od, "cross-tag", "neither-orbit-continues",
+      fmt::format("after the jump at {} (from {}), this OD continues neither the old track "
+                  "(distance {:.2f}) nor the jump (distance {:.2f}, threshold {:.2f}); track "
+                  "restarted here",
+                  jump.od.state.epoch.to_utc_iso(), jump.origin, old_track.test.distance,
+                  post_jump.test.distance, std::sqrt(post_jump.test.threshold_chi2)),
+      next.origin);
+}
+
+StepResult CatalogPipeline::resolve_after_next(Track& track, PendingJump pending, TrackOd od) {
+  const TrackOd old_head{track.last_od, track.last_tle, track.last_origin};
+  TrackOd next = std::move(*pending.next);
+  pending.next.reset();
+  Decision after_next = test_pair(next, od, "post-next", track);
+  if (!after_next.test.is_jump) {
+    // This OD continues the held one's orbit: the maneuver ended before the held OD. One fit
+    // through the jump OD, the held OD and this one, burns before the held OD, four models.
+    io::ManeuverReport report = pending.report;
+    const std::vector<const TrackOd*> after{&pending.jump, &next, &od};
+    refine_estimate(report, old_head, after, BurnPlacement::StraddlingFirstPostOd);
+    if (explains_its_ods(report, config_.test.false_alarm_probability)) {
+      add_reentry_prediction(report, after);
+      report.detected_after = next.od.state.epoch;
+      after_next.verdict = "maneuver-confirmed-after-next";
+      const Decision old_track = test_pair(old_head, next, "old-track", track);
+      mark_confirmed(report, "confirmed-by-od-after-next", od, after_next, old_track);
+      StepResult result;
+      result.accepted = true;
+      result.reports.push_back(std::move(report));
+      result.decisions.push_back(std::move(after_next));
+      advance_head(track, std::move(pending.jump));
+      advance_head(track, std::move(next));
+      advance_head(track, std::move(od));
+      result.updated_track = track;
+      return result;
+    }
+  }
+  // No maneuver explains the four ODs: the held OD is settled as it would have been without
+  // waiting, and this OD is then judged against it.
+  pending.next = std::move(next);
+  StepResult before;
+  settle_held_od(track, std::move(pending), before);
+  StepResult result = compare_with_track(track, std::move(od));
+  result.accepted = true;
+  result.reports.insert(result.reports.begin(), std::make_move_iterator(before.reports.begin()),
+                        std::make_move_iterator(before.reports.end()));
+  result.events.insert(result.events.begin(), std::make_move_iterator(before.events.begin()),
+                       std::make_move_iterator(before.events.end()));
+  result.decisions.insert(result.decisions.begin(),
+                          std::make_move_iterator(before.decisions.begin()),
+                          std::make_move_iterator(before.decisions.end()));
   return result;
 }
 
@@ -1058,7 +1184,7 @@ std::optional<io::ManeuverReport> CatalogPipeline::maneuver_about_jump_od(
   io::ManeuverReport report = pending.report;
   const std::vector<const TrackOd*> after{&pending.jump, &next};
   refine_estimate(report, before, after, BurnPlacement::StraddlingFirstPostOd);
-  if (!explains_its_ods(report)) {
+  if (!explains_its_ods(report, config_.test.false_alarm_probability)) {
     return std::nullopt;  // a cross-tag: no entry prediction for a fit that is not the orbit
   }
   add_reentry_prediction(report, after);
@@ -1069,6 +1195,12 @@ std::optional<io::ManeuverReport> CatalogPipeline::maneuver_about_jump_od(
 void CatalogPipeline::report_unconfirmed(Track& track, const std::string& why, StepResult& result) {
   PendingJump pending = std::move(*track.pending);
   track.pending.reset();
+  if (pending.next) {
+    // No OD came after the held one to confirm a maneuver through both: settled as it would have
+    // been without waiting.
+    settle_held_od(track, std::move(pending), result);
+    return;
+  }
   io::ManeuverReport report = std::move(pending.report);
   const TrackOd head{track.last_od, track.last_tle, track.last_origin};
   finish_estimate(report, head, {&pending.jump});

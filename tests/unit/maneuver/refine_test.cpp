@@ -607,7 +607,7 @@ TEST(ModelChoice, AnOdBetweenTheBurnsMakesTheirSplitObservable) {
   candidates.push_back(impulses({{1650.0, {0.0, 1.3, 0.3}}, {4100.0, {0.0, -0.6, 0.5}}}));
   ModelChoiceOptions options;
   options.refine = options_for(s);
-  options.refine.burns_before_first_post_od = false;
+  options.refine.burns_before_post_od = 2;
   const ModelChoice choice =
       choose_maneuver_model(s.force_model, s.before, s.after, candidates, options);
   ASSERT_EQ(choice.chosen().model, ManeuverModel::Impulsive2);
@@ -651,7 +651,7 @@ TEST(StraddlingImpulses, StartsOneImpulseInEachOdGapAndRecoverBoth) {
   }
   ModelChoiceOptions options;
   options.refine = options_for(s);
-  options.refine.burns_before_first_post_od = false;
+  options.refine.burns_before_post_od = 2;
   const ModelChoice choice =
       choose_maneuver_model(s.force_model, s.before, s.after, starts, {}, options);
   const RefinementResult& best = choice.chosen().refinement;

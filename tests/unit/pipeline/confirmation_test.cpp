@@ -143,20 +143,50 @@ TEST_F(Confirmation, NextOdOnTheOldTrackMakesTheJumpAnOutlier) {
   EXPECT_EQ(after.decisions[0].verdict, "consistent");
 }
 
+// The next OD continues neither orbit, and no maneuver through the jump OD explains the three:
+// that OD is held for the one after it. That one continues the held OD's orbit, but no maneuver
+// explains all four ODs (a 20 km jump, then 40 km the other way): the held OD was a cross-tag,
+// the track restarts there, and the last OD continues it. With no OD after the held one, the
+// cross-tag comes at the end of input.
 TEST_F(Confirmation, NextOdOnNeitherOrbitIsACrossTag) {
   CatalogPipeline pipeline(config);
-  pipeline.ingest(od("3", at(0)), "f:1");
-  auto other = at(6 * kHour);
-  other.position_m.y() += 20e3;
-  pipeline.ingest(od("3", other), "f:2");
+  for (const char* id : {"3", "8"}) {
+    pipeline.ingest(od(id, at(0)), "f:1");
+    auto other = at(6 * kHour);
+    other.position_m.y() += 20e3;
+    pipeline.ingest(od(id, other), "f:2");
+  }
   auto third = at(12 * kHour);
   third.position_m.z() -= 40e3;
-  const auto step = pipeline.ingest(od("3", third), "f:3");
+  for (const char* id : {"3", "8"}) {
+    const auto held = pipeline.ingest(od(id, third), "f:3");
+    EXPECT_TRUE(held.accepted);
+    EXPECT_TRUE(held.reports.empty());
+    EXPECT_TRUE(held.events.empty());
+    ASSERT_TRUE(pipeline.track(id)->pending);
+    ASSERT_TRUE(pipeline.track(id)->pending->next);
+    EXPECT_EQ(pipeline.track(id)->pending->next->od.state.epoch, third.epoch);
+  }
+  const auto step =
+      pipeline.ingest(od("3", truth.propagate_to(third, at(18 * kHour).epoch)), "f:4");
   EXPECT_TRUE(step.reports.empty());
   ASSERT_EQ(step.events.size(), 1u);
   EXPECT_EQ(step.events[0].kind, "cross-tag");
-  EXPECT_EQ(pipeline.track("3")->last_od.state.epoch, third.epoch);
+  EXPECT_EQ(step.events[0].epoch, third.epoch);
+  EXPECT_EQ(step.events[0].source, "f:3");
+  ASSERT_FALSE(step.decisions.empty());
+  EXPECT_EQ(step.decisions.back().verdict, "consistent");
+  EXPECT_EQ(pipeline.track("3")->last_od.state.epoch, at(18 * kHour).epoch);
   EXPECT_FALSE(pipeline.track("3")->pending);
+
+  const auto finished = pipeline.finish();
+  ASSERT_EQ(finished.size(), 1u);
+  EXPECT_TRUE(finished[0].reports.empty());
+  ASSERT_EQ(finished[0].events.size(), 1u);
+  EXPECT_EQ(finished[0].events[0].kind, "cross-tag");
+  EXPECT_EQ(finished[0].events[0].object_id, "8");
+  EXPECT_EQ(pipeline.track("8")->last_od.state.epoch, third.epoch);
+  EXPECT_FALSE(pipeline.track("8")->pending);
 }
 
 // Two impulses with the jump OD between them: the next OD continues neither orbit, and one fit
@@ -217,7 +247,7 @@ TEST_F(Confirmation, NextOdAfterALongBurnThroughTheJumpOdConfirmsOneBurn) {
                                                   "confirmed-burn-through-od");
   ASSERT_EQ(step.reports.size(), 1u);
   const io::ManeuverReport& report = step.reports[0];
-  EXPECT_EQ(report.extensions["estimation"]["od_during_burn"], jump_od.epoch.to_utc_iso(6));
+  EXPECT_EQ(report.extensions["estimation"]["od_inside_maneuver"], jump_od.epoch.to_utc_iso(6));
   ASSERT_EQ(report.burns.size(), 1u);
   EXPECT_NEAR(report.burns[0].start.seconds_since(start.epoch), 11.5 * kHour, 60.0);
   EXPECT_NEAR(report.burns[0].duration_s, 4200.0, 60.0);
@@ -228,6 +258,57 @@ TEST_F(Confirmation, NextOdAfterALongBurnThroughTheJumpOdConfirmsOneBurn) {
       pipeline.ingest(od("7", truth.propagate_to(next_od, at(24 * kHour).epoch)), "f:5");
   ASSERT_EQ(after.decisions.size(), 1u);
   EXPECT_EQ(after.decisions[0].verdict, "consistent");
+}
+
+// Two long burns with the jump OD between them (40 min each, along track and out of plane, 1.5
+// h apart): an impulse at an arc's centre changes the eccentricity vector and the plane by
+// 1 / sinc(dphi / 2) = 1.34 times what the 0.41 revolution arc does (seed 001, eq. (4)), so no
+// fit through the jump OD and the next one explains them well enough to report at once, and two
+// long burns have 12 parameters, which those two post ODs fit exactly whatever they are. The
+// next OD is held, and the OD after it, continuing its orbit, gives the fit through all three
+// post ODs its degrees of freedom: one confirmed lowthrust-2 maneuver ending before the held OD.
+TEST_F(Confirmation, TheOdAfterNextConfirmsTwoLongBurnsWithTheJumpOdBetween) {
+  const Eigen::Vector3d accel_rtn_mps2{0.0, 1e-4, 5e-5};
+  maneuver::ManeuverHypothesis first;
+  first.model = maneuver::ManeuverModel::LowThrust1;
+  first.burns = {{start.epoch.plus_seconds(11 * kHour), 2400.0, accel_rtn_mps2 * 2400.0}};
+  maneuver::ManeuverHypothesis second = first;
+  second.burns[0].start = start.epoch.plus_seconds(12.5 * kHour);
+  const auto jump_od = maneuver::propagate_through_maneuver(
+      truth.shared_force_model(), truth.settings(), at(6 * kHour), first, at(12 * kHour).epoch);
+  const auto next_od = maneuver::propagate_through_maneuver(
+      truth.shared_force_model(), truth.settings(), jump_od, second, at(18 * kHour).epoch);
+  const auto after_next = truth.propagate_to(next_od, at(24 * kHour).epoch);
+  CatalogPipeline pipeline(config);
+  pipeline.ingest(od("9", at(0)), "f:1");
+  pipeline.ingest(od("9", at(6 * kHour)), "f:2");
+  EXPECT_TRUE(pipeline.ingest(od("9", jump_od), "f:3").reports.empty());
+  const auto held = pipeline.ingest(od("9", next_od), "f:4");
+  EXPECT_TRUE(held.reports.empty());
+  EXPECT_TRUE(held.events.empty());
+  const auto step = pipeline.ingest(od("9", after_next), "f:5");
+  EXPECT_TRUE(step.events.empty()) << step.events.front().detail;
+  ASSERT_EQ(step.reports.size(), 1u);
+  const io::ManeuverReport& report = step.reports[0];
+  EXPECT_TRUE(report.confirmed);
+  EXPECT_EQ(report.model, "lowthrust-2");
+  EXPECT_EQ(report.extensions["detection"]["confirmation"]["status"], "confirmed-by-od-after-next");
+  EXPECT_EQ(report.extensions["estimation"]["od_inside_maneuver"], jump_od.epoch.to_utc_iso(6));
+  EXPECT_EQ(report.extensions["estimation"]["post_ods"], 3);
+  EXPECT_EQ(report.detected_before, at(6 * kHour).epoch);
+  EXPECT_EQ(report.detected_after, next_od.epoch);
+  EXPECT_EQ(report.report_id, make_report_id("9", at(6 * kHour).epoch, jump_od.epoch));
+  const double dv_mps = 2.0 * accel_rtn_mps2.norm() * 2400.0;
+  EXPECT_NEAR(report.dv_total_mps, dv_mps, 0.01 * dv_mps);
+  ASSERT_EQ(report.burns.size(), 2u);
+  const double true_starts_s[] = {11 * kHour, 12.5 * kHour};
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_NEAR(report.burns[i].start.seconds_since(start.epoch), true_starts_s[i], 120.0) << i;
+    EXPECT_NEAR(report.burns[i].duration_s, 2400.0, 240.0) << i;
+  }
+  EXPECT_EQ(step.decisions.back().verdict, "maneuver-confirmed-after-next");
+  EXPECT_EQ(pipeline.track("9")->last_od.state.epoch, after_next.epoch);
+  EXPECT_FALSE(pipeline.track("9")->pending);
 }
 
 TEST_F(Confirmation, PendingJumpsAreReportedUnconfirmedAtTimeoutAndAtEndOfInput) {
@@ -363,6 +444,36 @@ TEST_F(Confirmation, PendingJumpSurvivesARestartThroughTheStoredState) {
   EXPECT_TRUE(confirm.reports[0].confirmed);
   EXPECT_EQ(confirm.reports[0].report_id,
             make_report_id("7", at(6 * kHour).epoch, at(12 * kHour).epoch));
+
+  // A pending jump that holds its next OD, and the fit through the jump OD, keeps both.
+  Track holding = stored;
+  holding.pending->next = TrackOd{od("7", at(15 * kHour)), std::nullopt, "f:held"};
+  holding.pending->through_jump_od = holding.pending->report;
+  holding.pending->through_jump_od->model = "impulsive-2";
+  Track held;
+  held.object_id = holding.object_id;
+  held.last_od = holding.last_od;
+  held.accepted_count = holding.accepted_count;
+  restore_track_state(held, nlohmann::json::parse(track_state_json(holding)), kTrackStateVersion);
+  ASSERT_TRUE(held.pending && held.pending->next && held.pending->through_jump_od);
+  EXPECT_EQ(held.pending->next->od.state.epoch, at(15 * kHour).epoch);
+  EXPECT_EQ(held.pending->next->origin, "f:held");
+  EXPECT_EQ(held.pending->through_jump_od->model, "impulsive-2");
+  EXPECT_EQ(held.pending->latest().od.state.epoch, at(15 * kHour).epoch);
+  // ... and with no OD after the held one, reports the fit through the jump OD at the end of
+  // input (a held OD without one is a cross-tag: NextOdOnNeitherOrbitIsACrossTag).
+  CatalogPipeline third(config);
+  third.restore_track(held);
+  const auto settled = third.finish();
+  ASSERT_EQ(settled.size(), 1u);
+  ASSERT_EQ(settled[0].reports.size(), 1u);
+  EXPECT_TRUE(settled[0].events.empty());
+  EXPECT_EQ(settled[0].reports[0].model, "impulsive-2");
+  EXPECT_TRUE(settled[0].reports[0].confirmed);
+  EXPECT_EQ(settled[0].reports[0].extensions["detection"]["confirmation"]["status"],
+            "confirmed-second-impulse");
+  EXPECT_EQ(third.track("7")->last_od.state.epoch, at(15 * kHour).epoch);
+  EXPECT_FALSE(third.track("7")->pending);
 
   // A track stored before issue 4 (version 0, empty state) restores to its head alone.
   Track old;

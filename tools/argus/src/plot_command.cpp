@@ -75,6 +75,7 @@ const char* verdict_colour(const std::string& verdict) {
       {"maneuver-confirmed", "#c62828"},
       {"maneuver-second-impulse", "#c62828"},
       {"maneuver-burn-through-od", "#c62828"},
+      {"maneuver-confirmed-after-next", "#c62828"},
       {"outlier", "#6a1b9a"},
       {"cross-tag", "#8d6e63"},
       {"not-continued", "#5d4037"},

@@ -247,7 +247,7 @@ std::vector<ManeuverHypothesis> first_guesses(const astro::Propagator& propagato
 // Two impulses with an OD between them: `between` was made after the first and before the
 // second. Each OD pair (before -> between, between -> after) holds one impulse, so each gets its
 // own impulsive-1 guess, and the two make one impulsive-2 hypothesis. For a refinement with
-// RefineOptions::burns_before_first_post_od false, where the OD between the impulses makes their
+// RefineOptions::burns_before_post_od 2, where the OD between the impulses makes their
 // split observable (seed 001's two-impulse sweep, eq. (1), assumes it is not). Throws
 // std::invalid_argument unless the epochs increase.
 ManeuverHypothesis first_guess_straddling_impulses(const astro::Propagator& propagator,

@@ -87,13 +87,15 @@ struct RefineOptions {
   // A burn epoch (or ignition) whose 1-sigma exceeds this is reported as ambiguous: the data fix
   // the burn's effect but not when it happened (e.g. an along-track impulse from one post OD).
   double ambiguous_epoch_sigma_s = 60.0;
-  // Where burns may lie: by default between the prior OD and the FIRST post OD (the jump the
-  // detector saw). Then every post OD is after every burn and together they constrain only the
-  // post-burn orbit, six numbers: a two-burn model (8 or 10 parameters) is a 2- or 4-parameter
-  // family of equally good fits however many post ODs there are, and the result says so. With
-  // false, burns may lie up to the LAST post OD, and a post OD that falls between two burns
-  // makes their split observable.
-  bool burns_before_first_post_od = true;
+  // Where burns may lie: between the prior OD and post OD number burns_before_post_od (1-based,
+  // in time order, clamped to the number of post ODs; burn_window_end). By default the first
+  // post OD (the jump the detector saw): then every post OD is after every burn and together they
+  // constrain only the post-burn orbit, six numbers, so a two-burn model (8 or 10 parameters) is
+  // a 2- or 4-parameter family of equally good fits however many post ODs there are, and the
+  // result says so. A later post OD lets burns run past the ones before it, and a post OD that
+  // falls inside the maneuver makes its split observable; the post ODs after the window's end
+  // then fix the orbit after the maneuver.
+  std::size_t burns_before_post_od = 1;
   // A finite burn lasts at most this many revolutions of the prior orbit (0: only the window
   // bounds it). One: seed 001's one-burn model is an arc dphi of at most a revolution (its
   // eqs. (2), (7)), and a thrust fixed in RTN for longer cancels its own radial and cross-track
@@ -173,6 +175,12 @@ struct RefinementResult {
   astro::CartesianState post_state;
   std::optional<astro::Matrix6d> post_covariance;
 };
+
+// The epoch burns must end by under `options`: post OD number options.burns_before_post_od of
+// `after`, in time order (RefineOptions). Throws std::invalid_argument when `after` is empty or
+// burns_before_post_od is 0.
+astro::Epoch burn_window_end(const std::vector<OrbitDetermination>& after,
+                             const RefineOptions& options);
 
 // Refine `initial` (any model; its burns are clamped into [before, first post OD] first) against
 // the prior OD `before` and the post-maneuver ODs `after` (at least one, every epoch after

@@ -14,8 +14,8 @@
 namespace argus::maneuver {
 
 // Starting points for refining two impulses about the OD `between` (after the first impulse,
-// before the second), for choose_maneuver_model with RefineOptions::burns_before_first_post_od
-// false and post ODs {between, after}:
+// before the second), for choose_maneuver_model with RefineOptions::burns_before_post_od
+// 2 and post ODs {between, after}:
 // * the analytic pair (first_guess_straddling_impulses: each OD gap's orbit intersection);
 // * the pair refined one OD gap at a time: in each gap the intersection impulse, and it moved by
 //   half and whole revolutions (impulse_revolution_restarts: a radial or cross-track impulse does
@@ -24,7 +24,7 @@ namespace argus::maneuver {
 //   mostly radial impulse can sit at the wrong half revolution (argus simulate, LEO, two impulses
 //   3 h apart with 3 h ODs, the first 0.70 m/s radial: the joint fit from the analytic pair
 //   stopped at chi-square 32 for 4 degrees of freedom).
-// `refine` is used for the one-gap fits (burns_before_first_post_od as given). A gap whose
+// `refine` is used for the one-gap fits (burns_before_post_od as given). A gap whose
 // impulse cannot be refined gives its analytic impulse. Throws std::invalid_argument unless the
 // epochs increase.
 std::vector<ManeuverHypothesis> straddling_impulse_starts(
@@ -49,6 +49,10 @@ struct StraddlingLongBurnStarts {
   // fixed (argus simulate, LEO, a 60 min along-track burn that went on 133 s past the OD: that
   // part was a 5.4 sigma jump, and the refinement from the whole start did not reach the burn).
   std::vector<ManeuverHypothesis> one_part;
+  // Two long burns (lowthrust-2), each impulse spread over 0.1 and 0.25 revolution of the
+  // prior orbit about its epoch, kept in its own OD gap, with its dv: for a fit with a post OD
+  // after the maneuver's end as well (two post ODs leave two long burns no degree of freedom).
+  std::vector<ManeuverHypothesis> two_burns;
 };
 StraddlingLongBurnStarts straddling_long_burn_starts(
     const std::vector<ManeuverHypothesis>& impulse_pairs, const astro::CartesianState& before,

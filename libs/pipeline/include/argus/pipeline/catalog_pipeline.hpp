@@ -12,13 +12,17 @@
 // the track goes on from the old orbit); if neither, the object burned again, or went on
 // burning, before that OD (two impulses with the jump OD between them, or one long burn through
 // it, when one fit through the three ODs explains them: reported confirmed, status
-// "confirmed-second-impulse" or "confirmed-burn-through-od"), or the pair is a cross-tag or the
-// track is lost (TrackEvent "cross-tag", the track restarts at the new OD). TLE tracks read
+// "confirmed-second-impulse" or "confirmed-burn-through-od"). If no such fit does, that OD is
+// held too (PendingJump::next), and the OD after it decides: when it continues the held OD's
+// orbit and a fit through all three post ODs explains them (two long burns need the third), a
+// maneuver (status "confirmed-by-od-after-next"); otherwise the held OD is a cross-tag or the
+// track is lost (TrackEvent "cross-tag", the track restarts at the held OD). TLE tracks read
 // "neither" as the orbit moving on (a first set fitted across the burn, or the next burn of a
 // campaign): the pending jump is reported as a maneuver (status "confirmed-old-orbit-left") and the
 // new set's jump is held pending in turn. A pending jump whose object sends no OD within
 // pending_timeout_s (flush_expired), or that is still pending when an offline input ends (finish),
-// is reported as an unconfirmed maneuver (confirmed = false): never dropped.
+// is reported as an unconfirmed maneuver (confirmed = false): never dropped (one that holds its
+// next OD ends as the cross-tag above).
 #include <cstdint>
 #include <deque>
 #include <map>
@@ -47,6 +51,16 @@ struct TrackOd {
 struct PendingJump {
   TrackOd jump;               // the OD that did not fit the track
   io::ManeuverReport report;  // estimated when the jump was seen; confirmed = false
+  // The OD after the jump OD, when it continued neither orbit and no maneuver through the jump
+  // OD explained the three ODs: held for the OD after it, which may confirm a maneuver that
+  // needs all four (two long burns with the jump OD inside), or show a cross-tag.
+  std::optional<TrackOd> next;
+  // With `next`: the fit through the jump OD ending before `next` when it explained the three ODs
+  // at the jump test's false-alarm probability but too poorly to report at once (a two-long-burn
+  // maneuver may fit better with the OD after `next`). Reported if that OD shows no better one.
+  std::optional<io::ManeuverReport> through_jump_od;
+  // The newest OD held: `next`, else `jump`.
+  const TrackOd& latest() const { return next ? *next : jump; }
 };
 
 // What the pipeline remembers of one object.
@@ -78,7 +92,8 @@ struct Decision {
   std::optional<maneuver::TleJumpResult> tle;  // the TLE path's details
   // "consistent" | "jump-pending" | "jump" (no-confirm) | "maneuver-confirmed" |
   // "maneuver-second-impulse" (the next OD after a second impulse) | "maneuver-burn-through-od"
-  // (the next OD after a long burn the jump OD fell in) | "outlier" | "cross-tag" |
+  // (the next OD after a long burn the jump OD fell in) | "maneuver-confirmed-after-next" (the
+  // OD after a held one, confirming a maneuver through both) | "outlier" | "cross-tag" |
   // "not-continued" | "out-of-order-consistent" | "out-of-order-inconsistent"
   std::string verdict;
 };
@@ -124,6 +139,16 @@ class CatalogPipeline {
   StepResult compare_with_track(Track& track, TrackOd od);
   StepResult check_against_history(Track& track, const TrackOd& od);
   StepResult resolve_pending(Track& track, TrackOd od);
+  // resolve_pending for a pending jump that holds its next OD: `od` is the OD after that.
+  StepResult resolve_after_next(Track& track, PendingJump pending, TrackOd od);
+  // A pending jump's held OD (PendingJump::next) with no maneuver through the OD after it: the
+  // fit through the jump OD ending before the held OD is reported if it explained the ODs
+  // (PendingJump::through_jump_od), else the held OD is a cross-tag. The track goes on from the
+  // held OD either way.
+  void settle_held_od(Track& track, PendingJump pending, StepResult& result) const;
+  // The TrackEvent of a cross-tag: `next` continued neither the track before `jump` nor `jump`.
+  io::TrackEvent cross_tag_event(const TrackOd& jump, const TrackOd& next,
+                                 const Decision& old_track, const Decision& post_jump) const;
   // The pending jump of `track` becomes an unconfirmed maneuver report; the track goes on from
   // the jump OD. `why`: "timeout" | "end-of-input".
   void report_unconfirmed(Track& track, const std::string& why, StepResult& result);
@@ -142,10 +167,12 @@ class CatalogPipeline {
   // report's model, burns, fit, alternatives and post state, and records how in its
   // "estimation" block; a failed refinement keeps the provisional estimate and says why. TLE
   // pairs keep the provisional estimate (TLEs carry no covariance to weigh a fit with).
-  // With BurnPlacement::StraddlingFirstPostOd (`after` holds the jump OD and the next one), the
-  // maneuver has the jump OD inside it: two impulses with the jump OD between them, or one long
-  // burn the jump OD falls in, the only models fitted, from maneuver::straddling_impulse_starts
-  // and straddling_long_burn_starts.
+  // With BurnPlacement::StraddlingFirstPostOd (`after` holds the jump OD, the next one and
+  // perhaps the OD after that), the maneuver has the jump OD inside it and ends before the next
+  // one: two impulses with the jump OD between them, or one long burn the jump OD falls in, the
+  // only models fitted, from maneuver::straddling_impulse_starts and straddling_long_burn_starts;
+  // with a third post OD also two long burns (their 12 parameters need it for a degree of
+  // freedom).
   enum class BurnPlacement { BeforeFirstPostOd, StraddlingFirstPostOd };
   void refine_estimate(io::ManeuverReport& report, const TrackOd& before,
                        const std::vector<const TrackOd*>& after,
@@ -159,15 +186,20 @@ class CatalogPipeline {
   void add_reentry_prediction(io::ManeuverReport& report,
                               const std::vector<const TrackOd*>& after) const;
   // Whether a report refined with BurnPlacement::StraddlingFirstPostOd explains its ODs: a fit
-  // (converged or at its iteration limit) whose chi-square is under the jump test's quantile (its
-  // false-alarm probability) for the fit's degrees of freedom.
-  bool explains_its_ods(const io::ManeuverReport& report) const;
+  // (converged or at its iteration limit) whose chi-square is under the upper-tail quantile
+  // `p` for the fit's degrees of freedom.
+  bool explains_its_ods(const io::ManeuverReport& report, double p) const;
   // The pending jump's report refined as a maneuver with its jump OD inside, ended before
-  // `next` (BurnPlacement::StraddlingFirstPostOd), when that fit explains the three ODs; none
-  // otherwise, or when estimates are not refined.
+  // `next` (BurnPlacement::StraddlingFirstPostOd), when that fit explains the three ODs at the
+  // jump test's false-alarm probability; none otherwise, or when estimates are not refined.
   std::optional<io::ManeuverReport> maneuver_about_jump_od(const TrackOd& before,
                                                            const PendingJump& pending,
                                                            const TrackOd& next) const;
+  // `through` (from maneuver_about_jump_od) confirmed by `next`: reported, the decisions' verdicts
+  // set, the track's head moved on to `next`.
+  void report_maneuver_about_jump_od(Track& track, PendingJump& pending, TrackOd next,
+                                     io::ManeuverReport through, Decision& post_jump,
+                                     Decision& old_track, StepResult& result) const;
 
   // The epoch (TAI ns) of the track's pending jump OD, if it has one.
   static std::optional<std::int64_t> pending_epoch_tai_ns(const Track& track);
