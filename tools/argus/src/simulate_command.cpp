@@ -4,8 +4,9 @@
 // Objects 90001..9000N (--burning-objects, default 1) fly near-circular LEO (or GEO: --regime)
 // orbits and make one maneuver each, of the model --burn-model (one impulse by default; two
 // impulses, or one or two long burns, over --burn-span-minutes: inside one OD gap by default,
-// or over ODs, which then see the maneuver so far); the objects after them fly quiet orbits. ODs are sampled at a fixed interval from the truth propagated with the
-// regime's force model (LEO: EGM96 12x12, drag, Sun, Moon; GEO: EGM96 8x8, Sun, Moon, SRP;
+// or over ODs, which then see the maneuver so far); the objects after them fly quiet orbits. ODs
+// are sampled at a fixed interval from the truth propagated with the regime's force model (LEO:
+// EGM96 12x12, drag, Sun, Moon; GEO: EGM96 8x8, Sun, Moon, SRP;
 // --force-model overrides), perturbed by Gaussian noise drawn from the covariance each OD
 // reports. --outliers replaces that many ODs of quiet objects by bad ones (displaced by
 // --outlier-offset-m in a random direction).
