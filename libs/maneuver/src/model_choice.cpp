@@ -78,11 +78,7 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
   ModelChoice choice;
   // Where the restarts below may put burns: up to the OD the refinement allows them before
   // (RefineOptions::burns_before_post_od).
-  const astro::Epoch window_end_epoch = burn_window_end(after, options.refine);
-  const astro::CartesianState& window_end =
-      std::find_if(after.begin(), after.end(), [&](const OrbitDetermination& od) {
-        return od.state.epoch == window_end_epoch;
-      })->state;
+  const astro::CartesianState& window_end = burn_window_end(after, options.refine).state;
   const double n_residuals = 6.0 * (1.0 + static_cast<double>(after.size()));
   // The prior odds of radial thrust as a charge on the BIC of a long burn that has it: -2 ln(odds).
   const double radial_prior_charge = -2.0 * std::log(options.radial_thrust_prior_odds);

@@ -289,18 +289,21 @@ std::string_view to_string(RefineStatus status) {
   return "failed";
 }
 
-astro::Epoch burn_window_end(const std::vector<OrbitDetermination>& after,
-                             const RefineOptions& options) {
+const OrbitDetermination& burn_window_end(const std::vector<OrbitDetermination>& after,
+                                          const RefineOptions& options) {
   if (after.empty() || options.burns_before_post_od == 0) {
     throw std::invalid_argument("burn_window_end: no post OD, or burns_before_post_od is 0");
   }
-  std::vector<astro::Epoch> epochs;
-  epochs.reserve(after.size());
+  std::vector<const OrbitDetermination*> in_time_order;
+  in_time_order.reserve(after.size());
   for (const OrbitDetermination& od : after) {
-    epochs.push_back(od.state.epoch);
+    in_time_order.push_back(&od);
   }
-  std::sort(epochs.begin(), epochs.end());
-  return epochs[std::min(options.burns_before_post_od, epochs.size()) - 1];
+  std::stable_sort(in_time_order.begin(), in_time_order.end(),
+                   [](const OrbitDetermination* a, const OrbitDetermination* b) {
+                     return a->state.epoch < b->state.epoch;
+                   });
+  return *in_time_order[std::min(options.burns_before_post_od, in_time_order.size()) - 1];
 }
 
 RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>& base_model,
@@ -339,7 +342,8 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
     context.whitening.push_back(
         l.triangularView<Eigen::Lower>().solve(astro::Matrix6d::Identity()));
   }
-  const double window_s = burn_window_end(after, options).seconds_since(before.state.epoch);
+  const double window_s =
+      burn_window_end(after, options).state.epoch.seconds_since(before.state.epoch);
 
   // A finite burn lasts at most max_burn_revolutions of the prior orbit (and the window).
   double max_duration_s = window_s;

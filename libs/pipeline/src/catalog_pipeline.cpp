@@ -1060,8 +1060,8 @@ StepResult CatalogPipeline::resolve_pending(Track& track, TrackOd od) {
     // (argus simulate, LEO: two impulses 3 h apart with ODs every 3 h, 16 of 16 cross-tags and
     // no maneuver before this; 60 min along-track burns with ODs every hour, the same). The OD
     // inside makes the split observable, which post ODs after the whole maneuver cannot.
-    report_maneuver_about_jump_od(track, pending, std::move(od), std::move(*through), post_jump,
-                                  old_track, result);
+    report_maneuver_about_jump_od(track, std::move(pending.jump), std::move(od),
+                                  std::move(*through), post_jump, old_track, result);
   } else if (!tle_pair && config_.refine_estimates) {
     // Neither orbit explains the next OD, nor a maneuver about the jump OD ending before it: the
     // ODs are not of one object (cross-tag), or the maneuver needs more ODs (two long burns with
@@ -1087,17 +1087,16 @@ StepResult CatalogPipeline::resolve_pending(Track& track, TrackOd od) {
   return result;
 }
 
-void CatalogPipeline::report_maneuver_about_jump_od(Track& track, PendingJump& pending,
-                                                    TrackOd next, io::ManeuverReport through,
-                                                    Decision& post_jump, Decision& old_track,
-                                                    StepResult& result) const {
+void CatalogPipeline::report_maneuver_about_jump_od(Track& track, TrackOd jump, TrackOd next,
+                                                    io::ManeuverReport through, Decision& post_jump,
+                                                    Decision& old_track, StepResult& result) const {
   const bool impulses = through.model == "impulsive-2";
   post_jump.verdict = impulses ? "maneuver-second-impulse" : "maneuver-burn-through-od";
   old_track.verdict = "not-continued";
   mark_confirmed(through, impulses ? "confirmed-second-impulse" : "confirmed-burn-through-od", next,
                  post_jump, old_track);
   result.reports.push_back(std::move(through));
-  advance_head(track, std::move(pending.jump));
+  advance_head(track, std::move(jump));
   advance_head(track, std::move(next));
 }
 
@@ -1110,8 +1109,8 @@ void CatalogPipeline::settle_held_od(Track& track, PendingJump pending, StepResu
   Decision post_jump = test_pair(pending.jump, next, "post-jump", track);
   if (pending.through_jump_od) {
     io::ManeuverReport through = std::move(*pending.through_jump_od);
-    report_maneuver_about_jump_od(track, pending, std::move(next), std::move(through), post_jump,
-                                  old_track, result);
+    report_maneuver_about_jump_od(track, std::move(pending.jump), std::move(next),
+                                  std::move(through), post_jump, old_track, result);
   } else {
     result.events.push_back(cross_tag_event(pending.jump, next, old_track, post_jump));
     advance_head(track, std::move(next));
@@ -1138,7 +1137,7 @@ StepResult CatalogPipeline::resolve_after_next(Track& track, PendingJump pending
   Decision after_next = test_pair(next, od, "post-next", track);
   if (!after_next.test.is_jump) {
     // This OD continues the held one's orbit: the maneuver ended before the held OD. One fit
-    // through the jump OD, the held OD and this one, burns before the held OD, four models.
+    // through the jump OD, the held OD and this one, burns before the held OD, lowthrust-2 too.
     io::ManeuverReport report = pending.report;
     const std::vector<const TrackOd*> after{&pending.jump, &next, &od};
     refine_estimate(report, old_head, after, BurnPlacement::StraddlingFirstPostOd);

@@ -176,11 +176,11 @@ struct RefinementResult {
   std::optional<astro::Matrix6d> post_covariance;
 };
 
-// The epoch burns must end by under `options`: post OD number options.burns_before_post_od of
+// The post OD burns must end by under `options`: number options.burns_before_post_od of
 // `after`, in time order (RefineOptions). Throws std::invalid_argument when `after` is empty or
 // burns_before_post_od is 0.
-astro::Epoch burn_window_end(const std::vector<OrbitDetermination>& after,
-                             const RefineOptions& options);
+const OrbitDetermination& burn_window_end(const std::vector<OrbitDetermination>& after,
+                                          const RefineOptions& options);
 
 // Refine `initial` (any model; its burns are clamped into [before, first post OD] first) against
 // the prior OD `before` and the post-maneuver ODs `after` (at least one, every epoch after

@@ -196,8 +196,8 @@ class CatalogPipeline {
                                                            const PendingJump& pending,
                                                            const TrackOd& next) const;
   // `through` (from maneuver_about_jump_od) confirmed by `next`: reported, the decisions' verdicts
-  // set, the track's head moved on to `next`.
-  void report_maneuver_about_jump_od(Track& track, PendingJump& pending, TrackOd next,
+  // set, the track's head moved on through `jump` to `next`.
+  void report_maneuver_about_jump_od(Track& track, TrackOd jump, TrackOd next,
                                      io::ManeuverReport through, Decision& post_jump,
                                      Decision& old_track, StepResult& result) const;
 
