@@ -268,9 +268,9 @@ class DetectScenario : public ArgusCli {
     score.quiet_pairs = quiet * (ods_per_object - 1);
     return score;
   }
-  // One OdInsideCase scenario, scored, printed and held to `bars`.
-  void expect_od_inside_bars(const OdInsideCase& c, const OdInsideBars& bars) {
-    const auto score = run_scenario(
+  // One OdInsideCase scenario, scored, printed and held to `bars`; the score, for more checks.
+  ScenarioScore expect_od_inside_bars(const OdInsideCase& c, const OdInsideBars& bars) {
+    auto score = run_scenario(
         {"--regime", c.regime, "--days", "3", "--od-interval-hours", c.od_interval_hours,
          "--burn-min-mps", "0.5", "--burn-max-mps", "5", "--burn-model", c.model,
          "--burn-directions", c.directions, "--burn-span-minutes", c.span_minutes},
@@ -282,9 +282,9 @@ class DetectScenario : public ArgusCli {
     const std::string name = std::string(c.regime) + " " + c.model;
     std::printf(
         "%s, %s directions, an OD inside each maneuver: right model %d of %d detected; dv within "
-        "max(2 sigma, 1 %%) %d, rms normalised error %.2f; %d cross-tags\n",
+        "max(2 sigma, 1 %%) %d, rms normalised error %.2f (%zu with a sigma); %d cross-tags\n",
         name.c_str(), c.directions, score.right_model, score.estimated, score.within,
-        score.rms_normalised_error(), cross_tags);
+        score.rms_normalised_error(), score.normalised_errors.size(), cross_tags);
     std::fflush(stdout);  // before the next fork of argus, which would repeat the buffer
     EXPECT_GE(score.strong_detected, bars.detected * score.strong_burns) << name;
     EXPECT_LE(cross_tags, bars.cross_tags) << name;
@@ -294,6 +294,7 @@ class DetectScenario : public ArgusCli {
       EXPECT_GE(score.rms_normalised_error(), 0.7) << name;
       EXPECT_LE(score.rms_normalised_error(), 1.5) << name;
     }
+    return score;
   }
 };
 
@@ -474,20 +475,24 @@ TEST_F(DetectScenario, AManeuverWithAnOdInsideIsOneObservedManeuver) {
 }
 
 // Two long burns with an OD inside (lowthrust-2 along T, seed 001's two in-plane burns, eq.
-// (13), each arc a quarter of the span): two post ODs leave their 12 parameters no degree of
+// (13), each arc a quarter of the span): two post ODs leave their 10 parameters two degrees of
 // freedom, so the next OD is held and the OD after it confirms them (resolve_after_next).
-// Measured when this was written: GEO with 8 h ODs, seed 11: 14 of 15 within max(2 sigma, 1 %),
+// Measured when this was written: GEO with 8 h ODs, seed 11: 15 of 15 within max(2 sigma, 1 %),
 // 15 of 15 right, one cross-tag (a burn whose first arc the jump OD cut 14 min in); LEO with 2 h
-// ODs, seeds 11-12: 26 of 29 within, 29 of 29 right, one cross-tag. Calibration is not checked:
-// a third of the fits have no covariance (rank-deficient: an arc's duration against its thrust),
-// and the rest are wide (rms 0.50 / 0.66 in LEO, 0.86 in GEO). Before, 9 and 12 of 16 were
-// cross-tags (LEO with 1 h ODs, GEO) and the rest impulsive-2. With random directions the arcs'
-// radial thrust, which the lowthrust-2 fit holds at zero, is not met: GEO 10 of 15 within, 12
-// right.
+// ODs, seeds 11-12: 29 of 29 within, 29 of 29 right, one cross-tag. Every report has a sigma
+// since the covariance takes each arc's ignition and duration as uniform over their bounds
+// (refine.cpp): before, the ODs alone left a third of the fits rank-deficient (an arc's duration
+// against its thrust), without covariance, and within was 14 of 15 and 26 of 29. Calibration is
+// not checked: the sigmas are wide (rms normalised error 0.52 / 0.70 in LEO, 0.68 in GEO). Before
+// long burns through an OD were fitted, 9 and 12 of 16 were cross-tags (LEO with 1 h ODs, GEO)
+// and the rest impulsive-2. In random directions (GEO, seed 11) 11 of 15 are within, 12 right:
+// of the misses two are 2.0 sigma off, two are arcs reported as impulsive-2 with less dv.
 TEST_F(DetectScenario, TwoLongBurnsWithAnOdInsideAreConfirmedByTheOdAfterNext) {
   for (const OdInsideCase c : {OdInsideCase{"lowthrust-2", "fixed", "leo", "2", "120", 37},
                                OdInsideCase{"lowthrust-2", "fixed", "geo", "8", "480", 10}}) {
-    expect_od_inside_bars(c, {0.9, 1, 0.85, false});
+    const ScenarioScore score = expect_od_inside_bars(c, {0.9, 1, 0.9, false});
+    EXPECT_EQ(score.normalised_errors.size(), static_cast<std::size_t>(score.estimated))
+        << c.regime << ": every report has a sigma of |dv|";
   }
 }
 

@@ -159,7 +159,8 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
   auto determined = [&](ManeuverModel model) {
     const auto fitted = fit_of(model);
     return fitted != choice.fits.end() && fitted->refinement.status == RefineStatus::Converged &&
-           fitted->refinement.covariance.has_value() && !fitted->refinement.weakly_determined;
+           fitted->refinement.covariance.has_value() && !fitted->refinement.weakly_determined &&
+           !fitted->refinement.covariance_from_bounds;
   };
   // Whether the impulsive-1 fit explains the ODs at upper-tail probability p (0: never).
   auto impulse_explains = [&](double p) {

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -183,6 +184,116 @@ class CutoffHinge final : public ceres::SizedCostFunction<1, 1, 1> {
  private:
   double window_s_;
 };
+
+// The standard deviation of a uniform distribution over an interval of width `width`.
+double uniform_sigma(double width) {
+  return width / std::sqrt(12.0);
+}
+
+// A bounded parameter in the covariance: its flat prior over bounds of width `width` as the
+// Gaussian of the same variance (sigma = width / sqrt(12)), centred at the solution so that it adds
+// information and no pull. refine_maneuver adds it for each finite burn's ignition and duration
+// once the fit is done, for ceres::Covariance only.
+class BoundedParameterPrior final : public ceres::SizedCostFunction<1, 1> {
+ public:
+  BoundedParameterPrior(double centre, double width)
+      : centre_(centre), inverse_sigma_(1.0 / uniform_sigma(width)) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    residuals[0] = (parameters[0][0] - centre_) * inverse_sigma_;
+    if (jacobians != nullptr && jacobians[0] != nullptr) {
+      jacobians[0][0] = inverse_sigma_;
+    }
+    return true;
+  }
+
+ private:
+  double centre_;
+  double inverse_sigma_;
+};
+
+// The parameter covariance, in Ceres's units and block order, of a finite-burn fit whose ODs
+// leave it singular, with each burn's ignition and duration given a flat prior over their bounds
+// ([0, window_s] and [0, max_duration_s]) as the Gaussian of the same variance (sigma = width /
+// sqrt(12)): rows of 1 / sigma appended to the Jacobian of the prior and post-OD residuals at the
+// solution. Computed here rather than by ceres::Covariance because that information is small
+// beside the thrust's columns (mm/s^2 sustained for hours: argus simulate, GEO, singular values of
+// 6e-5 against 1e5), a ratio that an SVD of the unscaled Jacobian cannot resolve; the columns are
+// scaled to unit norm first, and the scaled condition number is the one that matters. `fitted`
+// masks the components that are fitted (a held radial thrust is not); held rows and columns stay
+// zero. nullopt when the scaled Jacobian is still singular.
+std::optional<Eigen::MatrixXd> covariance_with_bounded_arcs(const FitContext& context,
+                                                            const std::vector<double*>& blocks,
+                                                            const std::vector<bool>& fitted,
+                                                            double window_s,
+                                                            double max_duration_s) {
+  const std::vector<int>& sizes = context.layout.block_sizes;
+  const auto post_rows = static_cast<Eigen::Index>(6 * context.epochs.size());
+  std::vector<Eigen::Index> offsets;  // each block's first column
+  Eigen::Index n_params = 0;
+  for (const int size : sizes) {
+    offsets.push_back(n_params);
+    n_params += size;
+  }
+  const auto burns = static_cast<std::size_t>(burn_count(context.model));
+  const Eigen::Index n_rows = 6 + post_rows + 2 * static_cast<Eigen::Index>(burns);
+  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(n_rows, n_params);
+  jacobian.topLeftCorner<6, 6>().setIdentity();  // PriorResidual
+  // PostOdResiduals, block by block (row-major, as Ceres lays them out).
+  std::vector<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>
+      block_jacobians;
+  std::vector<double*> jacobian_ptrs;
+  for (const int size : sizes) {
+    block_jacobians.emplace_back(post_rows, size);
+    jacobian_ptrs.push_back(block_jacobians.back().data());
+  }
+  Eigen::VectorXd residuals(post_rows);
+  const PostOdResiduals post(context);
+  if (!post.Evaluate(blocks.data(), residuals.data(), jacobian_ptrs.data())) {
+    return std::nullopt;
+  }
+  for (std::size_t b = 0; b < sizes.size(); ++b) {
+    jacobian.block(6, offsets[b], post_rows, sizes[b]) = block_jacobians[b];
+  }
+  // The bounds: ignition and duration, the first two slots of each finite burn.
+  constexpr std::size_t kSlotsPerBurn = 5;
+  for (std::size_t i = 0; i < burns; ++i) {
+    const ParameterSlot& start = context.layout.slots[i * kSlotsPerBurn];
+    const ParameterSlot& duration = context.layout.slots[i * kSlotsPerBurn + 1];
+    const Eigen::Index row = 6 + post_rows + 2 * static_cast<Eigen::Index>(i);
+    jacobian(row, offsets[static_cast<std::size_t>(start.block)] + start.component) =
+        start.unit / uniform_sigma(window_s);
+    jacobian(row + 1, offsets[static_cast<std::size_t>(duration.block)] + duration.component) =
+        duration.unit / uniform_sigma(max_duration_s);
+  }
+  std::vector<Eigen::Index> columns;
+  for (Eigen::Index c = 0; c < n_params; ++c) {
+    if (fitted[static_cast<std::size_t>(c)]) {
+      columns.push_back(c);
+    }
+  }
+  const Eigen::MatrixXd fitted_jacobian = jacobian(Eigen::all, columns);
+  const Eigen::VectorXd column_norms = fitted_jacobian.colwise().norm().transpose();
+  if (!(column_norms.minCoeff() > 0.0)) {
+    return std::nullopt;
+  }
+  const Eigen::MatrixXd scaled = fitted_jacobian * column_norms.cwiseInverse().asDiagonal();
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(scaled, Eigen::ComputeThinV);
+  const Eigen::VectorXd& singular = svd.singularValues();
+  // Resolved: the scaled Jacobian's smallest singular value at least 1e-7 of its largest, the
+  // ratio Ceres's default asks of the unscaled one (1e-14 on the eigenvalues of J^T J), so that
+  // rounding stays far below the digits a report keeps.
+  constexpr double kMinSingularValueRatio = 1e-7;
+  if (!(singular.minCoeff() >= kMinSingularValueRatio * singular.maxCoeff())) {
+    return std::nullopt;
+  }
+  // (J D^-1)^+ = V S^-1 U^T, so cov = (J^T J)^-1 = D^-1 V S^-2 V^T D^-1.
+  const Eigen::MatrixXd root = column_norms.cwiseInverse().asDiagonal() * svd.matrixV() *
+                               singular.cwiseInverse().asDiagonal();
+  Eigen::MatrixXd covariance = Eigen::MatrixXd::Zero(n_params, n_params);
+  covariance(columns, columns) = root * root.transpose();
+  return covariance;
+}
 
 std::vector<std::string> parameter_names(ManeuverModel model) {
   std::vector<std::string> names{"x0.x_m",    "x0.y_m",    "x0.z_m",
@@ -529,6 +640,21 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
   for (const ceres::ResidualBlockId hinge : hinges) {
     problem.RemoveResidualBlock(hinge);
   }
+  // What the bounds do say: ignition in [0, window], duration in [0, the longest arc allowed],
+  // each uniform (BoundedParameterPrior). Against the ODs' information it is nothing where they fix
+  // the arc (LEO, a 30 min arc: sigma 6 s against a bound's 2.6 h), and where they hardly do it
+  // keeps the sigmas to what physics allows: a 20 min arc in GEO seen 8 and 16 h later had a
+  // duration sigma of 53000 s, beyond the 8 h the burn had, and its |dv| sigma followed.
+  if (!is_impulsive(model)) {
+    for (std::size_t i = 0; i < static_cast<std::size_t>(burns); ++i) {
+      const auto time_block = static_cast<std::size_t>(
+          context.layout.slots[i * static_cast<std::size_t>(per_burn)].block);
+      problem.AddResidualBlock(new BoundedParameterPrior(blocks[time_block][0], window_s), nullptr,
+                               blocks[time_block]);
+      problem.AddResidualBlock(new BoundedParameterPrior(blocks[time_block + 1][0], max_duration_s),
+                               nullptr, blocks[time_block + 1]);
+    }
+  }
   std::vector<std::pair<const double*, const double*>> pairs;
   for (std::size_t a = 0; a < blocks.size(); ++a) {
     for (std::size_t b = a; b < blocks.size(); ++b) pairs.emplace_back(blocks[a], blocks[b]);
@@ -536,23 +662,63 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
   const std::vector<const double*> const_blocks(blocks.begin(), blocks.end());
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> ceres_cov(n_params,
                                                                                    n_params);
-  // An underdetermined fit has a flat family of solutions: skip the SVD that would only report
-  // (and log) the rank deficiency.
-  const bool have_covariance = !result.underdetermined && !options.hold_duration &&
-                               covariance.Compute(pairs, &problem) &&
-                               covariance.GetCovarianceMatrix(const_blocks, ceres_cov.data());
   // A poorly determined fit says why in its notes.
   auto flag_ambiguous = [&result](std::string why) {
     result.ambiguous = true;
     result.hypothesis.notes.push_back(std::move(why));
   };
+  // An underdetermined fit has a flat family of solutions: skip the SVD that would only report
+  // (and log) the rank deficiency.
+  const bool may_have_covariance = !result.underdetermined && !options.hold_duration;
+  bool have_covariance = may_have_covariance && covariance.Compute(pairs, &problem) &&
+                         covariance.GetCovarianceMatrix(const_blocks, ceres_cov.data());
+  // Which of Ceres's parameters are fitted (block order, which is the slots' order after z): a held
+  // radial thrust is not.
+  std::vector<bool> fitted_columns(static_cast<std::size_t>(n_params), true);
+  if (!is_impulsive(model) && !options.radial_thrust) {
+    for (std::size_t i = 0; i < static_cast<std::size_t>(burns); ++i) {
+      fitted_columns[6 + i * static_cast<std::size_t>(per_burn) + 2] = false;  // accel_r
+    }
+  }
+  // A finite burn's ignition and duration trade against its thrust where the ODs see only the
+  // arc's net effect: for an arc short against the orbit, dv and its centre to first order, the
+  // arc's length only through the second-order loss of a thrust that turns with the orbit
+  // (~(n T)^2 / 24 of dv). The bounds' information then fixes the arc, but it is too small beside
+  // the thrust's columns for ceres::Covariance's SVD of the unscaled Jacobian (GEO: singular
+  // values of 6e-5 against 1e5), which refuses the fit, and the report had no sigma of dv either,
+  // though dv trades with the arc only at second order: argus simulate, GEO with 8 h ODs,
+  // lowthrust-2 with an OD inside (two 2 h arcs 6 h apart, three post ODs), 6 of 15 reports without
+  // sigma, their dv 0.5-3.6 % from the truth. So the covariance is computed again from the same
+  // Jacobian with its columns scaled (covariance_with_bounded_arcs).
+  if (may_have_covariance && !have_covariance && !is_impulsive(model)) {
+    if (const auto bounded = covariance_with_bounded_arcs(context, blocks, fitted_columns, window_s,
+                                                          max_duration_s)) {
+      ceres_cov = *bounded;
+      have_covariance = true;
+      result.covariance_from_bounds = true;
+      flag_ambiguous(fmt::format(
+          "{}: the ODs cannot separate the {} burn parameters (rank-deficient Jacobian from {} "
+          "post OD(s)): the covariance takes each burn's ignition and duration as uniform over "
+          "their bounds (1-sigma {:.0f} s and {:.0f} s)",
+          to_string(model), free_burn_parameters, k_posts, uniform_sigma(window_s),
+          uniform_sigma(max_duration_s)));
+    }
+  }
   double reciprocal_condition = 1.0;
   if (have_covariance) {
     // Over the free parameters: a component held constant (radial_thrust false) has a zero row
     // in the ambient covariance, which says nothing about how well the others are determined.
     const int n_free = 6 + free_burn_parameters;
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> free_cov = ceres_cov;
-    if (n_free != n_params) {
+    if (n_free != n_params && result.covariance_from_bounds) {
+      std::vector<Eigen::Index> fitted;
+      for (Eigen::Index c = 0; c < n_params; ++c) {
+        if (fitted_columns[static_cast<std::size_t>(c)]) {
+          fitted.push_back(c);
+        }
+      }
+      free_cov = ceres_cov(fitted, fitted);
+    } else if (n_free != n_params) {
       free_cov.resize(n_free, n_free);
       if (!covariance.GetCovarianceMatrixInTangentSpace(const_blocks, free_cov.data())) {
         free_cov = ceres_cov;  // then the held row makes the fit read as weakly determined
@@ -584,7 +750,7 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
     post_jacobian << final_prediction.d_state_d_prior[last_index],
         final_prediction.d_state_d_burns[last_index];
     result.post_covariance = post_jacobian * sorted * post_jacobian.transpose();
-    if (result.weakly_determined) {
+    if (result.weakly_determined && !result.covariance_from_bounds) {
       // The ratio itself stays out of the note: computed from the covariance it is only good to
       // tens of percent (the smallest eigenvalue of a near-singular matrix), and a report must
       // not change with the rounding of a replay (durability_test compares them).

@@ -463,6 +463,87 @@ TEST(Refine, SigmasAreCalibratedInASmallMonteCarlo) {
   EXPECT_LT(spread, 1.5);
 }
 
+// Finite burns whose arc the ODs hardly fix, refined from the truth against noisy ODs (fixed
+// seed): every trial's refinement, and the spread of its normalised |dv| errors.
+struct ArcTrials {
+  std::vector<RefinementResult> results;
+  double dv_spread = 0.0;
+};
+ArcTrials refine_noisy_arcs(const ManeuverHypothesis& truth, const std::vector<double>& posts_s,
+                            const astro::Matrix6d& covariance, std::size_t burns_before_post_od) {
+  std::mt19937_64 rng(20261224);
+  ArcTrials trials;
+  double sum2 = 0.0;
+  constexpr int kTrials = 12;
+  for (int trial = 0; trial < kTrials; ++trial) {
+    const Scenario s = make_scenario(orbit_state(42164e3, 0.02), truth, posts_s, covariance, &rng);
+    RefineOptions options = options_for(s);
+    options.burns_before_post_od = burns_before_post_od;
+    trials.results.push_back(refine_maneuver(s.force_model, s.before, s.after, truth, options));
+    const RefinementResult& r = trials.results.back();
+    double variance = 0.0;
+    for (const BurnSigmas& sigma : r.sigmas) {
+      variance += sigma.dv_mps ? *sigma.dv_mps * *sigma.dv_mps : 0.0;
+    }
+    const double error_mps = r.hypothesis.dv_total_mps() - truth.dv_total_mps();
+    sum2 += variance > 0.0 ? error_mps * error_mps / variance : 0.0;
+  }
+  trials.dv_spread = std::sqrt(sum2 / kTrials);
+  return trials;
+}
+
+// A 20 min arc in GEO (1/72 revolution) seen by two post ODs 8 and 16 h after the prior, with
+// loose ODs (200 m, 2 cm/s). The ODs fix the arc's dv and centre, its length only through the
+// second-order loss of a thrust that turns with the orbit: alone they gave a duration sigma of
+// ~50000 s, beyond the 8 h window the burn had to lie in. The covariance takes ignition and
+// duration as uniform over their bounds (refine.cpp, BoundedParameterPrior), which keeps the
+// duration sigma to the window's 28800 / sqrt(12) s.
+TEST(Refine, TheBoundsOfAnArcTheOdsHardlyFixKeepItsSigmas) {
+  const ManeuverHypothesis truth =
+      finite_burns({{9000.0, 1200.0, Eigen::Vector3d(0.05, 0.8, 0.3) / 1200.0}});
+  const ArcTrials trials =
+      refine_noisy_arcs(truth, {28800.0, 57600.0}, od_covariance(200.0, 0.02), 1);
+  for (const RefinementResult& r : trials.results) {
+    ASSERT_NE(r.status, RefineStatus::Failed) << r.termination;
+    ASSERT_TRUE(r.sigmas[0].dv_mps && r.sigmas[0].duration_s);
+    EXPECT_FALSE(r.covariance_from_bounds);
+    EXPECT_LE(*r.sigmas[0].duration_s, 28800.0 / std::sqrt(12.0));
+  }
+  std::printf("20 min arc in GEO: |dv| normalised error spread %.2f\n", trials.dv_spread);
+  EXPECT_GT(trials.dv_spread, 0.4) << "0.65 when this was written";
+  EXPECT_LT(trials.dv_spread, 1.5) << "0.65 when this was written";
+}
+
+// Two 2 h arcs in GEO 6 h apart, the first cut by an OD (argus simulate's lowthrust-2 with an OD
+// inside, GEO, 8 h ODs, 10 m / 2 mm/s): three post ODs, burns before the second. The arcs' lengths
+// trade against their thrust, and ceres::Covariance refuses the Jacobian (reciprocal condition
+// ~1e-19: the acceleration columns, in mm/s^2 over hours, dwarf the rest), so these reports had
+// no sigma. With the bounds in the scaled Jacobian (covariance_with_bounded_arcs) every trial has
+// one, and it is not too narrow. Here it looks wide (spread 0.17 when this was written): started
+// from the truth, a fit stays near it along the flat valley of arc length, where a fit from a
+// first guess ends anywhere in it (argus simulate, lowthrust-2 along T with an OD inside, GEO:
+// rms normalised error 0.68 over 15 reports, 15 of 15 within max(2 sigma, 1 %)).
+TEST(Refine, TwoArcsTheOdsCannotSeparateHaveSigmasFromTheirBounds) {
+  const ManeuverHypothesis truth =
+      finite_burns({{23862.0, 7200.0, Eigen::Vector3d(-0.05, 0.22, -0.1) / 7200.0},
+                    {45462.0, 7200.0, Eigen::Vector3d(-0.11, 0.21, 0.05) / 7200.0}});
+  const ArcTrials trials =
+      refine_noisy_arcs(truth, {28800.0, 57600.0, 86400.0}, od_covariance(10.0, 0.002), 2);
+  for (const RefinementResult& r : trials.results) {
+    ASSERT_NE(r.status, RefineStatus::Failed) << r.termination;
+    ASSERT_TRUE(r.covariance.has_value());
+    EXPECT_TRUE(r.covariance_from_bounds);
+    EXPECT_TRUE(r.ambiguous);
+    for (const BurnSigmas& sigma : r.sigmas) {
+      ASSERT_TRUE(sigma.dv_mps && sigma.duration_s);
+      EXPECT_LE(*sigma.duration_s, 57600.0 / std::sqrt(12.0) * 1.001);
+    }
+  }
+  std::printf("two 2 h arcs in GEO: |dv| normalised error spread %.2f\n", trials.dv_spread);
+  EXPECT_GT(trials.dv_spread, 0.05) << "0.17 when this was written";
+  EXPECT_LT(trials.dv_spread, 1.5) << "0.17 when this was written";
+}
+
 TEST(Refine, FlagsThePoorlyObservableEpochOfAnAlongTrackImpulse) {
   // A pure along-track impulse seen by one post OD with km-level errors: the fit fixes dv (the
   // semi-major axis change) but hardly when the burn happened.

@@ -169,6 +169,10 @@ struct RefinementResult {
   // The covariance exists only because the second, tolerant pass of ceres::Covariance accepted
   // a near-singular Jacobian (refine.cpp): the fit is not at a well-determined minimum.
   bool weakly_determined = false;
+  // The ODs alone left the covariance singular (a finite burn's arc trading against its thrust),
+  // and it was computed with each burn's ignition and duration uniform over their bounds
+  // (refine.cpp, BoundedParameterPrior): the sigmas of what the ODs fix include the arc's spread.
+  bool covariance_from_bounds = false;
 
   // The refined trajectory at the epoch of the last post OD (after every burn), and its
   // covariance propagated from the parameter covariance: the report's post_state.
