@@ -1104,7 +1104,9 @@ void CatalogPipeline::settle_held_od(Track& track, PendingJump pending, StepResu
   const TrackOd old_head{track.last_od, track.last_tle, track.last_origin};
   TrackOd next = std::move(*pending.next);
   pending.next.reset();
-  // The decisions on the held OD went out when it came; these only settle its verdict.
+  // The decisions on the held OD went out as jump-pending when it came; the same pairs again,
+  // with the verdict settled, replace them in the store (residuals are keyed by the pair and the
+  // comparison).
   Decision old_track = test_pair(old_head, next, "old-track", track);
   Decision post_jump = test_pair(pending.jump, next, "post-jump", track);
   if (pending.through_jump_od) {
@@ -1112,9 +1114,13 @@ void CatalogPipeline::settle_held_od(Track& track, PendingJump pending, StepResu
     report_maneuver_about_jump_od(track, std::move(pending.jump), std::move(next),
                                   std::move(through), post_jump, old_track, result);
   } else {
+    post_jump.verdict = "cross-tag";
+    old_track.verdict = "cross-tag";
     result.events.push_back(cross_tag_event(pending.jump, next, old_track, post_jump));
     advance_head(track, std::move(next));
   }
+  result.decisions.push_back(std::move(old_track));
+  result.decisions.push_back(std::move(post_jump));
 }
 
 io::TrackEvent CatalogPipeline::cross_tag_event(const TrackOd& jump, const TrackOd& next,
@@ -1145,10 +1151,18 @@ StepResult CatalogPipeline::resolve_after_next(Track& track, PendingJump pending
       add_reentry_prediction(report, after);
       report.detected_after = next.od.state.epoch;
       after_next.verdict = "maneuver-confirmed-after-next";
-      const Decision old_track = test_pair(old_head, next, "old-track", track);
+      Decision old_track = test_pair(old_head, next, "old-track", track);
       mark_confirmed(report, "confirmed-by-od-after-next", od, after_next, old_track);
       StepResult result;
       result.accepted = true;
+      // The held OD's decisions went out as jump-pending; the same pairs again, settled, replace
+      // them in the store (residuals are keyed by the pair and the comparison).
+      Decision held = test_pair(pending.jump, next, "post-jump", track);
+      held.verdict =
+          report.model == "impulsive-2" ? "maneuver-second-impulse" : "maneuver-burn-through-od";
+      old_track.verdict = "not-continued";
+      result.decisions.push_back(std::move(old_track));
+      result.decisions.push_back(std::move(held));
       result.reports.push_back(std::move(report));
       result.decisions.push_back(std::move(after_next));
       advance_head(track, std::move(pending.jump));

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -176,6 +177,22 @@ TEST_F(Confirmation, NextOdOnNeitherOrbitIsACrossTag) {
   EXPECT_EQ(step.events[0].source, "f:3");
   ASSERT_FALSE(step.decisions.empty());
   EXPECT_EQ(step.decisions.back().verdict, "consistent");
+  // The held OD's two decisions went out as jump-pending; settled, they come again as cross-tags
+  // (the store replaces them: the same pairs and comparisons).
+  auto expect_held_od_settled = [&](const StepResult& settled, const std::string& why) {
+    int held_decisions = 0;
+    for (const Decision& d : settled.decisions) {
+      if (d.epoch != third.epoch) {
+        continue;
+      }
+      ++held_decisions;
+      EXPECT_EQ(d.verdict, "cross-tag") << why << ": " << d.comparison;
+      EXPECT_EQ(d.previous_epoch, d.comparison == "post-jump" ? at(6 * kHour).epoch : at(0).epoch)
+          << why;
+    }
+    EXPECT_EQ(held_decisions, 2) << why;
+  };
+  expect_held_od_settled(step, "at the OD after it");
   EXPECT_EQ(pipeline.track("3")->last_od.state.epoch, at(18 * kHour).epoch);
   EXPECT_FALSE(pipeline.track("3")->pending);
 
@@ -185,6 +202,7 @@ TEST_F(Confirmation, NextOdOnNeitherOrbitIsACrossTag) {
   ASSERT_EQ(finished[0].events.size(), 1u);
   EXPECT_EQ(finished[0].events[0].kind, "cross-tag");
   EXPECT_EQ(finished[0].events[0].object_id, "8");
+  expect_held_od_settled(finished[0], "at end of input");
   EXPECT_EQ(pipeline.track("8")->last_od.state.epoch, third.epoch);
   EXPECT_FALSE(pipeline.track("8")->pending);
 }
@@ -307,6 +325,17 @@ TEST_F(Confirmation, TheOdAfterNextConfirmsTwoLongBurnsWithTheJumpOdBetween) {
     EXPECT_NEAR(report.burns[i].duration_s, 2400.0, 240.0) << i;
   }
   EXPECT_EQ(step.decisions.back().verdict, "maneuver-confirmed-after-next");
+  // The held OD's decisions (jump-pending when it came), settled: it is the OD after a long burn
+  // the jump OD fell in, and it left the old track.
+  std::map<std::string, std::string> held_verdicts;
+  for (const Decision& d : step.decisions) {
+    if (d.epoch == next_od.epoch) {
+      held_verdicts[d.comparison] = d.verdict;
+    }
+  }
+  EXPECT_EQ(held_verdicts,
+            (std::map<std::string, std::string>{{"old-track", "not-continued"},
+                                                {"post-jump", "maneuver-burn-through-od"}}));
   EXPECT_EQ(pipeline.track("9")->last_od.state.epoch, after_next.epoch);
   EXPECT_FALSE(pipeline.track("9")->pending);
 }
