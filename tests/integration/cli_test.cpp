@@ -483,7 +483,7 @@ TEST_F(DetectScenario, AManeuverWithAnOdInsideIsOneObservedManeuver) {
 // since the covariance takes each arc's ignition and duration as uniform over their bounds
 // (refine.cpp): before, the ODs alone left a third of the fits rank-deficient (an arc's duration
 // against its thrust), without covariance, and within was 14 of 15 and 26 of 29. Calibration is
-// not checked: the sigmas are wide (rms normalised error 0.52 / 0.70 in LEO, 0.68 in GEO). Before
+// not checked: the sigmas are wide (rms normalised error 0.48 in LEO, 0.68 in GEO). Before
 // long burns through an OD were fitted, 9 and 12 of 16 were cross-tags (LEO with 1 h ODs, GEO)
 // and the rest impulsive-2. In random directions (GEO, seed 11) 11 of 15 are within, 12 right:
 // of the misses two are 2.0 sigma off, two are arcs reported as impulsive-2 with less dv.

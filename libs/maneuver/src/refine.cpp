@@ -706,27 +706,45 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
   }
   double reciprocal_condition = 1.0;
   if (have_covariance) {
-    // Over the free parameters: a component held constant (radial_thrust false) has a zero row
+    // Over the fitted parameters: a component held constant (radial_thrust false) has a zero row
     // in the ambient covariance, which says nothing about how well the others are determined.
-    const int n_free = 6 + free_burn_parameters;
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> free_cov = ceres_cov;
-    if (n_free != n_params && result.covariance_from_bounds) {
-      std::vector<Eigen::Index> fitted;
-      for (Eigen::Index c = 0; c < n_params; ++c) {
-        if (fitted_columns[static_cast<std::size_t>(c)]) {
-          fitted.push_back(c);
-        }
-      }
-      free_cov = ceres_cov(fitted, fitted);
-    } else if (n_free != n_params) {
-      free_cov.resize(n_free, n_free);
-      if (!covariance.GetCovarianceMatrixInTangentSpace(const_blocks, free_cov.data())) {
-        free_cov = ceres_cov;  // then the held row makes the fit read as weakly determined
+    // (With a SubsetManifold the fitted rows and columns of the ambient covariance are the
+    // tangent-space covariance.)
+    std::vector<Eigen::Index> fitted;
+    for (Eigen::Index c = 0; c < n_params; ++c) {
+      if (fitted_columns[static_cast<std::size_t>(c)]) {
+        fitted.push_back(c);
       }
     }
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(
-        Eigen::MatrixXd(0.5 * (free_cov + free_cov.transpose())), Eigen::EigenvaluesOnly);
-    reciprocal_condition = eigen.eigenvalues().minCoeff() / eigen.eigenvalues().maxCoeff();
+    const Eigen::MatrixXd free_cov = ceres_cov(fitted, fitted);
+    if (is_impulsive(model)) {
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(
+          0.5 * (free_cov + free_cov.transpose()), Eigen::EigenvaluesOnly);
+      reciprocal_condition = eigen.eigenvalues().minCoeff() / eigen.eigenvalues().maxCoeff();
+    } else {
+      // How well the ODs alone determine the fit: the information without the bounds' share
+      // (BoundedParameterPrior), which would otherwise make a weak fit look well conditioned
+      // and hide the rounding it amplifies (durability_test compares a run with its replay).
+      Eigen::MatrixXd information =
+          free_cov.ldlt().solve(Eigen::MatrixXd::Identity(free_cov.rows(), free_cov.cols()));
+      for (std::size_t k = 0; k < fitted.size(); ++k) {
+        const Eigen::Index slot = fitted[k] - 6;
+        if (slot < 0) {
+          continue;
+        }
+        const Eigen::Index in_burn = slot % per_burn;
+        const auto i = static_cast<Eigen::Index>(k);
+        if (in_burn == 0) {
+          information(i, i) -= 1.0 / std::pow(uniform_sigma(window_s), 2);
+        } else if (in_burn == 1) {
+          information(i, i) -= 1.0 / std::pow(uniform_sigma(max_duration_s), 2);
+        }
+      }
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(
+          0.5 * (information + information.transpose()), Eigen::EigenvaluesOnly);
+      reciprocal_condition =
+          std::max(eigen.eigenvalues().minCoeff(), 0.0) / eigen.eigenvalues().maxCoeff();
+    }
     result.weakly_determined = reciprocal_condition < ceres_default_reciprocal_condition;
   }
   if (have_covariance) {

@@ -534,6 +534,7 @@ TEST(Refine, TwoArcsTheOdsCannotSeparateHaveSigmasFromTheirBounds) {
     ASSERT_TRUE(r.covariance.has_value());
     EXPECT_TRUE(r.covariance_from_bounds);
     EXPECT_TRUE(r.ambiguous);
+    EXPECT_TRUE(r.weakly_determined) << "the ODs alone do not determine it";
     for (const BurnSigmas& sigma : r.sigmas) {
       ASSERT_TRUE(sigma.dv_mps && sigma.duration_s);
       EXPECT_LE(*sigma.duration_s, 57600.0 / std::sqrt(12.0) * 1.001);
