@@ -212,72 +212,43 @@ class BoundedParameterPrior final : public ceres::SizedCostFunction<1, 1> {
   double inverse_sigma_;
 };
 
-// The parameter covariance, in Ceres's units and block order, of a finite-burn fit whose ODs
-// leave it singular, with each burn's ignition and duration given a flat prior over their bounds
-// ([0, window_s] and [0, max_duration_s]) as the Gaussian of the same variance (sigma = width /
-// sqrt(12)): rows of 1 / sigma appended to the Jacobian of the prior and post-OD residuals at the
-// solution. Computed here rather than by ceres::Covariance because that information is small
-// beside the thrust's columns (mm/s^2 sustained for hours: argus simulate, GEO, singular values of
-// 6e-5 against 1e5), a ratio that an SVD of the unscaled Jacobian cannot resolve; the columns are
-// scaled to unit norm first, and the scaled condition number is the one that matters. `fitted`
-// masks the components that are fitted (a held radial thrust is not); held rows and columns stay
-// zero. nullopt when the scaled Jacobian is still singular.
-std::optional<Eigen::MatrixXd> covariance_with_bounded_arcs(const FitContext& context,
-                                                            const std::vector<double*>& blocks,
-                                                            const std::vector<bool>& fitted,
-                                                            double window_s,
-                                                            double max_duration_s) {
-  const std::vector<int>& sizes = context.layout.block_sizes;
-  const auto post_rows = static_cast<Eigen::Index>(6 * context.epochs.size());
-  std::vector<Eigen::Index> offsets;  // each block's first column
-  Eigen::Index n_params = 0;
-  for (const int size : sizes) {
-    offsets.push_back(n_params);
-    n_params += size;
-  }
-  const auto burns = static_cast<std::size_t>(burn_count(context.model));
-  const Eigen::Index n_rows = 6 + post_rows + 2 * static_cast<Eigen::Index>(burns);
-  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(n_rows, n_params);
-  jacobian.topLeftCorner<6, 6>().setIdentity();  // PriorResidual
-  // PostOdResiduals, block by block (row-major, as Ceres lays them out).
-  std::vector<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>
-      block_jacobians;
-  std::vector<double*> jacobian_ptrs;
-  for (const int size : sizes) {
-    block_jacobians.emplace_back(post_rows, size);
-    jacobian_ptrs.push_back(block_jacobians.back().data());
-  }
-  Eigen::VectorXd residuals(post_rows);
-  const PostOdResiduals post(context);
-  if (!post.Evaluate(blocks.data(), residuals.data(), jacobian_ptrs.data())) {
+// The parameter covariance, in Ceres's units and block order, of a fit that ceres::Covariance
+// refused, from the Jacobian of `problem`'s residual blocks at the solution (the prior, the
+// post ODs and each finite burn's BoundedParameterPrior; Problem::Evaluate gives it in the
+// tangent space, the columns where `fitted` is true). Computed here because the bounds'
+// information is small beside the thrust's columns (mm/s^2 sustained for hours: argus simulate,
+// GEO, singular values of 6e-5 against 1e5), a ratio that an SVD of the unscaled Jacobian cannot
+// resolve; the columns are scaled to unit norm first, and the scaled condition number is the one
+// that matters. Held rows and columns stay zero. nullopt when the scaled Jacobian is still
+// singular.
+std::optional<Eigen::MatrixXd> covariance_with_scaled_columns(ceres::Problem& problem,
+                                                              const std::vector<bool>& fitted) {
+  ceres::CRSMatrix crs;
+  if (!problem.Evaluate(ceres::Problem::EvaluateOptions{}, nullptr, nullptr, nullptr, &crs)) {
     return std::nullopt;
   }
-  for (std::size_t b = 0; b < sizes.size(); ++b) {
-    jacobian.block(6, offsets[b], post_rows, sizes[b]) = block_jacobians[b];
-  }
-  // The bounds: ignition and duration, the first two slots of each finite burn.
-  constexpr std::size_t kSlotsPerBurn = 5;
-  for (std::size_t i = 0; i < burns; ++i) {
-    const ParameterSlot& start = context.layout.slots[i * kSlotsPerBurn];
-    const ParameterSlot& duration = context.layout.slots[i * kSlotsPerBurn + 1];
-    const Eigen::Index row = 6 + post_rows + 2 * static_cast<Eigen::Index>(i);
-    jacobian(row, offsets[static_cast<std::size_t>(start.block)] + start.component) =
-        start.unit / uniform_sigma(window_s);
-    jacobian(row + 1, offsets[static_cast<std::size_t>(duration.block)] + duration.component) =
-        duration.unit / uniform_sigma(max_duration_s);
-  }
   std::vector<Eigen::Index> columns;
-  for (Eigen::Index c = 0; c < n_params; ++c) {
-    if (fitted[static_cast<std::size_t>(c)]) {
-      columns.push_back(c);
+  for (std::size_t c = 0; c < fitted.size(); ++c) {
+    if (fitted[c]) {
+      columns.push_back(static_cast<Eigen::Index>(c));
     }
   }
-  const Eigen::MatrixXd fitted_jacobian = jacobian(Eigen::all, columns);
-  const Eigen::VectorXd column_norms = fitted_jacobian.colwise().norm().transpose();
+  const auto n_free = static_cast<Eigen::Index>(columns.size());
+  if (crs.num_cols != n_free) {
+    return std::nullopt;
+  }
+  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(crs.num_rows, n_free);
+  for (int row = 0; row < crs.num_rows; ++row) {
+    for (auto k = static_cast<std::size_t>(crs.rows[static_cast<std::size_t>(row)]);
+         k < static_cast<std::size_t>(crs.rows[static_cast<std::size_t>(row) + 1]); ++k) {
+      jacobian(row, crs.cols[k]) = crs.values[k];
+    }
+  }
+  const Eigen::VectorXd column_norms = jacobian.colwise().norm().transpose();
   if (!(column_norms.minCoeff() > 0.0)) {
     return std::nullopt;
   }
-  const Eigen::MatrixXd scaled = fitted_jacobian * column_norms.cwiseInverse().asDiagonal();
+  const Eigen::MatrixXd scaled = jacobian * column_norms.cwiseInverse().asDiagonal();
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(scaled, Eigen::ComputeThinV);
   const Eigen::VectorXd& singular = svd.singularValues();
   // Resolved: the scaled Jacobian's smallest singular value at least 1e-7 of its largest, the
@@ -290,6 +261,7 @@ std::optional<Eigen::MatrixXd> covariance_with_bounded_arcs(const FitContext& co
   // (J D^-1)^+ = V S^-1 U^T, so cov = (J^T J)^-1 = D^-1 V S^-2 V^T D^-1.
   const Eigen::MatrixXd root = column_norms.cwiseInverse().asDiagonal() * svd.matrixV() *
                                singular.cwiseInverse().asDiagonal();
+  const auto n_params = static_cast<Eigen::Index>(fitted.size());
   Eigen::MatrixXd covariance = Eigen::MatrixXd::Zero(n_params, n_params);
   covariance(columns, columns) = root * root.transpose();
   return covariance;
@@ -689,10 +661,9 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
   // though dv trades with the arc only at second order: argus simulate, GEO with 8 h ODs,
   // lowthrust-2 with an OD inside (two 2 h arcs 6 h apart, three post ODs), 6 of 15 reports without
   // sigma, their dv 0.5-3.6 % from the truth. So the covariance is computed again from the same
-  // Jacobian with its columns scaled (covariance_with_bounded_arcs).
+  // Jacobian with its columns scaled (covariance_with_scaled_columns).
   if (may_have_covariance && !have_covariance && !is_impulsive(model)) {
-    if (const auto bounded = covariance_with_bounded_arcs(context, blocks, fitted_columns, window_s,
-                                                          max_duration_s)) {
+    if (const auto bounded = covariance_with_scaled_columns(problem, fitted_columns)) {
       ceres_cov = *bounded;
       have_covariance = true;
       result.covariance_from_bounds = true;

@@ -518,7 +518,7 @@ TEST(Refine, TheBoundsOfAnArcTheOdsHardlyFixKeepItsSigmas) {
 // inside, GEO, 8 h ODs, 10 m / 2 mm/s): three post ODs, burns before the second. The arcs' lengths
 // trade against their thrust, and ceres::Covariance refuses the Jacobian (reciprocal condition
 // ~1e-19: the acceleration columns, in mm/s^2 over hours, dwarf the rest), so these reports had
-// no sigma. With the bounds in the scaled Jacobian (covariance_with_bounded_arcs) every trial has
+// no sigma. With the bounds in the scaled Jacobian (covariance_with_scaled_columns) every trial has
 // one, and it is not too narrow. Here it looks wide (spread 0.17 when this was written): started
 // from the truth, a fit stays near it along the flat valley of arc length, where a fit from a
 // first guess ends anywhere in it (argus simulate, lowthrust-2 along T with an OD inside, GEO:
