@@ -23,6 +23,13 @@ namespace {
 // same order as those of the epochs (s) and delta-v (m/s): the dense SVD of the covariance
 // judges rank by the ratio of singular values, which units alone must not spoil.
 constexpr double kAccelUnitMps2 = 1e-3;
+// Each component of a finite burn's thrust acceleration stays within +-1 g. No satellite thrusts
+// harder (an apogee motor of 400 N on 2 t gives 0.2 m/s^2), and Levenberg-Marquardt's first steps
+// from a poor start can leap far beyond it: argus simulate, LEO, two 30 min along-track burns with
+// an OD between them, a lowthrust-1 start from one burn's part stepped to 930 m/s^2 of cross-track
+// thrust, whose propagation shrank its steps towards min_step_s for 30 s before it failed (one
+// fit of 53 s in a scenario of 73 s).
+constexpr double kMaxThrustAccelMps2 = 9.80665;
 // Weight [1/s] of the hinge residual that keeps a finite burn's cut-off before the first post
 // OD; it is zero wherever that holds.
 constexpr double kCutoffHingeWeight = 10.0;
@@ -456,7 +463,8 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
     const Eigen::Vector3d dv = p0.segment<3>(o + 2) * p0[o + 1];
     p0[o + 1] = std::clamp(p0[o + 1], min_duration_s, max_duration_s);
     p0[o] = std::clamp(p0[o], 0.0, window_s - p0[o + 1]);
-    p0.segment<3>(o + 2) = dv / p0[o + 1];
+    p0.segment<3>(o + 2) =
+        (dv / p0[o + 1]).cwiseMax(-kMaxThrustAccelMps2).cwiseMin(kMaxThrustAccelMps2);
   }
 
   // Ceres blocks: z, then each burn's blocks (Layout).
@@ -490,6 +498,11 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
                                                 blocks[time_block], duration));
       if (options.hold_duration) {
         problem.SetParameterBlockConstant(duration);
+      }
+      double* accel = blocks[time_block + 2];
+      for (int c = 0; c < 3; ++c) {
+        problem.SetParameterLowerBound(accel, c, -kMaxThrustAccelMps2 / kAccelUnitMps2);
+        problem.SetParameterUpperBound(accel, c, kMaxThrustAccelMps2 / kAccelUnitMps2);
       }
       if (!options.radial_thrust) {
         // The acceleration block is (a_r, a_t, a_n): a_r stays at its starting zero.

@@ -313,6 +313,27 @@ TEST(Refine, LowThrustLeoRecoversAccelerationAndArc) {
   ASSERT_TRUE(r.sigmas[0].in_plane_angle_deg.has_value());
 }
 
+// A finite burn's thrust acceleration stays within +-1 g per RTN component, from a start beyond
+// it too (clamped into the bound: Ceres refuses an infeasible start). Unbounded, this fit ends at
+// 17 m/s^2, and in argus simulate's scenarios Levenberg-Marquardt's steps from poor starts reached
+// 930 m/s^2, whose propagations ground towards min_step_s for half a minute each. (From this
+// start the fit stops at a poor minimum either way; model choice's other starts find the truth.)
+TEST(Refine, ThrustAccelerationStaysWithinOneG) {
+  const Eigen::Vector3d accel{0.5e-4, 4.6e-4, 1.8e-4};
+  const ManeuverHypothesis truth = finite_burns({{1200.0, 1800.0, accel}});
+  const Scenario s = make_scenario(orbit_state(6878e3, 0.9), truth, {5000.0, 8000.0, 11000.0},
+                                   od_covariance(10.0, 0.01), nullptr);
+  // The truth's dv in 10 s of the window's minimum arc: 0.09 m/s^2, and a start of 50 m/s^2.
+  const ManeuverHypothesis start = finite_burns({{2100.0, 10.0, Eigen::Vector3d{0.0, 50.0, 0.0}}});
+  const RefinementResult r =
+      refine_maneuver(s.force_model, s.before, s.after, start, options_for(s));
+  ASSERT_NE(r.status, RefineStatus::Failed) << r.termination;
+  for (const BurnHypothesis& burn : r.hypothesis.burns) {
+    const Eigen::Vector3d a = burn.dv_rtn_mps / burn.duration_s;
+    EXPECT_LE(a.cwiseAbs().maxCoeff(), 9.80665 * (1.0 + 1e-12)) << a.transpose();
+  }
+}
+
 // RefineOptions::max_burn_revolutions: by default a finite burn lasts at most one revolution (seed
 // 001's one-burn arcs), and a fit pressed against that says so; an along-track burn of 1.4
 // revolutions (electric orbit raising) is recovered when the cap allows it.
