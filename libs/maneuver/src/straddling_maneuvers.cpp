@@ -15,6 +15,17 @@
 
 namespace argus::maneuver {
 
+namespace {
+// Two one-gap fits closer in epoch than this found the same minimum (the revolution restarts
+// are half a revolution apart, 45 min in LEO).
+constexpr double kSameMinimumS = 60.0;
+// A gap's other minimum starts a pair when its one-gap chi-square is within this of the gap's
+// best (4 sigma for one degree of freedom: what J2 and drag add to tell two revolutions apart
+// from one OD), up to kOtherMinimaPerGap of them: at most 4 more joint fits.
+constexpr double kOtherMinimumChi2 = 16.0;
+constexpr std::size_t kOtherMinimaPerGap = 2;
+}  // namespace
+
 std::vector<ManeuverHypothesis> straddling_impulse_starts(
     const std::shared_ptr<const astro::ForceModel>& base_model, const astro::Propagator& propagator,
     const OrbitDetermination& before, const OrbitDetermination& between,
@@ -22,7 +33,12 @@ std::vector<ManeuverHypothesis> straddling_impulse_starts(
   const ManeuverHypothesis analytic =
       first_guess_straddling_impulses(propagator, before.state, between.state, after.state);
   // One gap's impulse: its analytic guess (the analytic pair's burn `index`) and that guess
-  // moved by half and whole revolutions, each refined against the gap's end OD, the best kept.
+  // moved by half and whole revolutions, each refined against the gap's end OD; the refined
+  // impulses by chi-square, least first, one per minimum.
+  struct GapImpulse {
+    double chi2 = 0.0;
+    BurnHypothesis burn;
+  };
   const auto refined_in_gap = [&](const OrbitDetermination& from, const OrbitDetermination& to,
                                   std::size_t index) {
     ManeuverHypothesis guess;
@@ -32,26 +48,55 @@ std::vector<ManeuverHypothesis> straddling_impulse_starts(
     for (ManeuverHypothesis& moved : impulse_revolution_restarts(guess, from.state, to.state)) {
       starts.push_back(std::move(moved));
     }
-    BurnHypothesis best = guess.burns.front();
-    double best_chi2 = std::numeric_limits<double>::infinity();
+    std::vector<GapImpulse> found;
     for (const ManeuverHypothesis& start : starts) {
       try {
         const RefinementResult fit = refine_maneuver(base_model, from, {to}, start, refine);
-        if (fit.status != RefineStatus::Failed && fit.chi2 < best_chi2) {
-          best_chi2 = fit.chi2;
-          best = fit.hypothesis.burns.front();
+        if (fit.status == RefineStatus::Failed) {
+          continue;
+        }
+        const BurnHypothesis& burn = fit.hypothesis.burns.front();
+        const bool known = std::any_of(found.begin(), found.end(), [&](const GapImpulse& g) {
+          return std::abs(g.burn.start.seconds_since(burn.start)) < kSameMinimumS;
+        });
+        if (!known) {
+          found.push_back({fit.chi2, burn});
         }
       } catch (const std::exception&) {
         // a start that cannot be refined is no candidate
       }
     }
-    return best;
+    std::sort(found.begin(), found.end(),
+              [](const GapImpulse& a, const GapImpulse& b) { return a.chi2 < b.chi2; });
+    if (found.empty()) {
+      found.push_back({0.0, guess.burns.front()});
+    }
+    return found;
   };
+  const std::vector<GapImpulse> first = refined_in_gap(before, between, 0);
+  const std::vector<GapImpulse> second = refined_in_gap(between, after, 1);
   ManeuverHypothesis gap_by_gap;
   gap_by_gap.model = ManeuverModel::Impulsive2;
-  gap_by_gap.burns = {refined_in_gap(before, between, 0), refined_in_gap(between, after, 1)};
+  gap_by_gap.burns = {first.front().burn, second.front().burn};
   gap_by_gap.method = "impulses refined one OD gap at a time, an OD between them";
-  return {analytic, gap_by_gap};
+  std::vector<ManeuverHypothesis> starts{analytic, gap_by_gap};
+  // One OD seldom tells an impulse from the same impulse a revolution on (J2 and drag alone
+  // differ), but the joint fit may: each gap's other minima close to its best (within
+  // kOtherMinimumChi2) start a pair too, with the other gap's best.
+  const auto add_other_minima = [&](const std::vector<GapImpulse>& gap, std::size_t index) {
+    for (std::size_t k = 1; k < gap.size() && k <= kOtherMinimaPerGap; ++k) {
+      if (gap[k].chi2 > gap.front().chi2 + kOtherMinimumChi2) {
+        break;
+      }
+      ManeuverHypothesis pair = gap_by_gap;
+      pair.burns[index] = gap[k].burn;
+      pair.method = "impulses refined one OD gap at a time, another minimum in one gap";
+      starts.push_back(std::move(pair));
+    }
+  };
+  add_other_minima(first, 0);
+  add_other_minima(second, 1);
+  return starts;
 }
 
 StraddlingLongBurnStarts straddling_long_burn_starts(

@@ -738,7 +738,7 @@ TEST(StraddlingImpulses, StartsOneImpulseInEachOdGapAndRecoverBoth) {
   const astro::Propagator propagator(s.force_model, s.settings);
   const std::vector<ManeuverHypothesis> starts = straddling_impulse_starts(
       s.force_model, propagator, s.before, s.after[0], s.after[1], options_for(s));
-  ASSERT_EQ(starts.size(), 2u);
+  ASSERT_GE(starts.size(), 2u);  // the analytic pair, the gap-by-gap pair, perhaps other minima
   for (const ManeuverHypothesis& start : starts) {
     ASSERT_EQ(start.model, ManeuverModel::Impulsive2);
     ASSERT_EQ(start.burns.size(), 2u);
@@ -770,6 +770,46 @@ TEST(StraddlingImpulses, StartsOneImpulseInEachOdGapAndRecoverBoth) {
         4.0 * *best.sigmas[i].dv_mps)
         << i;
   }
+}
+
+// A mostly radial first impulse in a 3 h OD gap (about two LEO revolutions): the OD between
+// the impulses alone barely tells it from the same impulse a revolution earlier or later, the
+// joint fit with the ODs after the second impulse does. argus simulate's case (LEO, 3 h ODs,
+// seed 11, object 90006): the gap-by-gap pair sat a revolution early, and the joint fit stopped
+// there at chi-square 30.9 with 1.099 m/s against the truth's 1.077 (3.4 sigma).
+TEST(StraddlingImpulses, TriesEachGapsOtherRevolutionsInTheJointFit) {
+  const ManeuverHypothesis truth =
+      impulses({{10200.0, {-0.538, 0.021, 0.007}}, {20400.0, {0.274, -0.370, -0.280}}});
+  // One noise draw of 40 (seeds 1-40) where the gap-by-gap pair is a revolution early and the
+  // joint fit from it stays there; in 2 of the 5 such draws the joint fit from the other
+  // revolution is better, and in the other 3 the ODs prefer the early one.
+  std::mt19937_64 rng(27);
+  const Scenario s = make_scenario(orbit_state(7000e3, 0.9), truth, {10800.0, 21600.0, 32400.0},
+                                   od_covariance(10.0, 0.002), &rng);
+  const double period_s = astro::period_s(7000e3);
+  const astro::Propagator propagator(s.force_model, s.settings);
+  const std::vector<ManeuverHypothesis> starts = straddling_impulse_starts(
+      s.force_model, propagator, s.before, s.after[0], s.after[1], options_for(s));
+  ASSERT_GE(starts.size(), 3u);
+  const auto first_impulse_off_s = [&](const ManeuverHypothesis& h) {
+    return h.burns.front().start.seconds_since(truth.burns.front().start);
+  };
+  EXPECT_NEAR(first_impulse_off_s(starts[1]), -period_s, 120.0);  // the gap-by-gap pair
+  ModelChoiceOptions options;
+  options.refine = options_for(s);
+  options.refine.burns_before_post_od = 2;
+  const ModelChoice without_other_minima =
+      choose_maneuver_model(s.force_model, s.before, s.after, {starts[0], starts[1]}, {}, options);
+  const ModelChoice with_them =
+      choose_maneuver_model(s.force_model, s.before, s.after, starts, {}, options);
+  const RefinementResult& early = without_other_minima.chosen().refinement;
+  const RefinementResult& found = with_them.chosen().refinement;
+  ASSERT_EQ(with_them.chosen().model, ManeuverModel::Impulsive2);
+  EXPECT_NEAR(first_impulse_off_s(early.hypothesis), -period_s, 120.0);
+  EXPECT_NEAR(first_impulse_off_s(found.hypothesis), 0.0, 120.0);
+  EXPECT_LT(found.chi2, early.chi2);
+  EXPECT_LT(std::abs(found.hypothesis.dv_total_mps() - truth.dv_total_mps()),
+            std::abs(early.hypothesis.dv_total_mps() - truth.dv_total_mps()));
 }
 
 TEST(StraddlingImpulses, RefusesEpochsOutOfOrder) {

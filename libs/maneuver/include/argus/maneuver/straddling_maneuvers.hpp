@@ -23,7 +23,12 @@ namespace argus::maneuver {
 //   impulse against the gap's end OD alone, the least chi-square kept. The analytic guess of a
 //   mostly radial impulse can sit at the wrong half revolution (argus simulate, LEO, two impulses
 //   3 h apart with 3 h ODs, the first 0.70 m/s radial: the joint fit from the analytic pair
-//   stopped at chi-square 32 for 4 degrees of freedom).
+//   stopped at chi-square 32 for 4 degrees of freedom);
+// * pairs with one gap's other minima (within a chi-square of 16 of its best, up to two per gap)
+//   beside the other gap's best: one OD barely tells a mostly radial impulse from itself a
+//   revolution on (J2 and drag alone differ), and the joint fit, which sees the ODs after the
+//   second impulse too, may prefer the other (argus simulate, LEO, 3 h ODs, seed 11: the pair a
+//   revolution early stopped at chi-square 30.9 with 1.099 m/s, the truth 1.077).
 // `refine` is used for the one-gap fits (burns_before_post_od as given). A gap whose
 // impulse cannot be refined gives its analytic impulse. Throws std::invalid_argument unless the
 // epochs increase.
