@@ -4,7 +4,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -56,11 +55,13 @@ std::vector<ManeuverHypothesis> straddling_impulse_starts(
           continue;
         }
         const BurnHypothesis& burn = fit.hypothesis.burns.front();
-        const bool known = std::any_of(found.begin(), found.end(), [&](const GapImpulse& g) {
+        const auto known = std::find_if(found.begin(), found.end(), [&](const GapImpulse& g) {
           return std::abs(g.burn.start.seconds_since(burn.start)) < kSameMinimumS;
         });
-        if (!known) {
+        if (known == found.end()) {
           found.push_back({fit.chi2, burn});
+        } else if (fit.chi2 < known->chi2) {
+          *known = {fit.chi2, burn};  // the same minimum, reached closer
         }
       } catch (const std::exception&) {
         // a start that cannot be refined is no candidate
