@@ -138,8 +138,8 @@ struct ScenarioScore {
   int outliers_classified = 0;
   // Estimation (issue 5), over the strong burns detected: reports whose |dv| is within
   // max(2 sigma, 1 %) of the truth, and the normalised errors (|dv| - true) / sigma where the
-  // report has a covariance. sigma of |dv|: the burns' sigma.dv_mps, summed in quadrature (two
-  // burns' correlation is not in the report: an approximation; these scenarios have one burn).
+  // report has a covariance. sigma of |dv|: the report's sigma.dv_total_mps, which has the two
+  // burns' correlation (a report without it: the burns' sigma.dv_mps in quadrature).
   int estimated = 0;
   int within = 0;
   int right_model = 0;  // reports whose model is the truth's ("model" in the truth file)
@@ -233,6 +233,10 @@ class DetectScenario : public ArgusCli {
                 continue;
               }
               variance += *burn.sigma.dv_mps * *burn.sigma.dv_mps;
+            }
+            if (report.sigma.dv_total_mps) {
+              has_sigma = true;
+              variance = *report.sigma.dv_total_mps * *report.sigma.dv_total_mps;
             }
             const double error_mps = report.dv_total_mps - true_dv_mps;
             const double sigma_mps = has_sigma ? std::sqrt(variance) : 0.0;
@@ -483,10 +487,13 @@ TEST_F(DetectScenario, AManeuverWithAnOdInsideIsOneObservedManeuver) {
 // since the covariance takes each arc's ignition and duration as uniform over their bounds
 // (refine.cpp): before, the ODs alone left a third of the fits rank-deficient (an arc's duration
 // against its thrust), without covariance, and within was 14 of 15 and 26 of 29. Calibration is
-// not checked: the sigmas are wide (rms normalised error 0.48 in LEO, 0.68 in GEO). Before
-// long burns through an OD were fitted, 9 and 12 of 16 were cross-tags (LEO with 1 h ODs, GEO)
-// and the rest impulsive-2. In random directions (GEO, seed 11) 11 of 15 are within, 12 right:
-// of the misses two are 2.0 sigma off, two are arcs reported as impulsive-2 with less dv.
+// not checked in LEO: rms normalised error 0.58 / 0.66 (seeds 11-12), 28 of 29 |dv| above the
+// truth (the arcs' free radial thrust only adds to it); GEO 1.19. With the burns' sigmas in
+// quadrature instead of the report's sigma of the total, which has their correlation: 0.52 /
+// 0.70 and 0.68. Before long burns through an OD were fitted, 9 and 12 of 16 were cross-tags
+// (LEO with 1 h ODs, GEO) and the rest impulsive-2. In random directions (GEO, seed 11) 12 of 15
+// are within, 12 right: of the misses one is 2.9 sigma low, two are arcs reported as impulsive-2
+// with less dv.
 TEST_F(DetectScenario, TwoLongBurnsWithAnOdInsideAreConfirmedByTheOdAfterNext) {
   for (const OdInsideCase c : {OdInsideCase{"lowthrust-2", "fixed", "leo", "2", "120", 37},
                                OdInsideCase{"lowthrust-2", "fixed", "geo", "8", "480", 10}}) {

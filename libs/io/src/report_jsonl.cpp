@@ -27,9 +27,9 @@ constexpr std::array<std::string_view, 4> kModels = {"impulsive-1", "impulsive-2
                                                      "lowthrust-2"};
 
 // Top-level members this codec models; everything else is an extension.
-constexpr std::array<std::string_view, 10> kReportMembers = {
-    "report_id",    "object_id", "detected_between", "model",      "burns",
-    "dv_total_mps", "fit",       "alternatives",     "post_state", "confirmed"};
+constexpr std::array<std::string_view, 11> kReportMembers = {
+    "report_id", "object_id", "detected_between", "model",      "burns",    "dv_total_mps",
+    "sigma",     "fit",       "alternatives",     "post_state", "confirmed"};
 
 bool is_report_member(std::string_view key) {
   return std::find(kReportMembers.begin(), kReportMembers.end(), key) != kReportMembers.end();
@@ -76,6 +76,15 @@ BurnSigma decode_sigma(const Decoder& decoder, const json& j, const Field& field
   }
   if (const json* v = Decoder::optional_member(j, "accel_mps2")) {
     sigma.accel_mps2 = decoder.non_negative(*v, field.child("accel_mps2"));
+  }
+  return sigma;
+}
+
+ReportSigma decode_report_sigma(const Decoder& decoder, const json& j, const Field& field) {
+  Decoder::expect_object(j, field);
+  ReportSigma sigma;
+  if (const json* v = Decoder::optional_member(j, "dv_total_mps")) {
+    sigma.dv_total_mps = decoder.non_negative(*v, field.child("dv_total_mps"));
   }
   return sigma;
 }
@@ -180,6 +189,9 @@ ManeuverReport decode_report(const json& j, const detail::RawNumbers* raw_number
 
   report.dv_total_mps = decoder.non_negative(Decoder::required_member(j, root, "dv_total_mps"),
                                              root.child("dv_total_mps"));
+  if (const json* sigma = Decoder::optional_member(j, "sigma")) {
+    report.sigma = decode_report_sigma(decoder, *sigma, root.child("sigma"));
+  }
   report.fit = decode_fit(decoder, Decoder::required_member(j, root, "fit"), root.child("fit"));
 
   const Field alternatives_field = root.child("alternatives");
@@ -295,6 +307,12 @@ std::string format_report_line(const ManeuverReport& report) {
   w.end_array();
   w.key("dv_total_mps");
   w.number(report.dv_total_mps);
+  if (report.sigma.dv_total_mps) {  // only when estimated: a report without one stays as it was
+    w.key("sigma");
+    w.begin_object();
+    write_optional_number(w, "dv_total_mps", report.sigma.dv_total_mps);
+    w.end_object();
+  }
   w.key("fit");
   w.begin_object();
   w.key("chi2_before");
@@ -378,6 +396,9 @@ json report_to_json(const ManeuverReport& report) {
   }
   j["burns"] = std::move(burns);
   j["dv_total_mps"] = report.dv_total_mps;
+  if (report.sigma.dv_total_mps) {
+    j["sigma"] = {{"dv_total_mps", *report.sigma.dv_total_mps}};
+  }
   j["fit"] = {{"chi2_before", report.fit.chi2_before},
               {"chi2_after", report.fit.chi2_after},
               {"iterations", report.fit.iterations},

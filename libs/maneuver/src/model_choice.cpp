@@ -525,27 +525,12 @@ namespace {
 // (exp(-chi2 difference / 2), chi2 difference > 9.2) leaves the sigmas as they are.
 constexpr double kMinOtherMinimumWeight = 0.01;
 
-// The total |dv| sigma of a fit: its burns' |dv| sigmas in quadrature; none when a burn has none.
-std::optional<double> total_dv_sigma_mps(const RefinementResult& fit) {
-  if (fit.sigmas.empty()) {
-    return std::nullopt;
-  }
-  double variance = 0.0;
-  for (const BurnSigmas& burn : fit.sigmas) {
-    if (!burn.dv_mps) {
-      return std::nullopt;
-    }
-    variance += *burn.dv_mps * *burn.dv_mps;
-  }
-  return std::sqrt(variance);
-}
-
 // The |dv| sigma another fit brings into a mixture: its own, unless it is weakly determined or
 // larger than its dv (then the linearisation's flat direction: argus simulate, LEO, a 0.17 m/s
 // long burn of 40 s at +- 3e4 m/s, not flagged by the condition number), when the reported fit's
 // own spread `fallback_mps` stands in and only where the other fit lies counts.
 double mixture_dv_sigma_mps(const RefinementResult& other, double fallback_mps) {
-  const std::optional<double> sigma = total_dv_sigma_mps(other);
+  const std::optional<double> sigma = other.dv_total_sigma_mps;
   if (!sigma || other.weakly_determined || !(*sigma <= other.hypothesis.dv_total_mps())) {
     return fallback_mps;
   }
@@ -574,16 +559,19 @@ double mixture_dv_spread_mps(double dv0_mps, double sigma0_mps,
   return std::sqrt(sum / total_weight);
 }
 
-// Scales every burn's |dv| sigma of `reported` so that their total is `target_mps`, when that is
-// wider than the total now; returns whether it did.
+// Widens the total |dv| sigma of `reported` to `target_mps`, when that is wider than it is now,
+// and every burn's |dv| sigma in the same ratio; returns whether it did.
 bool widen_total_dv_sigma(RefinementResult& reported, double target_mps) {
-  const std::optional<double> now = total_dv_sigma_mps(reported);
+  const std::optional<double> now = reported.dv_total_sigma_mps;
   if (!now || !(*now > 0.0) || !(target_mps > *now)) {
     return false;
   }
   for (BurnSigmas& burn : reported.sigmas) {
-    *burn.dv_mps *= target_mps / *now;
+    if (burn.dv_mps) {
+      *burn.dv_mps *= target_mps / *now;
+    }
   }
+  reported.dv_total_sigma_mps = target_mps;
   return true;
 }
 
@@ -605,7 +593,7 @@ void widen_over_other_minima(RefinementResult& reported,
   double total_weight = 1.0;
   std::vector<std::string> named;
   const double dv0_mps = reported.hypothesis.dv_total_mps();
-  const std::optional<double> sigma0_mps = total_dv_sigma_mps(reported);
+  const std::optional<double> sigma0_mps = reported.dv_total_sigma_mps;
   std::vector<WeightedDv> dv_mixture;
   for (const RefinementResult* other : others) {
     if (other == nullptr || other->parameters.size() != reported.parameters.size()) {
@@ -644,6 +632,8 @@ void widen_over_other_minima(RefinementResult& reported,
   reported.covariance = widened;
   reported.sigmas =
       burn_sigmas_from_covariance(reported.hypothesis.model, reported.parameters, widened);
+  reported.dv_total_sigma_mps =
+      dv_total_sigma_from_covariance(reported.hypothesis.model, reported.parameters, widened);
   // The covariance's |dv| sigma is linearised at the reported burn: a minimum that differs from
   // it across the dv direction (the radial thrust of the free fit against the fit that holds it
   // at zero) changes |dv| through the square of that difference, which the projection does not
@@ -667,7 +657,7 @@ void widen_dv_over_other_models(ModelChoice& choice) {
   }
   ModelFit& chosen = choice.fits.front();
   RefinementResult& reported = chosen.refinement;
-  const std::optional<double> sigma0_mps = total_dv_sigma_mps(reported);
+  const std::optional<double> sigma0_mps = reported.dv_total_sigma_mps;
   if (!sigma0_mps || !(*sigma0_mps > 0.0)) {
     return;
   }

@@ -295,6 +295,26 @@ double sigma_of(const Eigen::RowVectorXd& gradient, const Eigen::MatrixXd& covar
   return std::sqrt(std::max((gradient * covariance * gradient.transpose())(0, 0), 0.0));
 }
 
+// d |dv| / d (one burn's parameters, burn_parameters order): u^T d dv / d p, u the direction of
+// dv. Zero for a zero dv, whose norm has no gradient.
+Eigen::RowVectorXd dv_norm_gradient(bool impulsive, const Eigen::VectorXd& p) {
+  Eigen::RowVectorXd g = Eigen::RowVectorXd::Zero(p.size());
+  if (impulsive) {
+    const Eigen::Vector3d dv = p.segment<3>(1);
+    if (dv.norm() > 0.0) {
+      g.segment<3>(1) = dv.normalized().transpose();
+    }
+  } else {
+    const Eigen::Vector3d a = p.segment<3>(2);
+    if (a.norm() > 0.0) {
+      // |dv| = |a| * duration
+      g[1] = a.norm();
+      g.segment<3>(2) = p[1] * a.normalized().transpose();
+    }
+  }
+  return g;
+}
+
 // 1-sigma of the report's quantities of one burn from the covariance `c` of its own parameters
 // (burn_parameters order), by first-order propagation through their definitions.
 BurnSigmas burn_sigmas(bool impulsive, const Eigen::VectorXd& p, const Eigen::MatrixXd& c) {
@@ -338,10 +358,25 @@ BurnSigmas burn_sigmas(bool impulsive, const Eigen::VectorXd& p, const Eigen::Ma
   const Eigen::Matrix3d dv_covariance = dv_jacobian * c * dv_jacobian.transpose();
   sigmas.dv_rtn_mps = dv_covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
   if (dv.norm() > 0.0) {
-    const Eigen::Vector3d u = dv.normalized();
-    sigmas.dv_mps = std::sqrt(std::max(u.dot(dv_covariance * u), 0.0));
+    sigmas.dv_mps = sigma_of(dv_norm_gradient(impulsive, p), c);
   }
   return sigmas;
+}
+
+// The per-burn parameter count of `model`, after checking that `parameters` and `covariance`
+// have the sizes of its RefinementResult (`caller` names the function in the error).
+Eigen::Index checked_parameters_per_burn(ManeuverModel model, const Eigen::VectorXd& parameters,
+                                         const Eigen::MatrixXd& covariance,
+                                         std::string_view caller) {
+  const int per_burn = is_impulsive(model) ? 4 : 5;
+  const Eigen::Index expected = 6 + static_cast<Eigen::Index>(burn_count(model)) * per_burn;
+  if (parameters.size() != expected || covariance.rows() != expected ||
+      covariance.cols() != expected) {
+    throw std::invalid_argument(fmt::format(
+        "{}: {} takes {} parameters, got {} and a {}x{} covariance", caller, to_string(model),
+        expected, parameters.size(), covariance.rows(), covariance.cols()));
+  }
+  return per_burn;
 }
 
 }  // namespace
@@ -349,22 +384,28 @@ BurnSigmas burn_sigmas(bool impulsive, const Eigen::VectorXd& p, const Eigen::Ma
 std::vector<BurnSigmas> burn_sigmas_from_covariance(ManeuverModel model,
                                                     const Eigen::VectorXd& parameters,
                                                     const Eigen::MatrixXd& covariance) {
-  const int burns = burn_count(model);
-  const int per_burn = is_impulsive(model) ? 4 : 5;
-  const Eigen::Index expected = 6 + static_cast<Eigen::Index>(burns) * per_burn;
-  if (parameters.size() != expected || covariance.rows() != expected ||
-      covariance.cols() != expected) {
-    throw std::invalid_argument(fmt::format(
-        "burn_sigmas_from_covariance: {} takes {} parameters, got {} and a {}x{} covariance",
-        to_string(model), expected, parameters.size(), covariance.rows(), covariance.cols()));
-  }
+  const Eigen::Index per_burn =
+      checked_parameters_per_burn(model, parameters, covariance, "burn_sigmas_from_covariance");
   std::vector<BurnSigmas> sigmas;
-  for (int i = 0; i < burns; ++i) {
+  for (int i = 0; i < burn_count(model); ++i) {
     const Eigen::Index o = 6 + static_cast<Eigen::Index>(i) * per_burn;
     sigmas.push_back(burn_sigmas(is_impulsive(model), parameters.segment(o, per_burn),
                                  covariance.block(o, o, per_burn, per_burn)));
   }
   return sigmas;
+}
+
+double dv_total_sigma_from_covariance(ManeuverModel model, const Eigen::VectorXd& parameters,
+                                      const Eigen::MatrixXd& covariance) {
+  const Eigen::Index per_burn =
+      checked_parameters_per_burn(model, parameters, covariance, "dv_total_sigma_from_covariance");
+  Eigen::RowVectorXd gradient = Eigen::RowVectorXd::Zero(parameters.size());
+  for (int i = 0; i < burn_count(model); ++i) {
+    const Eigen::Index o = 6 + static_cast<Eigen::Index>(i) * per_burn;
+    gradient.segment(o, per_burn) =
+        dv_norm_gradient(is_impulsive(model), parameters.segment(o, per_burn));
+  }
+  return sigma_of(gradient, covariance);
 }
 
 std::string_view to_string(RefineStatus status) {
@@ -780,6 +821,10 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
   result.sigmas = result.covariance
                       ? burn_sigmas_from_covariance(model, result.parameters, *result.covariance)
                       : std::vector<BurnSigmas>(static_cast<std::size_t>(burns));
+  if (result.covariance) {
+    result.dv_total_sigma_mps =
+        dv_total_sigma_from_covariance(model, result.parameters, *result.covariance);
+  }
   for (int i = 0; i < burns; ++i) {
     const Eigen::Index o = 6 + i * per_burn;
     const Eigen::VectorXd burn_p = result.parameters.segment(o, per_burn);

@@ -710,6 +710,7 @@ void CatalogPipeline::refine_estimate(io::ManeuverReport& report, const TrackOd&
     report.model = std::string(maneuver::to_string(fit.model));
     report.burns = maneuver::to_report_burns(refined.hypothesis, refined.sigmas);
     report.dv_total_mps = refined.hypothesis.dv_total_mps();
+    report.sigma.dv_total_mps = refined.dv_total_sigma_mps;
     report.fit.chi2_after = refined.chi2;
     report.fit.iterations = refined.iterations;
     report.fit.method = "ceres refinement from " + fit.start_method;

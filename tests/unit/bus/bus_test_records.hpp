@@ -99,6 +99,9 @@ inline io::ManeuverReport make_report(int index) {
     r.burns.push_back(burn);
   }
   r.dv_total_mps = 1.0 + unit(rng);
+  if (index % 3 != 1) {  // absent in some, as in a fit without a covariance
+    r.sigma.dv_total_mps = 2.5e-3 + 1e-4 * unit(rng);
+  }
   r.fit.chi2_before = 1234.5 + unit(rng);
   r.fit.chi2_after = 5.25 + unit(rng);
   r.fit.iterations = 7 + index;

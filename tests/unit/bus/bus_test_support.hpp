@@ -104,6 +104,7 @@ inline void expect_same_report(const io::ManeuverReport& a, const io::ManeuverRe
     expect_same_bits(x.sigma.dv_mps, y.sigma.dv_mps, at + "sigma.dv_mps");
   }
   EXPECT_EQ(bits(a.dv_total_mps), bits(b.dv_total_mps));
+  expect_same_bits(a.sigma.dv_total_mps, b.sigma.dv_total_mps, "sigma.dv_total_mps");
   EXPECT_EQ(bits(a.fit.chi2_before), bits(b.fit.chi2_before));
   EXPECT_EQ(bits(a.fit.chi2_after), bits(b.fit.chi2_after));
   EXPECT_EQ(a.fit.iterations, b.fit.iterations);

@@ -256,8 +256,10 @@ TEST(BusConvert, ManeuverReportFallsBackToTypedFields) {
     // Only what the JSON alone carries is missing.
     EXPECT_TRUE(back.fit.method.empty());
     EXPECT_TRUE(back.extensions.empty());
+    EXPECT_FALSE(back.sigma.dv_total_mps.has_value());
     back.fit.method = original.fit.method;
     back.extensions = original.extensions;
+    back.sigma = original.sigma;
     for (std::size_t b = 0; b < back.burns.size(); ++b) {
       EXPECT_FALSE(back.burns[b].sigma.dv_mps.has_value());
       back.burns[b].sigma.dv_mps = original.burns[b].sigma.dv_mps;

@@ -42,6 +42,7 @@ ManeuverReport sample_report() {
   finite.sigma.accel_mps2 = 1e-6;
   r.burns = {impulse, finite};
   r.dv_total_mps = 1.31;
+  r.sigma.dv_total_mps = 0.0017;
   r.fit = {12345.6, 3.2, 7, "velocity-difference-at-epoch"};
   r.alternatives = {{"impulsive-1", 1.5, 40.2}, {"lowthrust-2", 1.29, 3.5}};
   r.post_state.frame = astro::Frame::EME2000;
@@ -83,6 +84,7 @@ void expect_same_report(const ManeuverReport& a, const ManeuverReport& b) {
     }
   }
   EXPECT_TRUE(same_bits(a.dv_total_mps, b.dv_total_mps));
+  EXPECT_TRUE(same_bits(a.sigma.dv_total_mps, b.sigma.dv_total_mps));
   EXPECT_TRUE(same_bits(a.fit.chi2_before, b.fit.chi2_before));
   EXPECT_TRUE(same_bits(a.fit.chi2_after, b.fit.chi2_after));
   EXPECT_EQ(a.fit.iterations, b.fit.iterations);
@@ -137,6 +139,7 @@ TEST(ReportJsonl, RandomReportsRoundTripBitForBit) {
       b.dv_rtn_mps = {-any(), any(), any()};
     }
     r.dv_total_mps = any();
+    r.sigma.dv_total_mps = any();
     r.fit.chi2_before = any();
     r.fit.chi2_after = any();
     r.alternatives[1].chi2 = any();
@@ -163,6 +166,7 @@ TEST(ReportJsonl, LineHasTheContractShape) {
             json::parse(R"({"start_s":0.5,"dv_rtn_mps":[0.001,0.002,0.003],"dv_mps":0.0021})"));
   EXPECT_EQ(j["burns"][1]["accel_mps2"].get<double>(), 1e-4);
   EXPECT_EQ(j["burns"][1]["sigma"], json::parse(R"({"duration_s":2.0,"accel_mps2":1e-6})"));
+  EXPECT_EQ(j["sigma"], json::parse(R"({"dv_total_mps":0.0017})"));
   EXPECT_EQ(j["fit"]["iterations"], 7);
   EXPECT_EQ(j["fit"]["method"], "velocity-difference-at-epoch");
   EXPECT_EQ(j["alternatives"][1]["model"], "lowthrust-2");
@@ -205,6 +209,8 @@ TEST(ReportJsonl, ReadsTheDesignExample) {
   EXPECT_FALSE(r.burns[0].sigma.start_s.has_value());
   EXPECT_FALSE(r.burns[0].sigma.dv_rtn_mps.has_value());
   EXPECT_EQ(r.dv_total_mps, 1.2051);
+  EXPECT_FALSE(r.sigma.dv_total_mps.has_value());
+  EXPECT_FALSE(json::parse(format_report_line(r)).contains("sigma")) << "written only when known";
   EXPECT_EQ(r.fit.chi2_before, 5000.5);
   EXPECT_EQ(r.fit.iterations, 12);
   EXPECT_EQ(r.fit.method, "");
@@ -317,6 +323,9 @@ INSTANTIATE_TEST_SUITE_P(
         Rejection{[](json& j) { j["burns"][0]["dv_rtn_mps"][2] = 12345.678; }, "non-finite",
                   "burns[0].dv_rtn_mps[2]", "1e999"},
         Rejection{[](json& j) { j["dv_total_mps"] = -1; }, "bad-value", "dv_total_mps", "-1"},
+        Rejection{[](json& j) { j["sigma"]["dv_total_mps"] = -0.25; }, "bad-value",
+                  "sigma.dv_total_mps", "-0.25"},
+        Rejection{[](json& j) { j["sigma"] = 0.1; }, "wrong-type", "sigma", "number"},
         Rejection{[](json& j) { j["fit"]["iterations"] = 2.5; }, "wrong-type", "fit.iterations",
                   "2.5"},
         Rejection{[](json& j) { j["fit"].erase("chi2_after"); }, "missing-field", "fit.chi2_after",

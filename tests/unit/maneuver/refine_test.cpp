@@ -502,10 +502,8 @@ ArcTrials refine_noisy_arcs(const ManeuverHypothesis& truth, const std::vector<d
     options.burns_before_post_od = burns_before_post_od;
     trials.results.push_back(refine_maneuver(s.force_model, s.before, s.after, truth, options));
     const RefinementResult& r = trials.results.back();
-    double variance = 0.0;
-    for (const BurnSigmas& sigma : r.sigmas) {
-      variance += sigma.dv_mps ? *sigma.dv_mps * *sigma.dv_mps : 0.0;
-    }
+    const double variance =
+        r.dv_total_sigma_mps ? *r.dv_total_sigma_mps * *r.dv_total_sigma_mps : 0.0;
     const double error_mps = r.hypothesis.dv_total_mps() - truth.dv_total_mps();
     sum2 += variance > 0.0 ? error_mps * error_mps / variance : 0.0;
   }
@@ -1125,6 +1123,8 @@ RefinementResult hand_made_impulse(double epoch_s, const Eigen::Vector3d& dv_rtn
   variances.tail<3>().setConstant(1e-4);
   r.covariance = Eigen::MatrixXd(variances.asDiagonal());
   r.sigmas = burn_sigmas_from_covariance(r.hypothesis.model, r.parameters, *r.covariance);
+  r.dv_total_sigma_mps =
+      dv_total_sigma_from_covariance(r.hypothesis.model, r.parameters, *r.covariance);
   r.chi2 = chi2;
   return r;
 }
@@ -1138,6 +1138,41 @@ TEST(BurnSigmas, FromACovarianceArePropagatedToEveryReportedQuantity) {
   EXPECT_NEAR(*r.sigmas[0].dv_mps, 0.01, 1e-15);
   EXPECT_THROW(burn_sigmas_from_covariance(ManeuverModel::Impulsive2, r.parameters, *r.covariance),
                std::invalid_argument);
+  // One burn: the total's sigma is the burn's.
+  EXPECT_NEAR(*r.dv_total_sigma_mps, *r.sigmas[0].dv_mps, 1e-15);
+  EXPECT_THROW(
+      dv_total_sigma_from_covariance(ManeuverModel::LowThrust1, r.parameters, *r.covariance),
+      std::invalid_argument);
+}
+
+// Two arcs that share one orbit change trade dv against each other: with their dv errors
+// correlated -0.9, the total is fixed better than the burns' sigmas in quadrature say
+// (argus simulate's lowthrust-2 with an OD inside: the quadrature made every sigma look ~2 times
+// too wide, rms normalised error 0.47-0.70).
+TEST(BurnSigmas, OfTheTotalDvKeepTheBurnsCorrelation) {
+  // Two along-track arcs, parameters [x0 (6), start_s, duration_s, a_r, a_t, a_n] per arc:
+  // 1000 s at 1 mm/s^2 and 500 s at 2 mm/s^2, 1 m/s each, each arc's |dv| sigma 0.1 m/s.
+  Eigen::VectorXd p = Eigen::VectorXd::Zero(16);
+  p.segment<5>(6) << 100.0, 1000.0, 0.0, 1e-3, 0.0;
+  p.segment<5>(11) << 5000.0, 500.0, 0.0, 2e-3, 0.0;
+  Eigen::MatrixXd c = Eigen::MatrixXd::Identity(16, 16);
+  const double s1 = 1e-4;  // m/s^2: 0.1 m/s over 1000 s
+  const double s2 = 2e-4;  // m/s^2: 0.1 m/s over 500 s
+  c(9, 9) = s1 * s1;
+  c(14, 14) = s2 * s2;
+  c(9, 14) = c(14, 9) = -0.9 * s1 * s2;
+  c(7, 7) = c(12, 12) = 0.0;  // the durations held, for a closed form
+  const std::vector<BurnSigmas> sigmas =
+      burn_sigmas_from_covariance(ManeuverModel::LowThrust2, p, c);
+  EXPECT_NEAR(*sigmas[0].dv_mps, 0.1, 1e-12);
+  EXPECT_NEAR(*sigmas[1].dv_mps, 0.1, 1e-12);
+  // var = 0.01 + 0.01 - 2 * 0.9 * 0.01 = 0.002
+  EXPECT_NEAR(dv_total_sigma_from_covariance(ManeuverModel::LowThrust2, p, c), std::sqrt(0.002),
+              1e-12);
+  // A duration's own error counts through |a|: 10 s on the first arc at 1 mm/s^2 is 1 cm/s.
+  c(7, 7) = 100.0;
+  EXPECT_NEAR(dv_total_sigma_from_covariance(ManeuverModel::LowThrust2, p, c),
+              std::sqrt(0.002 + 1e-4), 1e-12);
 }
 
 TEST(BurnSigmas, WidenOverOtherMinimaByTheirLikelihoodRatios) {
@@ -1250,6 +1285,7 @@ TEST(ModelChoice, WidensTheDvSigmaOverTheOtherModelsByTheirBicWeights) {
     BurnSigmas sigma;
     sigma.dv_mps = sigma_mps;
     f.refinement.sigmas = {sigma};
+    f.refinement.dv_total_sigma_mps = sigma_mps;
     return f;
   };
   // The LEO scenario's case: an impulse of 0.32 m/s chosen, tied with a 0.5 m/s half-revolution

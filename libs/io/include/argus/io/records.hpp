@@ -50,6 +50,14 @@ struct Burn {
   BurnSigma sigma;
 };
 
+// 1-sigma uncertainties of the report's totals; absent when not estimated.
+struct ReportSigma {
+  // Of dv_total_mps, with the correlations between the burns (two arcs that share one orbit
+  // change trade dv against each other), which the burns' sigma.dv_mps in quadrature lack.
+  // JSON only, like BurnSigma::dv_mps.
+  std::optional<double> dv_total_mps;
+};
+
 struct FitStatistics {
   double chi2_before = 0.0;  // of the prediction without a maneuver
   double chi2_after = 0.0;   // with the estimated maneuver
@@ -78,6 +86,7 @@ struct ManeuverReport {
   std::string model;             // "impulsive-1" | "impulsive-2" | "lowthrust-1" | "lowthrust-2"
   std::vector<Burn> burns;
   double dv_total_mps = 0.0;  // sum of |dv| over the burns
+  ReportSigma sigma;
   FitStatistics fit;
   std::vector<ModelAlternative> alternatives;
   PostState post_state;

@@ -4,12 +4,14 @@
 //
 // A report line carries every DESIGN.md member: report_id, object_id, detected_between (two UTC
 // epochs), model, burns (each {"start", "duration_s", "dv_rtn_mps", "accel_mps2" (null for an
-// impulse), "sigma": {"start_s", "duration_s", "dv_rtn_mps", "accel_mps2"}, every sigma member
-// optional}), dv_total_mps, fit {chi2_before, chi2_after, iterations, method}, alternatives
-// [{model, dv_total_mps, chi2}], post_state (a state line without object_id, km and km/s) and
-// confirmed. Any other top-level member ("detection", "reentry", ...) is kept verbatim in
-// ManeuverReport::extensions and written back after the modelled ones. Members nested inside
-// modelled objects that the codec does not know are ignored.
+// impulse), "sigma": {"start_s", "duration_s", "dv_rtn_mps", "dv_mps", "accel_mps2"}, every
+// sigma member optional}), dv_total_mps, "sigma": {"dv_total_mps"} (an extension of DESIGN.md's
+// contract, written only when estimated: the total's 1-sigma with the burns' correlations), fit
+// {chi2_before, chi2_after, iterations, method}, alternatives [{model, dv_total_mps, chi2}],
+// post_state (a state line without object_id, km and km/s) and confirmed. Any other top-level
+// member ("detection", "reentry", ...) is kept verbatim in ManeuverReport::extensions and written
+// back after the modelled ones. Members nested inside modelled objects that the codec does not
+// know are ignored.
 //
 // Reading is strict: required members must be present with the right type, values in range
 // (non-negative durations, chi-squares, sigmas, accelerations; a known model; 1 or 2 burns and at

@@ -144,6 +144,11 @@ std::string_view to_string(RefineStatus status);
 struct RefinementResult {
   ManeuverHypothesis hypothesis;   // the refined burns, in time order; method "ceres"
   std::vector<BurnSigmas> sigmas;  // one per burn, same order
+  // 1-sigma of the total |dv| (hypothesis.dv_total_mps()), with the correlations between the
+  // burns that the per-burn sigmas lack: two arcs or two impulses that share one orbit change
+  // trade dv against each other, so the total is fixed better than the burns' sigmas in
+  // quadrature say. Present with the covariance.
+  std::optional<double> dv_total_sigma_mps;
   // The estimated parameters and their covariance (when available), named in
   // `parameter_names`: the prior state "x0.x_m" ... "x0.vz_mps" (GCRF), then per burn i
   // (1-based, in time order) "burn<i>.epoch_s" (seconds after the prior OD), and
@@ -204,6 +209,11 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
 std::vector<BurnSigmas> burn_sigmas_from_covariance(ManeuverModel model,
                                                     const Eigen::VectorXd& parameters,
                                                     const Eigen::MatrixXd& covariance);
+
+// 1-sigma of the total |dv| over the burns from the same covariance, with the burns'
+// correlations (RefinementResult::dv_total_sigma_mps). Throws std::invalid_argument as above.
+double dv_total_sigma_from_covariance(ManeuverModel model, const Eigen::VectorXd& parameters,
+                                      const Eigen::MatrixXd& covariance);
 
 // --- the model the refinement fits, exposed for verification and for other estimators -------
 
