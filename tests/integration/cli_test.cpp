@@ -486,18 +486,20 @@ TEST_F(DetectScenario, AManeuverWithAnOdInsideIsOneObservedManeuver) {
 // ODs, seeds 11-12: 29 of 29 within, 29 of 29 right, one cross-tag. Every report has a sigma
 // since the covariance takes each arc's ignition and duration as uniform over their bounds
 // (refine.cpp): before, the ODs alone left a third of the fits rank-deficient (an arc's duration
-// against its thrust), without covariance, and within was 14 of 15 and 26 of 29. Calibration is
-// not checked in LEO: rms normalised error 0.58 / 0.66 (seeds 11-12), 28 of 29 |dv| above the
-// truth (the arcs' free radial thrust only adds to it); GEO 1.19. With the burns' sigmas in
-// quadrature instead of the report's sigma of the total, which has their correlation: 0.52 /
-// 0.70 and 0.68. Before long burns through an OD were fitted, 9 and 12 of 16 were cross-tags
-// (LEO with 1 h ODs, GEO) and the rest impulsive-2. In random directions (GEO, seed 11) 12 of 15
-// are within, 12 right: of the misses one is 2.9 sigma low, two are arcs reported as impulsive-2
-// with less dv.
+// against its thrust), without covariance, and within was 14 of 15 and 26 of 29. The sigmas are
+// calibrated since the arcs' radial thrust is held at zero where the ODs do not demand it
+// (radial_thrust_test): rms normalised error LEO 1.03 / 0.72 (seeds 11-12), GEO 0.78, against
+// 0.58 / 0.66 and 1.19 with it free, when 28 of 29 LEO reports lay above the truth (the free
+// radial parts only add to |dv|); GEO then had 15 reports and one cross-tag, now 16 and none.
+// The sigma is the report's sigma of the total, which has the arcs' correlation (the burns'
+// sigmas in quadrature gave 0.56 / 0.37 and 0.42). Before long burns through an OD were fitted,
+// 9 and 12 of 16 were cross-tags (LEO with 1 h ODs, GEO) and the rest impulsive-2. In random
+// directions (GEO, seed 11) 12 of 15 are within, 12 right: of the misses one is 2.9 sigma low, two
+// are arcs reported as impulsive-2 with less dv.
 TEST_F(DetectScenario, TwoLongBurnsWithAnOdInsideAreConfirmedByTheOdAfterNext) {
   for (const OdInsideCase c : {OdInsideCase{"lowthrust-2", "fixed", "leo", "2", "120", 37},
                                OdInsideCase{"lowthrust-2", "fixed", "geo", "8", "480", 10}}) {
-    const ScenarioScore score = expect_od_inside_bars(c, {0.9, 1, 0.9, false});
+    const ScenarioScore score = expect_od_inside_bars(c, {0.9, 1, 0.9, true});
     EXPECT_EQ(score.normalised_errors.size(), static_cast<std::size_t>(score.estimated))
         << c.regime << ": every report has a sigma of |dv|";
   }

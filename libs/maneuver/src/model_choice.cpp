@@ -66,6 +66,11 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
                                   const std::vector<ManeuverHypothesis>& initial_hypotheses,
                                   const std::vector<ManeuverHypothesis>& restarts,
                                   const ModelChoiceOptions& options) {
+  if (!(options.fit_rejection_probability >= 0.0 && options.fit_rejection_probability < 1.0)) {
+    throw std::invalid_argument(
+        fmt::format("choose_maneuver_model: fit_rejection_probability {} is not in [0, 1)",
+                    options.fit_rejection_probability));
+  }
   if (!(options.radial_thrust_prior_odds > 0.0) ||
       !std::isfinite(options.radial_thrust_prior_odds)) {
     throw std::invalid_argument(
@@ -380,31 +385,56 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
   // held, it converged to 0.234 m/s. Both comparisons, the test's and the weights of the losing
   // fit, charge the free radial thrust with its prior odds (radial_thrust_prior_odds); at 1, as in
   // those measurements, the BIC alone.
-  if (options.radial_thrust_test) {
-    const auto long_burn = fit_of(ManeuverModel::LowThrust1);
-    if (long_burn != choice.fits.end() && long_burn->refinement.status != RefineStatus::Failed) {
-      RefineOptions in_plane_options = options.refine;
-      in_plane_options.radial_thrust = false;
-      ManeuverHypothesis start = long_burn->refinement.hypothesis;
-      start.method = long_burn->start_method;
-      start.notes = long_burn->start_notes;
-      std::optional<ModelFit> in_plane = refine_and_score(start, in_plane_options);
-      if (in_plane && in_plane->bic <= long_burn->bic + radial_prior_charge) {
-        in_plane->refinement.hypothesis.notes.push_back(fmt::format(
-            "lowthrust-1: radial thrust not significant (chi-square {:+.2f} without it, under "
-            "{}): held at zero, thrust along T and N as in seed 001 eqs. (8)-(12); with it "
-            "{:.4f} m/s",
-            in_plane->refinement.chi2 - long_burn->refinement.chi2,
-            radial_prior_charge != 0.0 ? fmt::format("ln n + 2 ln(1/prior odds) = {:.2f}",
-                                                     std::log(n_residuals) + radial_prior_charge)
-                                       : fmt::format("ln n = {:.2f}", std::log(n_residuals)),
-            long_burn->refinement.hypothesis.dv_total_mps()));
-        not_kept.push_back(std::move(*long_burn));
-        *long_burn = std::move(*in_plane);
-      } else if (in_plane) {
-        not_kept.push_back(std::move(*in_plane));
-      }
+  // The two arcs of lowthrust-2 likewise (seed 001 eq. (13): two in-plane burns along T), each
+  // arc's radial thrust one parameter charged as above. Where an OD inside the maneuver lets the
+  // arcs' radial parts trade against their centres and lengths, they only add to |dv|: argus
+  // simulate, LEO, lowthrust-2 along T with an OD inside (seeds 11-12), 28 of 29 |dv| above the
+  // truth, with radial parts up to 1.5 m/s on 2.5 m/s arcs.
+  const auto radial_thrust_test = [&](ManeuverModel model) {
+    const auto long_burn = fit_of(model);
+    if (long_burn == choice.fits.end() || long_burn->refinement.status == RefineStatus::Failed) {
+      return;
     }
+    RefineOptions in_plane_options = options.refine;
+    in_plane_options.radial_thrust = false;
+    ManeuverHypothesis start = long_burn->refinement.hypothesis;
+    start.method = long_burn->start_method;
+    start.notes = long_burn->start_notes;
+    std::optional<ModelFit> in_plane = refine_and_score(start, in_plane_options);
+    const int held = burn_count(model);
+    const double charge = held * radial_prior_charge;
+    const auto explains_its_ods = [&](const RefinementResult& r) {
+      return options.fit_rejection_probability == 0.0 || r.degrees_of_freedom <= 0 ||
+             r.chi2 <=
+                 chi_square_quantile_upper(options.fit_rejection_probability, r.degrees_of_freedom);
+    };
+    if (in_plane && in_plane->bic <= long_burn->bic + charge &&
+        (explains_its_ods(in_plane->refinement) || !explains_its_ods(long_burn->refinement))) {
+      // What the chi-square may rise by: the BIC's ln n for each determined parameter dropped
+      // (none when the fit is underdetermined either way) and the prior's charge for each arc.
+      const double penalty_drop = (long_burn->bic - long_burn->refinement.chi2) -
+                                  (in_plane->bic - in_plane->refinement.chi2);
+      const auto dropped = static_cast<int>(std::lround(penalty_drop / std::log(n_residuals)));
+      const std::string ln_n = dropped == 1 ? "ln n" : fmt::format("{} ln n", dropped);
+      const std::string terms = radial_prior_charge == 0.0 ? ln_n
+                                : held == 1
+                                    ? ln_n + " + 2 ln(1/prior odds)"
+                                    : fmt::format("{} + {} x 2 ln(1/prior odds)", ln_n, held);
+      const std::string charge_text = fmt::format("{} = {:.2f}", terms, penalty_drop + charge);
+      in_plane->refinement.hypothesis.notes.push_back(fmt::format(
+          "{}: radial thrust not significant (chi-square {:+.2f} without it, under {}): held at "
+          "zero, thrust along T and N as in seed 001 eqs. (8)-(13); with it {:.4f} m/s",
+          to_string(model), in_plane->refinement.chi2 - long_burn->refinement.chi2, charge_text,
+          long_burn->refinement.hypothesis.dv_total_mps()));
+      not_kept.push_back(std::move(*long_burn));
+      *long_burn = std::move(*in_plane);
+    } else if (in_plane) {
+      not_kept.push_back(std::move(*in_plane));
+    }
+  };
+  if (options.radial_thrust_test) {
+    radial_thrust_test(ManeuverModel::LowThrust1);
+    radial_thrust_test(ManeuverModel::LowThrust2);
   }
   // The minima not kept, per kept fit: distinct ones only (the best fit of each dv), best first.
   std::stable_sort(not_kept.begin(), not_kept.end(),

@@ -674,6 +674,7 @@ void CatalogPipeline::refine_estimate(io::ManeuverReport& report, const TrackOd&
     options.refine.integrator = propagator.settings();
     options.refine.max_burn_revolutions = config_.max_burn_revolutions;
     options.radial_thrust_prior_odds = config_.radial_thrust_prior_odds;
+    options.fit_rejection_probability = config_.test.false_alarm_probability;
     std::vector<maneuver::ManeuverHypothesis> guesses;
     std::vector<maneuver::ManeuverHypothesis> restarts;
     if (placement == BurnPlacement::StraddlingFirstPostOd) {

@@ -905,7 +905,7 @@ TEST(ModelChoice, PrefersOneImpulseWhenItExplainsTheJump) {
 // Whichever of the two fits loses is another minimum the sigmas are widened over.
 TEST(ModelChoice, HoldsAnInsignificantRadialThrustAtZero) {
   auto choose = [](const Eigen::Vector3d& accel, bool test, unsigned seed,
-                   double radial_thrust_prior_odds = 1.0) {
+                   double radial_thrust_prior_odds = 1.0, double fit_rejection_probability = 0.0) {
     const ManeuverHypothesis truth = finite_burns({{1000.0, 2800.0, accel}});
     std::mt19937_64 rng(seed);
     const Scenario s = make_scenario(orbit_state(6878e3, 0.9), truth, {5000.0, 8000.0},
@@ -914,6 +914,7 @@ TEST(ModelChoice, HoldsAnInsignificantRadialThrustAtZero) {
     options.refine = options_for(s);
     options.radial_thrust_test = test;
     options.radial_thrust_prior_odds = radial_thrust_prior_odds;
+    options.fit_rejection_probability = fit_rejection_probability;
     return choose_maneuver_model(s.force_model, s.before, s.after,
                                  candidate_hypotheses(2400.0, accel * 2800.0, 1400.0), options);
   };
@@ -974,6 +975,55 @@ TEST(ModelChoice, HoldsAnInsignificantRadialThrustAtZero) {
   ASSERT_TRUE(operational.chosen().refinement.sigmas[0].dv_mps.has_value());
   EXPECT_LT(std::abs(operational.chosen().refinement.hypothesis.dv_total_mps() - 0.28),
             3.0 * *operational.chosen().refinement.sigmas[0].dv_mps);
+
+  // But not when holding it makes a fit that explains the ODs one that does not
+  // (ModelChoiceOptions::fit_rejection_probability): with the rejection probability between the
+  // free fit's chi-square tail probability and the held fit's, the free fit stays.
+  const RefinementResult& held_fit = operational.chosen().refinement;
+  const RefinementResult& free_fit =
+      choose(Eigen::Vector3d{2e-5, 1e-4, 0.0}, false, 3, 0.01).chosen().refinement;
+  const double p_held = chi_square_survival(held_fit.chi2, held_fit.degrees_of_freedom);
+  const double p_free = chi_square_survival(free_fit.chi2, free_fit.degrees_of_freedom);
+  ASSERT_LT(p_held, p_free) << "held " << held_fit.chi2 << ", free " << free_fit.chi2;
+  const ModelChoice demanded =
+      choose(Eigen::Vector3d{2e-5, 1e-4, 0.0}, true, 3, 0.01, std::sqrt(p_held * p_free));
+  ASSERT_EQ(demanded.chosen().model, ManeuverModel::LowThrust1);
+  EXPECT_NE(demanded.chosen().refinement.hypothesis.burns[0].dv_rtn_mps.x(), 0.0);
+  EXPECT_FALSE(held_note(demanded));
+}
+
+// The two arcs of lowthrust-2 (seed 001 eq. (13)), along T with an OD between them, in LEO:
+// their radial parts trade against the arcs' centres and lengths and only add to |dv| (argus
+// simulate's lowthrust-2 with an OD inside: 28 of 29 reports above the truth). Under the
+// operators' prior odds both are held at zero, and the note says what that was charged.
+TEST(ModelChoice, HoldsTheInsignificantRadialThrustOfTwoArcsAtZero) {
+  const Eigen::Vector3d accel{0.0, 5e-4, 0.0};  // 0.9 m/s per 1800 s arc
+  const ManeuverHypothesis truth = finite_burns({{4000.0, 1800.0, accel}, {8000.0, 1800.0, accel}});
+  std::mt19937_64 rng(5);
+  const Scenario s = make_scenario(orbit_state(6878e3, 0.9), truth, {7200.0, 14400.0, 21600.0},
+                                   od_covariance(10.0, 0.01), &rng);
+  ModelChoiceOptions options;
+  options.refine = options_for(s);
+  options.refine.burns_before_post_od = 2;
+  options.radial_thrust_prior_odds = 0.01;
+  // Started with radial parts of a fifth of the thrust.
+  const Eigen::Vector3d start_accel{1e-4, 5e-4, 0.0};
+  const ModelChoice choice = choose_maneuver_model(
+      s.force_model, s.before, s.after,
+      {finite_burns({{3800.0, 2000.0, start_accel}, {7900.0, 1600.0, start_accel}})}, options);
+  ASSERT_EQ(choice.chosen().model, ManeuverModel::LowThrust2);
+  const RefinementResult& r = choice.chosen().refinement;
+  for (const BurnHypothesis& burn : r.hypothesis.burns) {
+    EXPECT_EQ(burn.dv_rtn_mps.x(), 0.0) << burn.dv_rtn_mps.transpose();
+  }
+  EXPECT_TRUE(
+      std::any_of(r.hypothesis.notes.begin(), r.hypothesis.notes.end(), [](const std::string& n) {
+        return n.find("lowthrust-2: radial thrust not significant") != n.npos &&
+               n.find("2 ln n + 2 x 2 ln(1/prior odds)") != n.npos;
+      }));
+  ASSERT_TRUE(r.dv_total_sigma_mps.has_value());
+  EXPECT_LT(std::abs(r.hypothesis.dv_total_mps() - 1.8), 3.0 * *r.dv_total_sigma_mps)
+      << r.hypothesis.dv_total_mps() << " +- " << *r.dv_total_sigma_mps;
 }
 
 TEST(ModelChoice, RefusesPriorOddsThatAreNotAPositiveNumber) {

@@ -59,8 +59,9 @@ struct ModelChoiceOptions {
   // new conditions and the hinge-free covariance; estimation_bench's full selection p95 185 ->
   // 391 ms (LEO preset) in that commit.
   bool refined_long_burn_restarts = true;
-  // Last of the search: a converged lowthrust-1 fit is refitted with its radial thrust held at
-  // zero (RefineOptions::radial_thrust), and that fit replaces it when its BIC is no worse.
+  // Last of the search: the lowthrust-1 and lowthrust-2 fits are refitted with their radial
+  // thrust held at zero (RefineOptions::radial_thrust), and that fit replaces each when its BIC
+  // is no worse (and it still explains the ODs, fit_rejection_probability).
   bool radial_thrust_test = true;
   // Prior odds that a long burn thrusts radially at all, against thrust along T and N only (seed
   // 001's long burns, eqs. (2)-(12)). 1: no preference, the BIC alone decides (the prior for
@@ -76,6 +77,13 @@ struct ModelChoiceOptions {
   // 0): for operated satellites the odds are at most 3/313 ~ 0.01 (the rule of three's 95 %
   // bound on an event not seen in 313 trials), PipelineConfig's default.
   double radial_thrust_prior_odds = 1.0;
+  // The upper-tail probability of the chi-square under which a fit does not explain its ODs (the
+  // pipeline's jump-test false-alarm probability); 0: not checked. radial_thrust_test does not
+  // hold the radial thrust at zero when that makes a fit that explains the ODs one that does not:
+  // then the ODs demand the radial thrust, whatever the BIC says. argus simulate, LEO, lowthrust-2
+  // along T with an OD inside, seed 11: held, one burn's fit rose from chi-square 22 (8 degrees of
+  // freedom) past the test, and the pipeline made its ODs a cross-tag.
+  double fit_rejection_probability = 0.0;
   // The refined impulse is spread into long burns (impulse_spread_restarts: arcs of 0.2-0.5
   // revolution, each held at its duration first, the best two then freed) also when it explains
   // the ODs, if its radial and cross-track parts reach 10 % of its dv and the long burn's fit is
