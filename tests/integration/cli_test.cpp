@@ -206,7 +206,19 @@ class DetectScenario : public ArgusCli {
       detect.insert(detect.end(), {"--config", config.string()});
     }
     EXPECT_EQ(argus(detect, nullptr, &err), 0) << err;
-    const auto reports = read_jsonl(reports_path);
+    // A revised report (PipelineConfig::revise_with_next_od) is a later line with the same
+    // report_id: it supersedes the earlier one, which keeps its place.
+    std::vector<nlohmann::json> reports;
+    std::map<std::string, std::size_t> line_of_report;
+    for (auto& line : read_jsonl(reports_path)) {
+      const auto id = line["report_id"].get<std::string>();
+      if (const auto seen = line_of_report.find(id); seen != line_of_report.end()) {
+        reports[seen->second] = std::move(line);
+      } else {
+        line_of_report.emplace(id, reports.size());
+        reports.push_back(std::move(line));
+      }
+    }
     const auto events = read_jsonl(events_path);
     ScenarioScore score;
     std::set<std::string> burning_ids;
@@ -503,6 +515,13 @@ TEST_F(DetectScenario, TwoLongBurnsWithAnOdInsideAreConfirmedByTheOdAfterNext) {
     EXPECT_EQ(score.normalised_errors.size(), static_cast<std::size_t>(score.estimated))
         << c.regime << ": every report has a sigma of |dv|";
   }
+  // In random directions, LEO: two impulses also explain the jump OD and the next one, with less
+  // dv, and went out at once as impulsive-2 (7 of 13 right, 7 within, with
+  // radial_thrust_prior_odds 1). The OD after revises them (PipelineConfig::
+  // revise_with_next_od). When this was written, with the default prior odds: 13 of 13 right,
+  // 12 within, rms normalised error 1.31, 3 of 16 burns cross-tags; with odds 1, 13 of 13
+  // within, rms 0.81 (seed 12: 14 of 14 right, 13 of 14 within).
+  expect_od_inside_bars({"lowthrust-2", "random", "leo", "2", "120", 37}, {0.8, 3, 0.9, true});
 }
 
 TEST_F(ArgusCli, DetectRejectsBadLinesWithLineNumbersAndGoesOn) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 #include "argus/astro/elements.hpp"
 #include "argus/entry/reentry_prediction.hpp"
@@ -184,6 +185,43 @@ io::TrackEvent make_rejection_event(std::string object_id, std::string reason, s
   return event;
 }
 
+namespace {
+
+// A report's burns as the hypothesis they were refined as (the report's model and burns).
+maneuver::ManeuverHypothesis hypothesis_of_report(const io::ManeuverReport& report) {
+  maneuver::ManeuverHypothesis h;
+  const auto model = maneuver::parse_maneuver_model(report.model);
+  if (!model || static_cast<std::size_t>(maneuver::burn_count(*model)) != report.burns.size()) {
+    throw std::invalid_argument(fmt::format("report {}: {} with {} burns cannot be refitted",
+                                            report.report_id, report.model, report.burns.size()));
+  }
+  h.model = *model;
+  for (const io::Burn& b : report.burns) {
+    h.burns.push_back({b.start, b.duration_s, b.dv_rtn_mps});
+  }
+  h.method = "the report's burns from its first post ODs";
+  return h;
+}
+
+// One long burn that `cut` falls in as two arcs meeting there, each with its share of the dv: a
+// start for two long burns with that OD between them. None when the burn does not span `cut`.
+std::optional<maneuver::ManeuverHypothesis> long_burn_cut_at(const maneuver::BurnHypothesis& burn,
+                                                             astro::Epoch cut) {
+  const double first_s = cut.seconds_since(burn.start);
+  if (!(first_s > 0.0 && first_s < burn.duration_s)) {
+    return std::nullopt;
+  }
+  const double share = first_s / burn.duration_s;
+  maneuver::ManeuverHypothesis arcs;
+  arcs.model = maneuver::ManeuverModel::LowThrust2;
+  arcs.burns = {{burn.start, first_s, burn.dv_rtn_mps * share},
+                {cut, burn.duration_s - first_s, burn.dv_rtn_mps * (1.0 - share)}};
+  arcs.method = "the report's long burn cut in two at the OD inside it";
+  return arcs;
+}
+
+}  // namespace
+
 std::string make_report_id(const std::string& object_id, astro::Epoch before, astro::Epoch after) {
   // FNV-1a 64 (io/fnv1a.hpp): stable across platforms and releases, which std::hash is not.
   const std::uint64_t hash =
@@ -227,6 +265,10 @@ std::string track_state_json(const Track& track) {
       w.string(io::format_report_line(*track.pending->through_jump_od));
     }
     w.end_object();
+  }
+  if (track.revisable) {
+    w.key("revisable");
+    w.string(io::format_report_line(*track.revisable));
   }
   if (!track.tle_residuals.empty()) {
     w.key("tle_residuals");
@@ -280,6 +322,9 @@ void restore_track_state(Track& track, const nlohmann::json& state, int version)
         track.pending->through_jump_od =
             io::parse_report_line(pending.at("through_jump_od").get<std::string>());
       }
+    }
+    if (state.contains("revisable")) {
+      track.revisable = io::parse_report_line(state.at("revisable").get<std::string>());
     }
     track.tle_residuals.clear();
     if (version >= 2 && state.contains("tle_residuals")) {
@@ -677,16 +722,29 @@ void CatalogPipeline::refine_estimate(io::ManeuverReport& report, const TrackOd&
     options.fit_rejection_probability = config_.test.false_alarm_probability;
     std::vector<maneuver::ManeuverHypothesis> guesses;
     std::vector<maneuver::ManeuverHypothesis> restarts;
-    if (placement == BurnPlacement::StraddlingFirstPostOd) {
+    if (placement != BurnPlacement::BeforeFirstPostOd) {
       // One impulse in each OD gap, or one long burn through the OD; the OD inside makes the
       // split observable.
       if (after.size() < 2) {
         throw std::invalid_argument("a maneuver about an OD needs the OD after it too");
       }
       // Burns before the OD after the jump OD (after[1]); a third post OD is after the maneuver.
-      guesses =
-          maneuver::straddling_impulse_starts(propagator.shared_force_model(), propagator, prior,
-                                              posterior[0], posterior[1], options.refine);
+      if (placement == BurnPlacement::RevisingStraddling) {
+        // The report's own burns start its model again, and the other models start from them
+        // below: the search that found them is not repeated (with it, argus simulate's LEO
+        // impulsive-2 scenario took 8 times as long).
+        guesses = {hypothesis_of_report(report)};
+        if (guesses.front().model == maneuver::ManeuverModel::LowThrust1 && after.size() >= 3) {
+          if (auto arcs =
+                  long_burn_cut_at(guesses.front().burns.front(), posterior[0].state.epoch)) {
+            guesses.push_back(std::move(*arcs));
+          }
+        }
+      } else {
+        guesses =
+            maneuver::straddling_impulse_starts(propagator.shared_force_model(), propagator, prior,
+                                                posterior[0], posterior[1], options.refine);
+      }
       // The one-part long burns are restarts: refined only when the lowthrust-1 fit from the
       // whole ones has not reached a determined minimum.
       maneuver::StraddlingLongBurnStarts long_burns = maneuver::straddling_long_burn_starts(
@@ -722,7 +780,7 @@ void CatalogPipeline::refine_estimate(io::ManeuverReport& report, const TrackOd&
     notes.insert(notes.end(), refined.hypothesis.notes.begin(), refined.hypothesis.notes.end());
     estimation["refined"] = true;
     estimation["post_ods"] = after.size();
-    if (placement == BurnPlacement::StraddlingFirstPostOd) {
+    if (placement != BurnPlacement::BeforeFirstPostOd) {
       const std::string jump_od_epoch = after.front()->od.state.epoch.to_utc_iso(6);
       estimation["od_inside_maneuver"] = jump_od_epoch;
       if (fit.model == maneuver::ManeuverModel::Impulsive2) {
@@ -855,6 +913,7 @@ StepResult CatalogPipeline::compare_with_track(Track& track, TrackOd od) {
                                gap_s / 86400, config_.max_prediction_gap_s / 86400),
                    od.origin));
     track.history.clear();
+    track.revisable.reset();
     advance_head(track, std::move(od));
     track.history.clear();
     result.accepted = true;
@@ -864,8 +923,15 @@ StepResult CatalogPipeline::compare_with_track(Track& track, TrackOd od) {
 
   Decision decision = test_pair(head, od, "track", track);
   result.accepted = true;
+  // This OD takes the revisable report: refitted with it if it continues the orbit.
+  const std::optional<io::ManeuverReport> revisable = std::exchange(track.revisable, std::nullopt);
   if (!decision.test.is_jump) {
     remember_tle_pair(track, decision);
+    if (revisable) {
+      if (auto revised = revise_with_next_od(track, *revisable, od)) {
+        result.reports.push_back(std::move(*revised));
+      }
+    }
     advance_head(track, std::move(od));
   } else if (config_.confirm) {
     decision.verdict = "jump-pending";
@@ -1064,6 +1130,9 @@ StepResult CatalogPipeline::resolve_pending(Track& track, TrackOd od) {
     // inside makes the split observable, which post ODs after the whole maneuver cannot.
     report_maneuver_about_jump_od(track, std::move(pending.jump), std::move(od),
                                   std::move(*through), post_jump, old_track, result);
+    if (config_.revise_with_next_od) {
+      track.revisable = result.reports.back();
+    }
   } else if (!tle_pair && config_.refine_estimates) {
     // Neither orbit explains the next OD, nor a maneuver about the jump OD ending before it: the
     // ODs are not of one object (cross-tag), or the maneuver needs more ODs (two long burns with
@@ -1100,6 +1169,41 @@ void CatalogPipeline::report_maneuver_about_jump_od(Track& track, TrackOd jump, 
   result.reports.push_back(std::move(through));
   advance_head(track, std::move(jump));
   advance_head(track, std::move(next));
+}
+
+std::optional<io::ManeuverReport> CatalogPipeline::revise_with_next_od(
+    const Track& track, const io::ManeuverReport& report, const TrackOd& od) const {
+  // The report's ODs: the one before it and the jump OD inside it from the history, its last post
+  // OD the head (anything else, e.g. a history too short to hold them, leaves it as it is).
+  if (report.detected_after != track.last_od.state.epoch) {
+    return std::nullopt;
+  }
+  const TrackOd* before = nullptr;
+  const TrackOd* jump = nullptr;
+  for (const TrackOd& h : track.history) {
+    if (h.od.state.epoch == report.detected_before) {
+      before = &h;
+    } else if (report.detected_before < h.od.state.epoch &&
+               h.od.state.epoch < report.detected_after) {
+      jump = &h;
+    }
+  }
+  if (before == nullptr || jump == nullptr) {
+    return std::nullopt;
+  }
+  const TrackOd head{track.last_od, track.last_tle, track.last_origin};
+  const std::vector<const TrackOd*> after{jump, &head, &od};
+  io::ManeuverReport revised = report;
+  refine_estimate(revised, *before, after, BurnPlacement::RevisingStraddling);
+  if (!explains_its_ods(revised, config_.test.false_alarm_probability)) {
+    return std::nullopt;
+  }
+  revised.extensions.erase("reentry");  // of the orbit before; predicted again from the new one
+  add_reentry_prediction(revised, after);
+  revised.extensions["estimation"]["revision"] = {{"with_od", od.od.state.epoch.to_utc_iso(6)},
+                                                  {"model_before", report.model},
+                                                  {"dv_total_mps_before", report.dv_total_mps}};
+  return revised;
 }
 
 void CatalogPipeline::settle_held_od(Track& track, PendingJump pending, StepResult& result) const {

@@ -234,7 +234,7 @@ PipelineConfig parse_pipeline_config(const YAML::Node& node) {
              {"force_model", "false_alarm_probability", "confirm", "pending_timeout_days",
               "history_length", "max_prediction_gap_days", "integrator", "relative_tolerance",
               "absolute_tolerance", "regimes", "tle", "refine_estimates", "max_burn_revolutions",
-              "radial_thrust_prior_odds"},
+              "radial_thrust_prior_odds", "revise_with_next_od"},
              "");
   if (node["force_model"]) {
     const auto text = node["force_model"].as<std::string>();
@@ -265,6 +265,13 @@ PipelineConfig parse_pipeline_config(const YAML::Node& node) {
       config.refine_estimates = node["refine_estimates"].as<bool>();
     } catch (const YAML::Exception&) {
       throw std::invalid_argument("pipeline.refine_estimates: must be true or false");
+    }
+  }
+  if (node["revise_with_next_od"]) {
+    try {
+      config.revise_with_next_od = node["revise_with_next_od"].as<bool>();
+    } catch (const YAML::Exception&) {
+      throw std::invalid_argument("pipeline.revise_with_next_od: must be true or false");
     }
   }
   if (node["max_burn_revolutions"]) {

@@ -238,10 +238,43 @@ TEST_F(Confirmation, NextOdAfterASecondImpulseConfirmsBothImpulses) {
   EXPECT_EQ(step.decisions.back().verdict, "maneuver-second-impulse");
   EXPECT_EQ(pipeline.track("6")->last_od.state.epoch, at(18 * kHour).epoch);
   EXPECT_FALSE(pipeline.track("6")->pending);
-  // And the track goes on from the twice-burned orbit.
+  ASSERT_TRUE(pipeline.track("6")->revisable);
+  // And the track goes on from the twice-burned orbit, whose OD revises the report with three
+  // post ODs (PipelineConfig::revise_with_next_od): the same report, its impulses as before.
   const auto after = pipeline.ingest(od("6", twice_burned_at(24 * kHour)), "f:5");
   ASSERT_EQ(after.decisions.size(), 1u);
   EXPECT_EQ(after.decisions[0].verdict, "consistent");
+  ASSERT_EQ(after.reports.size(), 1u);
+  const io::ManeuverReport& revised = after.reports[0];
+  EXPECT_EQ(revised.report_id, report.report_id);
+  EXPECT_EQ(revised.model, "impulsive-2");
+  EXPECT_TRUE(revised.confirmed);
+  EXPECT_EQ(revised.detected_after, report.detected_after);
+  const auto& estimation = revised.extensions["estimation"];
+  EXPECT_EQ(estimation["post_ods"], 3);
+  EXPECT_EQ(estimation["revision"]["with_od"], at(24 * kHour).epoch.to_utc_iso(6));
+  EXPECT_EQ(estimation["revision"]["model_before"], "impulsive-2");
+  EXPECT_EQ(estimation["revision"]["dv_total_mps_before"].get<double>(), report.dv_total_mps);
+  ASSERT_EQ(revised.burns.size(), 2u);
+  EXPECT_NEAR(revised.burns[0].dv_rtn_mps.norm(), 0.5, 0.01);
+  EXPECT_LT((revised.burns[1].dv_rtn_mps - second_dv_rtn_mps).norm(), 0.01)
+      << revised.burns[1].dv_rtn_mps.transpose();
+  EXPECT_FALSE(pipeline.track("6")->revisable) << "revised once";
+  const auto later = pipeline.ingest(od("6", twice_burned_at(30 * kHour)), "f:6");
+  EXPECT_TRUE(later.reports.empty());
+
+  // Off, the report stands as it went out; and an OD that jumps again drops the revision.
+  for (const bool revise : {false, true}) {
+    config.revise_with_next_od = revise;
+    CatalogPipeline other(config);
+    ingest_maneuver_about_jump_od(other, "6", burned_at(12 * kHour), twice_burned_at(18 * kHour),
+                                  "impulsive-2", "confirmed-second-impulse");
+    EXPECT_EQ(other.track("6")->revisable.has_value(), revise);
+    const auto next =
+        other.ingest(od("6", revise ? burned_at(24 * kHour) : twice_burned_at(24 * kHour)), "f:5");
+    EXPECT_TRUE(next.reports.empty()) << revise;
+    EXPECT_FALSE(other.track("6")->revisable);
+  }
 }
 
 // A long burn the jump OD falls in: the burn goes on after it, so the next OD continues neither
@@ -276,6 +309,11 @@ TEST_F(Confirmation, NextOdAfterALongBurnThroughTheJumpOdConfirmsOneBurn) {
       pipeline.ingest(od("7", truth.propagate_to(next_od, at(24 * kHour).epoch)), "f:5");
   ASSERT_EQ(after.decisions.size(), 1u);
   EXPECT_EQ(after.decisions[0].verdict, "consistent");
+  // Revised with that OD: the same burn.
+  ASSERT_EQ(after.reports.size(), 1u);
+  EXPECT_EQ(after.reports[0].report_id, report.report_id);
+  EXPECT_EQ(after.reports[0].model, "lowthrust-1");
+  EXPECT_NEAR(after.reports[0].dv_total_mps, 0.42, 0.005);
 }
 
 // Two long burns with the jump OD between them (40 min each, along track and out of plane, 1.5
@@ -489,6 +527,17 @@ TEST_F(Confirmation, PendingJumpSurvivesARestartThroughTheStoredState) {
   EXPECT_EQ(held.pending->next->origin, "f:held");
   EXPECT_EQ(held.pending->through_jump_od->model, "impulsive-2");
   EXPECT_EQ(held.pending->latest().od.state.epoch, at(15 * kHour).epoch);
+  // A report waiting for its revision (Track::revisable) is kept too.
+  Track revisable = stored;
+  revisable.pending.reset();
+  revisable.revisable = stored.pending->report;
+  Track with_revision;
+  with_revision.object_id = revisable.object_id;
+  restore_track_state(with_revision, nlohmann::json::parse(track_state_json(revisable)),
+                      kTrackStateVersion);
+  ASSERT_TRUE(with_revision.revisable);
+  EXPECT_EQ(with_revision.revisable->report_id, stored.pending->report.report_id);
+  EXPECT_FALSE(held.revisable);
   // ... and with no OD after the held one, reports the fit through the jump OD at the end of
   // input (a held OD without one is a cross-tag: NextOdOnNeitherOrbitIsACrossTag).
   CatalogPipeline third(config);

@@ -12,7 +12,9 @@
 // the track goes on from the old orbit); if neither, the object burned again, or went on
 // burning, before that OD (two impulses with the jump OD between them, or one long burn through
 // it, when one fit through the three ODs explains them: reported confirmed, status
-// "confirmed-second-impulse" or "confirmed-burn-through-od"). If no such fit does, that OD is
+// "confirmed-second-impulse" or "confirmed-burn-through-od"; the next OD that continues the orbit
+// refits it once more, and the report goes out again under its report_id, its estimation block's
+// "revision" saying with which OD and what it was before). If no such fit does, that OD is
 // held too (PendingJump::next), and the OD after it decides: when it continues the held OD's
 // orbit and a fit through all three post ODs explains them (two long burns need the third), a
 // maneuver (status "confirmed-by-od-after-next"); otherwise the held OD is a cross-tag or the
@@ -73,6 +75,11 @@ struct Track {
   std::deque<TrackOd>
       history;  // earlier accepted ODs, oldest first (PipelineConfig::history_length)
   std::optional<PendingJump> pending;
+  // A report made at once about a jump OD from two post ODs (PipelineConfig::
+  // revise_with_next_od): the head is its last post OD, the history holds its OD before and the
+  // jump OD. The next OD that reaches the track takes it: refitted when that OD continues the
+  // head's orbit, dropped otherwise.
+  std::optional<io::ManeuverReport> revisable;
   // TLE tracks: the residuals of the last consistent element-set pairs, whose robust statistics
   // set this object's thresholds (maneuver::TleAdaptiveSettings).
   std::deque<maneuver::TleResidualSample> tle_residuals;
@@ -173,7 +180,9 @@ class CatalogPipeline {
   // only models fitted, from maneuver::straddling_impulse_starts and straddling_long_burn_starts;
   // with a third post OD also two long burns (their 12 parameters need it for a degree of
   // freedom).
-  enum class BurnPlacement { BeforeFirstPostOd, StraddlingFirstPostOd };
+  // BurnPlacement::RevisingStraddling: the same, from the report's own burns (made with the
+  // first two post ODs) and the starts of the other models they give, for revise_with_next_od.
+  enum class BurnPlacement { BeforeFirstPostOd, StraddlingFirstPostOd, RevisingStraddling };
   void refine_estimate(io::ManeuverReport& report, const TrackOd& before,
                        const std::vector<const TrackOd*>& after,
                        BurnPlacement placement = BurnPlacement::BeforeFirstPostOd) const;
@@ -195,6 +204,12 @@ class CatalogPipeline {
   std::optional<io::ManeuverReport> maneuver_about_jump_od(const TrackOd& before,
                                                            const PendingJump& pending,
                                                            const TrackOd& next) const;
+  // The track's revisable report refitted with `od`, the OD after its last post OD, which
+  // continues that orbit: the report again (same report_id) with three post ODs, its
+  // "estimation" block saying so in "revision", when that fit explains the ODs; none otherwise.
+  std::optional<io::ManeuverReport> revise_with_next_od(const Track& track,
+                                                        const io::ManeuverReport& report,
+                                                        const TrackOd& od) const;
   // `through` (from maneuver_about_jump_od) confirmed by `next`: reported, the decisions' verdicts
   // set, the track's head moved on through `jump` to `next`.
   void report_maneuver_about_jump_od(Track& track, TrackOd jump, TrackOd next,

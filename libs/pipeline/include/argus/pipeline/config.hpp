@@ -69,6 +69,12 @@ struct PipelineConfig {
   // along T and N (none of 313 burns in the operators' records radially, model_choice.hpp); 1 for
   // a population with thrust in any direction (argus simulate --burn-directions random).
   double radial_thrust_prior_odds = 0.01;
+  // A maneuver with an OD inside that two post ODs explain is reported at once; the next OD
+  // that continues its orbit refits it with three (YAML revise_with_next_od) and, when that fit
+  // explains the ODs, the report goes out again under the same report_id. Two long burns with
+  // an OD between them need the third OD to be fitted at all (12 parameters), so until then
+  // their jumps are given to the two impulses that also fit them, with less dv.
+  bool revise_with_next_od = true;
   // Two ODs of one object at one epoch whose states agree within this are duplicates.
   double duplicate_position_tolerance_m = 1e-3;
   double duplicate_velocity_tolerance_mps = 1e-6;
