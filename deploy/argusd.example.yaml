@@ -73,6 +73,10 @@ pipeline:
   # operators' records of shared/data thrusts radially); 1 for a population with thrust in any
   # direction (argus simulate --burn-directions random).
   radial_thrust_prior_odds: 0.01
+  # A maneuver with an OD inside that two post ODs explain is reported at once; the next OD that
+  # continues its orbit refits it with three (two long burns need the third) and, when that fit
+  # explains the ODs, publishes the report again under the same report_id. false: reported once.
+  revise_with_next_od: true
   # Per-regime uncertainties (defaults shown; the reasons are in libs/maneuver jump_test.hpp).
   # od_*: 1-sigma OD errors in RTN for ODs without covariance; unmodelled_accel: 1-sigma of an
   # unmodelled acceleration (drag, SRP) in RTN, the process noise of the prediction.

@@ -44,6 +44,8 @@ constexpr const char* kSettingsHelp = R"(Settings (YAML file given by --config; 
     radial_thrust_prior_odds: 0.01
                                   prior odds that a long burn thrusts radially: 0.01 for
                                   operated satellites (along T and N), 1: any direction
+    revise_with_next_od: true     a maneuver with an OD inside, reported at once, is refitted
+                                  with the next OD and published again (same report_id)
     regimes: {leo|meo|geo|heo: {od_position_sigma_rtn_m: [R,T,N], od_velocity_sigma_rtn_mps:
               [R,T,N], unmodelled_accel_sigma_rtn_mps2: [R,T,N]}}  OD sigmas for ODs
                                   without covariance; process noise of the prediction

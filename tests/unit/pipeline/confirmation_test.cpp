@@ -753,6 +753,10 @@ TEST(PipelineConfigYaml, TheExampleConfigParsesToTheDefaults) {
   EXPECT_EQ(config.history_length, defaults.history_length);
   EXPECT_EQ(config.max_burn_revolutions, defaults.max_burn_revolutions);
   EXPECT_EQ(config.radial_thrust_prior_odds, defaults.radial_thrust_prior_odds);
+  EXPECT_EQ(config.revise_with_next_od, defaults.revise_with_next_od);
+  EXPECT_FALSE(parse_pipeline_config(YAML::Load("revise_with_next_od: false")).revise_with_next_od);
+  EXPECT_THROW(parse_pipeline_config(YAML::Load("revise_with_next_od: sometimes")),
+               std::invalid_argument);
   for (const auto regime : {maneuver::OrbitRegime::Leo, maneuver::OrbitRegime::Meo,
                             maneuver::OrbitRegime::Geo, maneuver::OrbitRegime::Heo}) {
     const auto& a = config.test.noise(regime);
