@@ -980,8 +980,8 @@ TEST(ModelChoice, HoldsAnInsignificantRadialThrustAtZero) {
   // (ModelChoiceOptions::fit_rejection_probability): with the rejection probability between the
   // free fit's chi-square tail probability and the held fit's, the free fit stays.
   const RefinementResult& held_fit = operational.chosen().refinement;
-  const RefinementResult& free_fit =
-      choose(Eigen::Vector3d{2e-5, 1e-4, 0.0}, false, 3, 0.01).chosen().refinement;
+  const ModelChoice free_choice = choose(Eigen::Vector3d{2e-5, 1e-4, 0.0}, false, 3, 0.01);
+  const RefinementResult& free_fit = free_choice.chosen().refinement;
   const double p_held = chi_square_survival(held_fit.chi2, held_fit.degrees_of_freedom);
   const double p_free = chi_square_survival(free_fit.chi2, free_fit.degrees_of_freedom);
   ASSERT_LT(p_held, p_free) << "held " << held_fit.chi2 << ", free " << free_fit.chi2;
