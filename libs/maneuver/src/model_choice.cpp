@@ -558,10 +558,12 @@ constexpr double kMinOtherMinimumWeight = 0.01;
 // The |dv| sigma another fit brings into a mixture: its own, unless it is weakly determined or
 // larger than its dv (then the linearisation's flat direction: argus simulate, LEO, a 0.17 m/s
 // long burn of 40 s at +- 3e4 m/s, not flagged by the condition number), when the reported fit's
-// own spread `fallback_mps` stands in and only where the other fit lies counts.
+// own spread `fallback_mps` stands in and only where the other fit lies counts. So too for a fit
+// that stopped at its iteration limit: its covariance is taken where it stopped, not at a minimum.
 double mixture_dv_sigma_mps(const RefinementResult& other, double fallback_mps) {
   const std::optional<double> sigma = other.dv_total_sigma_mps;
-  if (!sigma || other.weakly_determined || !(*sigma <= other.hypothesis.dv_total_mps())) {
+  if (!sigma || other.weakly_determined || other.status != RefineStatus::Converged ||
+      !(*sigma <= other.hypothesis.dv_total_mps())) {
     return fallback_mps;
   }
   return *sigma;
@@ -698,7 +700,12 @@ void widen_dv_over_other_models(ModelChoice& choice) {
     const ModelFit& other = choice.fits[i];
     const double dv_mps = other.refinement.hypothesis.dv_total_mps();
     const double weight = std::exp(-0.5 * (other.bic - chosen.bic));
-    if (other.refinement.status != RefineStatus::Converged || other.refinement.underdetermined ||
+    // A fit at its iteration limit counts where it stopped (mixture_dv_sigma_mps): its chi-square
+    // there bounds its minimum's, so its weight is if anything too small. Left out, it took a
+    // lowthrust-2 fit at chi-square 3.1 against the chosen impulsive-2's 9.2 out of the sigma
+    // (argus simulate, GEO, two 2 h arcs in random directions, a 0.68 m/s maneuver reported as
+    // 0.670 +- 0.004 m/s).
+    if (other.refinement.status == RefineStatus::Failed || other.refinement.underdetermined ||
         !(std::abs(dv_mps - dv0_mps) > 1e-3 * dv0_mps) || !(weight >= kMinOtherMinimumWeight)) {
       continue;
     }

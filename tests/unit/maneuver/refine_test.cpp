@@ -1319,9 +1319,9 @@ TEST(BurnSigmas, WidenCoversTheDvOfAMinimumAcrossTheDvDirection) {
 }
 
 // widen_dv_over_other_models: the chosen fit's |dv| sigma covers the other models' fits by their
-// BIC weights; a family of exact fits, a fit that did not converge and one of the same dv do not
-// count; a weakly determined fit (or one whose sigma exceeds its dv) counts with the chosen
-// fit's own sigma; a mixture narrower than the chosen fit's own sigma changes nothing.
+// BIC weights; a family of exact fits, a fit that failed and one of the same dv do not count; a
+// weakly determined fit, one at its iteration limit, or one whose sigma exceeds its dv counts with
+// the chosen fit's own sigma; a mixture narrower than the chosen fit's own sigma changes nothing.
 TEST(ModelChoice, WidensTheDvSigmaOverTheOtherModelsByTheirBicWeights) {
   const auto fit = [](ManeuverModel model, double bic, double dv_mps, double sigma_mps) {
     ModelFit f;
@@ -1345,10 +1345,10 @@ TEST(ModelChoice, WidensTheDvSigmaOverTheOtherModelsByTheirBicWeights) {
                  fit(ManeuverModel::LowThrust1, 38.5, 0.50, 0.02)};
   ModelFit family = fit(ManeuverModel::Impulsive2, 37.0, 0.25, 0.01);
   family.refinement.underdetermined = true;
-  ModelFit stopped = fit(ManeuverModel::LowThrust2, 37.0, 0.9, 0.01);
-  stopped.refinement.status = RefineStatus::NoConvergence;
+  ModelFit failed = fit(ManeuverModel::LowThrust2, 37.0, 0.9, 0.01);
+  failed.refinement.status = RefineStatus::Failed;
   choice.fits.push_back(family);
-  choice.fits.push_back(stopped);
+  choice.fits.push_back(failed);
   choice.fits.push_back(fit(ManeuverModel::LowThrust2, 37.0, 0.32, 0.01));  // the same dv
   widen_dv_over_other_models(choice);
   const double w = std::exp(-0.5);
@@ -1360,12 +1360,19 @@ TEST(ModelChoice, WidensTheDvSigmaOverTheOtherModelsByTheirBicWeights) {
             std::string::npos)
       << chosen.hypothesis.notes.back();
 
-  // Weakly determined, and a sigma above the dv: the chosen fit's own 0.01 stands in.
-  for (const bool weak : {true, false}) {
+  // Weakly determined, at the iteration limit (GEO, two 2 h arcs: the lowthrust-2 fit stopped at
+  // chi-square 3.1 against the chosen impulsive-2's 9.2), and a sigma above the dv: the chosen
+  // fit's own 0.01 stands in.
+  enum class Other { Weak, Stopped, SigmaAboveDv };
+  for (const Other kind : {Other::Weak, Other::Stopped, Other::SigmaAboveDv}) {
     ModelChoice flat;
-    flat.fits = {fit(ManeuverModel::Impulsive1, 37.5, 0.32, 0.01),
-                 fit(ManeuverModel::LowThrust1, 38.5, 0.50, weak ? 0.02 : 3e4)};
-    flat.fits[1].refinement.weakly_determined = weak;
+    flat.fits = {
+        fit(ManeuverModel::Impulsive1, 37.5, 0.32, 0.01),
+        fit(ManeuverModel::LowThrust1, 38.5, 0.50, kind == Other::SigmaAboveDv ? 3e4 : 0.02)};
+    flat.fits[1].refinement.weakly_determined = kind == Other::Weak;
+    if (kind == Other::Stopped) {
+      flat.fits[1].refinement.status = RefineStatus::NoConvergence;
+    }
     widen_dv_over_other_models(flat);
     EXPECT_NEAR(*flat.chosen().refinement.sigmas[0].dv_mps,
                 std::sqrt((1e-4 + w * (1e-4 + 0.18 * 0.18)) / (1.0 + w)), 1e-12);

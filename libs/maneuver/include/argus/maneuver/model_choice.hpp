@@ -204,13 +204,14 @@ void widen_over_other_minima(RefinementResult& reported,
 //   w_j = exp(-(BIC_j - BIC_0) / 2),
 // s_j the fit's total |dv| sigma (the burns' in quadrature). Each burn's |dv| sigma is scaled by
 // s / s_0, with a note naming the fits; the RTN components and the covariance are the chosen
-// model's own. Left out: fits that did not converge, underdetermined ones (a family of exact fits
-// has no dv of its own, its least-dv member is a bound), fits of the same total dv (0.1 %), and
-// weights under 0.01. A weakly determined fit, or one without a |dv| sigma or with one larger than
-// its dv, counts with s_0 in place of its own s_j: its linearised sigma is the flat direction's
-// (3e4 m/s seen for a short long burn, the impulse at the end of its valley), and only where it
-// lies is known. Nothing changes when none is left, when the chosen fit has no |dv| sigmas, or
-// when s would be narrower than s_0.
+// model's own. Left out: fits that failed, underdetermined ones (a family of exact fits has no dv
+// of its own, its least-dv member is a bound), fits of the same total dv (0.1 %), and weights
+// under 0.01. A weakly determined fit, one at its iteration limit, or one without a |dv| sigma or
+// with one larger than its dv, counts with s_0 in place of its own s_j: its linearised sigma is
+// the flat direction's (3e4 m/s seen for a short long burn, the impulse at the end of its valley)
+// or taken away from a minimum, and only where it lies is known; a fit at its iteration limit
+// counts by its chi-square where it stopped, an upper bound on its minimum's. Nothing changes when
+// none is left, when the chosen fit has no |dv| sigmas, or when s would be narrower than s_0.
 void widen_dv_over_other_models(ModelChoice& choice);
 
 // The report's burns (DESIGN.md): start, duration_s, dv_rtn_mps (a finite burn's whole delta-v
