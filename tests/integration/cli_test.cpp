@@ -25,7 +25,10 @@ class ArgusCli : public ::testing::Test {
  protected:
   int argus(std::vector<std::string> args, std::string* out = nullptr, std::string* err = nullptr) {
     args.insert(args.begin(), argus_binary());
-    return run_command(args, dir.path(), "argus-" + std::to_string(++calls), 120s, out, err);
+    // A guard against a hung command, not a speed check: the longest, argus detect on GEO
+    // lowthrust-2 along T, takes 88 s on an idle machine and passed 120 s beside
+    // model_choice_validation under ctest -j2.
+    return run_command(args, dir.path(), "argus-" + std::to_string(++calls), 200s, out, err);
   }
   std::vector<nlohmann::json> read_jsonl(const std::filesystem::path& path) {
     std::vector<nlohmann::json> lines;
@@ -481,10 +484,16 @@ TEST_F(DetectScenario, TwoBurnAndLowThrustManeuversGetTheirModelInGeo) {
 //   0.72 / 0.85, 47 of 48 right (along T: 47 of 47, rms 0.66 / 1.10 / 1.05); GEO with 8 h ODs and
 //   8 h burns, seeds 11-12: 31 of 32 within, rms 1.04 / 0.80, 31 of 32 right (along T: 32 of 32,
 //   31 right). Before, 16 of 16 cross-tags per scenario (LEO, along T).
+// One test per regime, so that ctest runs them side by side.
 TEST_F(DetectScenario, AManeuverWithAnOdInsideIsOneObservedManeuver) {
   for (const OdInsideCase c : {OdInsideCase{"impulsive-2", "random", "leo", "3", "180", 25},
-                               OdInsideCase{"impulsive-2", "random", "geo", "8", "480", 10},
-                               OdInsideCase{"lowthrust-1", "random", "leo", "1", "60", 73},
+                               OdInsideCase{"lowthrust-1", "random", "leo", "1", "60", 73}}) {
+    expect_od_inside_bars(c, {0.95, 0, 0.9, true});
+  }
+}
+
+TEST_F(DetectScenario, AManeuverWithAnOdInsideIsOneObservedManeuverInGeo) {
+  for (const OdInsideCase c : {OdInsideCase{"impulsive-2", "random", "geo", "8", "480", 10},
                                OdInsideCase{"lowthrust-1", "random", "geo", "8", "480", 10}}) {
     expect_od_inside_bars(c, {0.95, 0, 0.9, true});
   }
@@ -506,15 +515,26 @@ TEST_F(DetectScenario, AManeuverWithAnOdInsideIsOneObservedManeuver) {
 // The sigma is the report's sigma of the total, which has the arcs' correlation (the burns'
 // sigmas in quadrature gave 0.56 / 0.37 and 0.42). Before long burns through an OD were fitted,
 // 9 and 12 of 16 were cross-tags (LEO with 1 h ODs, GEO) and the rest impulsive-2. In random
-// directions (GEO, seed 11) 12 of 15 are within, 12 right: of the misses one is 2.9 sigma low, two
-// are arcs reported as impulsive-2 with less dv.
-TEST_F(DetectScenario, TwoLongBurnsWithAnOdInsideAreConfirmedByTheOdAfterNext) {
-  for (const OdInsideCase c : {OdInsideCase{"lowthrust-2", "fixed", "leo", "2", "120", 37},
-                               OdInsideCase{"lowthrust-2", "fixed", "geo", "8", "480", 10}}) {
+// directions, GEO, seeds 11-13 (radial_thrust_prior_odds 1): 13 of 15, 15 of 16 and 15 of 15
+// within, 13, 15 and 14 right, rms normalised error 1.50 / 2.26 / 0.90. Of the misses one is 2.9
+// sigma low on an arc pair the three ODs do not separate, one an impulsive-2 report 3.5 sigma low
+// (finite arcs need more dv than impulses), one a lowthrust-2 fit at a bound 8 sigma low.
+class TwoLongBurnsScenario : public DetectScenario {
+ protected:
+  void expect_along_track_bars(const OdInsideCase& c) {
     const ScenarioScore score = expect_od_inside_bars(c, {0.9, 1, 0.9, true});
     EXPECT_EQ(score.normalised_errors.size(), static_cast<std::size_t>(score.estimated))
         << c.regime << ": every report has a sigma of |dv|";
   }
+};
+
+// GEO apart, so that ctest runs it beside the LEO cases: its argus detect is the longest.
+TEST_F(TwoLongBurnsScenario, WithAnOdInsideInGeoAreConfirmedByTheOdAfterNext) {
+  expect_along_track_bars({"lowthrust-2", "fixed", "geo", "8", "480", 10});
+}
+
+TEST_F(TwoLongBurnsScenario, WithAnOdInsideAreConfirmedByTheOdAfterNext) {
+  expect_along_track_bars({"lowthrust-2", "fixed", "leo", "2", "120", 37});
   // In random directions, LEO: two impulses also explain the jump OD and the next one, with less
   // dv, and went out at once as impulsive-2 (7 of 13 right, 7 within, with
   // radial_thrust_prior_odds 1). The OD after revises them (PipelineConfig::
