@@ -288,12 +288,13 @@ class DetectScenario : public ArgusCli {
     return score;
   }
   // One OdInsideCase scenario, scored, printed and held to `bars`; the score, for more checks.
-  ScenarioScore expect_od_inside_bars(const OdInsideCase& c, const OdInsideBars& bars) {
+  ScenarioScore expect_od_inside_bars(const OdInsideCase& c, const OdInsideBars& bars,
+                                      const std::string& pipeline_yaml = {}) {
     auto score = run_scenario(
         {"--regime", c.regime, "--days", "3", "--od-interval-hours", c.od_interval_hours,
          "--burn-min-mps", "0.5", "--burn-max-mps", "5", "--burn-model", c.model,
          "--burn-directions", c.directions, "--burn-span-minutes", c.span_minutes},
-        16, 2, c.ods_per_object);
+        16, 2, c.ods_per_object, pipeline_yaml);
     int cross_tags = 0;
     for (const auto& e : read_jsonl(dir.path() / "scenario-events.jsonl")) {
       cross_tags += e["kind"] == "cross-tag" ? 1 : 0;
@@ -538,10 +539,13 @@ TEST_F(TwoLongBurnsScenario, WithAnOdInsideAreConfirmedByTheOdAfterNext) {
   // In random directions, LEO: two impulses also explain the jump OD and the next one, with less
   // dv, and went out at once as impulsive-2 (7 of 13 right, 7 within, with
   // radial_thrust_prior_odds 1). The OD after revises them (PipelineConfig::
-  // revise_with_next_od). When this was written, with the default prior odds: 13 of 13 right,
-  // 12 within, rms normalised error 1.31, 3 of 16 burns cross-tags; with odds 1, 13 of 13
-  // within, rms 0.81 (seed 12: 14 of 14 right, 13 of 14 within).
-  expect_od_inside_bars({"lowthrust-2", "random", "leo", "2", "120", 37}, {0.8, 3, 0.9, true});
+  // revise_with_next_od). With the prior of thrust in any direction (radial_thrust_prior_odds 1)
+  // when this was written: 14 of 14 right, 13 within, rms normalised error 1.06, 2 of 16 burns
+  // cross-tags (seed 12: 14 of 14 right, 13 within). The default odds, 0.01, are operated
+  // satellites' (PipelineConfig), and random directions are not what they describe: they hold
+  // an arc's radial thrust at zero where the ODs allow it, and 12 of 14 were within.
+  expect_od_inside_bars({"lowthrust-2", "random", "leo", "2", "120", 37}, {0.8, 3, 0.9, true},
+                        "  radial_thrust_prior_odds: 1\n");
 }
 
 TEST_F(ArgusCli, DetectRejectsBadLinesWithLineNumbersAndGoesOn) {

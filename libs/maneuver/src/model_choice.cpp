@@ -357,6 +357,25 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
       }
     }
   }
+  // The lowthrust-2 fit refined once more from its own arcs when it is not at a determined
+  // minimum (stopped at its iteration limit, or weakly determined, or with a covariance from its
+  // bounds), kept by the rules of every start. Ten burn parameters that three ODs barely separate
+  // make a long, curved valley in which Levenberg-Marquardt's trust region shrinks until a step's
+  // relative decrease passes the function tolerance: the fresh start, with the prior state back at
+  // its OD, goes on. argus simulate, GEO, two 2 h arcs in random directions with an OD inside
+  // (seed 12): a 0.583 m/s maneuver stopped "converged" at chi-square 14.0 with 0.482 m/s, an arc
+  // at its bound; from its own arcs the fit reached 11.4 with 0.589 m/s (also from the truth).
+  if (options.refit_two_arcs_from_their_fit) {
+    const auto arcs = fit_of(ManeuverModel::LowThrust2);
+    if (arcs != choice.fits.end() && !determined(ManeuverModel::LowThrust2)) {
+      ManeuverHypothesis again = arcs->refinement.hypothesis;
+      again.method = "its own refined arcs, from " + arcs->start_method;
+      again.notes = arcs->start_notes;
+      if (auto fit = refine_and_score(again, options.refine)) {
+        keep_best(std::move(*fit));
+      }
+    }
+  }
   // Seed 001's long burn thrusts along T, yawed out of plane (eqs. (8)-(12)): no radial part.
   // The refinement frees it, and where the ODs do not fix it (an arc of half a revolution or more
   // averages a radial thrust's effect on a and e away) the fitted radial dv is noise of either

@@ -992,6 +992,58 @@ TEST(ModelChoice, HoldsAnInsignificantRadialThrustAtZero) {
   EXPECT_FALSE(held_note(demanded));
 }
 
+// Two 2 h arcs 6 h apart in GEO, random directions, the first cut by an OD: argus simulate's
+// lowthrust-2 scenario with an OD inside (seed 12, object 90002; 0.583 m/s, 10 m / 2 mm/s ODs),
+// the prior OD and the three post ODs as simulate wrote them. Started from arcs near the fit the
+// pipeline stopped at (the second lengthened), one refinement ends at its iteration limit at
+// chi-square 52; refined again from its own arcs (refit_two_arcs_from_their_fit) it reaches the
+// minimum the truth also leads to, 11.4 with 0.589 m/s (against 14.0 with 0.482 m/s where the
+// pipeline stopped before).
+TEST(ModelChoice, RefinesTwoArcsAgainFromTheirOwnFit) {
+  // simulate's covariance: diagonal, 10 m and 2 mm/s per axis.
+  const astro::Matrix6d covariance = od_covariance(10.0, 0.002).diagonal().asDiagonal();
+  const auto od = [&](const char* epoch, const Eigen::Vector3d& position_km,
+                      const Eigen::Vector3d& velocity_kms) {
+    return OrbitDetermination{
+        {astro::Epoch::from_utc_iso(epoch), position_km * 1e3, velocity_kms * 1e3}, covariance};
+  };
+  OrbitDetermination before =
+      od("2026-03-01T08:00:00Z", {-33819.43556031689, 25177.327768411626, 32.52589570936556},
+         {-1.836244184607613, -2.466431301559714, -0.002155798361318913});
+  const std::vector<OrbitDetermination> after = {
+      od("2026-03-01T16:00:00Z", {-4656.287274995446, -41909.08099426102, -41.28807582770406},
+         {3.0557259858516828, -0.3396296656493837, -0.001033688442609042}),
+      od("2026-03-02T00:00:00Z", {38534.1930636429, 17131.121770912483, 7.558524984966643},
+         {-1.2489236830844486, 2.8094038724933355, 0.003116956496128497}),
+      od("2026-03-02T08:00:00Z", {-34234.08405491546, 24625.141796651867, 33.27580082755491},
+         {-1.7954461890270532, -2.495858276712265, -0.00201004101416542})};
+  ManeuverHypothesis start;
+  start.model = ManeuverModel::LowThrust2;
+  start.burns = {
+      {astro::Epoch::from_utc_iso("2026-03-01T14:53:12Z"), 5470.0, {0.2327, 0.081, -0.0957}},
+      {astro::Epoch::from_utc_iso("2026-03-01T19:58:29Z"), 19320.0, {-0.1012, 0.1914, 0.0216}}};
+  start.method = "the arcs the pipeline stopped at, the second lengthened";
+  ModelChoiceOptions options;
+  options.refine.integrator.relative_tolerance = 1e-10;  // the pipeline's
+  options.refine.burns_before_post_od = 2;
+  const auto force_model = astro::make_force_model(astro::ForceModelPreset::Geo);
+  const auto chosen_arcs = [&](bool refit) {
+    options.refit_two_arcs_from_their_fit = refit;
+    const ModelChoice choice = choose_maneuver_model(force_model, before, after, {start}, options);
+    EXPECT_EQ(choice.chosen().model, ManeuverModel::LowThrust2);
+    return choice.chosen().refinement;
+  };
+  const RefinementResult once = chosen_arcs(false);
+  const RefinementResult again = chosen_arcs(true);
+  std::printf("two GEO arcs: once chi-square %.2f, %.4f m/s; again %.2f, %.4f m/s (truth 0.5830)\n",
+              once.chi2, once.hypothesis.dv_total_mps(), again.chi2,
+              again.hypothesis.dv_total_mps());
+  EXPECT_GT(once.chi2, 20.0) << "52.5 when this was written";
+  EXPECT_LT(again.chi2, 12.0) << "11.36 when this was written";
+  EXPECT_NEAR(again.hypothesis.dv_total_mps(), 0.583, 0.02 * 0.583);
+  EXPECT_EQ(again.status, RefineStatus::Converged) << again.termination;
+}
+
 // The two arcs of lowthrust-2 (seed 001 eq. (13)), along T with an OD between them, in LEO:
 // their radial parts trade against the arcs' centres and lengths and only add to |dv| (argus
 // simulate's lowthrust-2 with an OD inside: 28 of 29 reports above the truth). Under the

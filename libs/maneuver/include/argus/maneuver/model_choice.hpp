@@ -59,6 +59,9 @@ struct ModelChoiceOptions {
   // new conditions and the hinge-free covariance; estimation_bench's full selection p95 185 ->
   // 391 ms (LEO preset) in that commit.
   bool refined_long_burn_restarts = true;
+  // Then the lowthrust-2 fit, unless at a determined minimum, refined again from its own arcs
+  // (model_choice.cpp has the case): one more refinement, for two-arc fits only.
+  bool refit_two_arcs_from_their_fit = true;
   // Last of the search: the lowthrust-1 and lowthrust-2 fits are refitted with their radial
   // thrust held at zero (RefineOptions::radial_thrust), and that fit replaces each when its BIC
   // is no worse (and it still explains the ODs, fit_rejection_probability).
