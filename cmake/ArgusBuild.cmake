@@ -41,14 +41,17 @@ function(argus_add_library name)
 endfunction()
 
 # argus_add_test_suite(NAME LIBS ... [LABELS ...] [ENVIRONMENT VAR=VALUE] [DEFINITIONS ...]
-#                      [SOURCES ...]): one GoogleTest executable test_NAME from SOURCES (default:
-# every *_test.cpp in the current folder); each TEST becomes its own ctest entry. Labels let CI
-# pick suites (unit, integration, validation). ENVIRONMENT takes ONE variable (CMake 3.25's
-# gtest_discover_tests flattens a list of them); pass anything else as compile DEFINITIONS.
+#                      [SOURCES ...] [TIMEOUT s] [COST c]): one GoogleTest executable test_NAME
+# from SOURCES (default: every *_test.cpp in the current folder); each TEST becomes its own ctest
+# entry. Labels let CI pick suites (unit, integration, validation). ENVIRONMENT takes ONE variable
+# (CMake 3.25's gtest_discover_tests flattens a list of them); pass anything else as compile
+# DEFINITIONS. COST (ctest's test property): under ctest -j, tests of higher cost start first.
+# A fresh clone has no timings of earlier runs for ctest to order by, and a suite with minutes-long
+# tests started last leaves one core idle while they finish.
 include(GoogleTest)
 find_package(GTest REQUIRED)
 function(argus_add_test_suite name)
-  cmake_parse_arguments(ARG "" "TIMEOUT;ENVIRONMENT" "LIBS;LABELS;SOURCES;DEFINITIONS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT;ENVIRONMENT;COST" "LIBS;LABELS;SOURCES;DEFINITIONS" ${ARGN})
   if(NOT ARG_SOURCES)
     file(GLOB ARG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
   endif()
@@ -58,6 +61,9 @@ function(argus_add_test_suite name)
   endif()
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
+  endif()
+  if(NOT ARG_COST)
+    set(ARG_COST 0)
   endif()
   add_executable(test_${name} ${ARG_SOURCES})
   target_compile_options(test_${name} PRIVATE ${ARGUS_WARNINGS})
@@ -70,5 +76,7 @@ function(argus_add_test_suite name)
   target_link_libraries(test_${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   gtest_discover_tests(test_${name}
     DISCOVERY_MODE PRE_TEST
-    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT} ENVIRONMENT "${ARG_ENVIRONMENT}")
+    # ENVIRONMENT last: when empty, the flattened list would otherwise give it the next key.
+    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT} COST ${ARG_COST}
+               ENVIRONMENT "${ARG_ENVIRONMENT}")
 endfunction()

@@ -10,10 +10,13 @@ argus_add_test_suite(integration_daemon
   TIMEOUT 240
   ENVIRONMENT "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml"
   DEFINITIONS ${argus_integration_definitions} ARGUS_TEST_DOMAIN=72)
+# COST: argus simulate -> argus detect scenarios of 1-3 min start early under ctest -j
+# (ArgusBuild.cmake), after the validation suite.
 argus_add_test_suite(integration_cli
   SOURCES cli_test.cpp query_plot_test.cpp
   LIBS argus::store argus::io
   LABELS integration
+  COST 100
   DEFINITIONS ${argus_integration_definitions})
 # Archives (TLE histories, OEMs) replayed over DDS against `argus detect` on the same files.
 argus_add_test_suite(integration_replay
