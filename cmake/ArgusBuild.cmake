@@ -66,12 +66,17 @@ function(argus_add_test_suite name)
     set(ARG_COST 0)
   endif()
   add_executable(test_${name} ${ARG_SOURCES})
-  # The tests' own code at -O1 in the optimised builds; the libraries they test keep -O2. Their
-  # sources are half of what a build compiles (GoogleTest's macros, JSON and fixtures in every
-  # file), at -O2 a third slower to compile than at -O1 (confirmation_test.cpp: 20.5 s against
-  # 13 s, GCC 12), while their run time is spent in the libraries and in argus and argusd.
-  target_compile_options(test_${name} PRIVATE ${ARGUS_WARNINGS}
-                                              $<$<CONFIG:RelWithDebInfo,Release>:-O1>)
+  # The tests' own code at -O1 in the optimised builds, but for the validation suites; the
+  # libraries they test keep -O2. Their sources are half of what a build compiles (GoogleTest's
+  # macros, JSON and fixtures in every file), at -O2 a third slower to compile than at -O1
+  # (confirmation_test.cpp: 20.5 s against 13 s, GCC 12), while the unit tests take seconds and
+  # the integration tests' time is spent in argus and argusd. The validation suites run minutes
+  # of the libraries' numerics in their own process, where an inline function the linker takes
+  # from a test object would run at -O1.
+  target_compile_options(test_${name} PRIVATE ${ARGUS_WARNINGS})
+  if(NOT "validation" IN_LIST ARG_LABELS)
+    target_compile_options(test_${name} PRIVATE $<$<CONFIG:RelWithDebInfo,Release>:-O1>)
+  endif()
   target_compile_definitions(test_${name} PRIVATE
     ARGUS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     ARGUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
