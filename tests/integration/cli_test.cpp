@@ -541,9 +541,10 @@ TEST_F(TwoLongBurnsScenario, WithAnOdInsideAreConfirmedByTheOdAfterNext) {
   // radial_thrust_prior_odds 1). The OD after revises them (PipelineConfig::
   // revise_with_next_od). With the prior of thrust in any direction (radial_thrust_prior_odds 1)
   // when this was written: 14 of 14 right, 13 within, rms normalised error 1.06, 2 of 16 burns
-  // cross-tags (seed 12: 14 of 14 right, 13 within). The default odds, 0.01, are operated
-  // satellites' (PipelineConfig), and random directions are not what they describe: they hold
-  // an arc's radial thrust at zero where the ODs allow it, and 12 of 14 were within.
+  // cross-tags (seed 12: 14 of 14 right, 13 within; 14 since the arc-length profile,
+  // ModelChoiceOptions::profile_long_arcs, with rms 1.96 -> 0.87). The default odds, 0.01, are
+  // operated satellites' (PipelineConfig), and random directions are not what they describe: they
+  // hold an arc's radial thrust at zero where the ODs allow it, and 12 of 14 were within.
   expect_od_inside_bars({"lowthrust-2", "random", "leo", "2", "120", 37}, {0.8, 3, 0.9, true},
                         "  radial_thrust_prior_odds: 1\n");
 }

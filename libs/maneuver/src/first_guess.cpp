@@ -677,6 +677,48 @@ std::vector<ManeuverHypothesis> impulse_spread_restarts(const ManeuverHypothesis
   return out;
 }
 
+std::optional<ManeuverHypothesis> long_burn_arc_rescaled(const ManeuverHypothesis& long_burn,
+                                                         std::size_t burn_index, double duration_s,
+                                                         const astro::CartesianState& before,
+                                                         const astro::CartesianState& after) {
+  const double span_s = after.epoch.seconds_since(before.epoch);
+  const double period_s = orbit_period_s(before);
+  if (is_impulsive(long_burn.model) || burn_index >= long_burn.burns.size() || !(span_s > 0.0) ||
+      !(period_s > 0.0)) {
+    return std::nullopt;
+  }
+  const BurnHypothesis& burn = long_burn.burns[burn_index];
+  const Eigen::Vector3d& dv = burn.dv_rtn_mps;
+  if (!(burn.duration_s > 0.0) || !dv.allFinite()) {
+    return std::nullopt;
+  }
+  // sin(x) / x of half the arc: the share of an impulse's eccentricity-vector and plane change
+  // that the same dv spread over the arc makes (seed 001, eq. (4)).
+  auto arc_share = [period_s](double arc_s) {
+    const double half_arc = kPi * arc_s / period_s;
+    return std::sin(half_arc) / half_arc;
+  };
+  const double share = arc_share(burn.duration_s);
+  duration_s = std::min(duration_s, span_s);
+  const double new_share = arc_share(duration_s);
+  // Past about 0.8 revolution the share falls fast towards its zero at one revolution, and the
+  // scaled dv would be a guess of the same effect from a burn that mostly cancels itself.
+  if (!(share > 0.0) || !(new_share >= kArcRestartMinShare)) {
+    return std::nullopt;
+  }
+  const double scale = share / new_share;
+  const Eigen::Vector3d scaled(scale * dv.x(), dv.y(), scale * dv.z());
+  const double centre_s = burn.start.seconds_since(before.epoch) + 0.5 * burn.duration_s;
+  const auto arc = long_burn_start(before, span_s, centre_s - 0.5 * duration_s, duration_s, scaled,
+                                   long_burn.method);
+  if (!arc) {
+    return std::nullopt;
+  }
+  ManeuverHypothesis rescaled = long_burn;
+  rescaled.burns[burn_index] = arc->burns.front();
+  return rescaled;
+}
+
 std::vector<ManeuverHypothesis> refined_long_burn_restarts(const ManeuverHypothesis& long_burn,
                                                            const astro::CartesianState& before,
                                                            const astro::CartesianState& after) {
@@ -695,29 +737,10 @@ std::vector<ManeuverHypothesis> refined_long_burn_restarts(const ManeuverHypothe
   if (std::hypot(dv.x(), dv.z()) < kArcRestartMinOffTrackShare * dv.norm()) {
     return out;
   }
-  const double centre_s = burn.start.seconds_since(before.epoch) + 0.5 * burn.duration_s;
-  // sin(x) / x of half the arc: the share of an impulse's eccentricity-vector and plane change
-  // that the same dv spread over the arc makes (seed 001, eq. (4)).
-  auto arc_share = [period_s](double duration_s) {
-    const double half_arc = kPi * duration_s / period_s;
-    return std::sin(half_arc) / half_arc;
-  };
-  const double share = arc_share(burn.duration_s);
   for (const double factor : kArcRestartFactors) {
-    if (!(share > 0.0)) {
-      break;
-    }
-    const double duration_s = std::min(factor * burn.duration_s, span_s);
-    const double new_share = arc_share(duration_s);
-    // Past about 0.8 revolution the share falls fast towards its zero at one revolution, and
-    // the scaled dv would be a guess of the same effect from a burn that mostly cancels itself.
-    if (!(new_share >= kArcRestartMinShare)) {
-      continue;
-    }
-    const double scale = share / new_share;
-    const Eigen::Vector3d scaled(scale * dv.x(), dv.y(), scale * dv.z());
-    if (auto h = long_burn_start(before, span_s, centre_s - 0.5 * duration_s, duration_s, scaled,
-                                 fmt::format("refined long burn, arc scaled by {}", factor))) {
+    if (auto h = long_burn_arc_rescaled(long_burn, 0, factor * burn.duration_s, before, after)) {
+      h->method = fmt::format("refined long burn, arc scaled by {}", factor);
+      h->notes.clear();
       out.push_back(std::move(*h));
     }
   }

@@ -11,6 +11,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "argus/maneuver/chi_square.hpp"
 #include "argus/maneuver/first_guess.hpp"
@@ -57,6 +58,21 @@ constexpr double kOffTrackSpreadShare = 0.1;
 constexpr int kHeldArcIterations = 15;
 constexpr std::size_t kMiddleArc = 1;
 constexpr std::size_t kFreedArcStarts = 2;
+
+// Another minimum carrying less than this share of the likelihood of the reported one
+// (exp(-chi2 difference / 2), chi2 difference > 9.2) leaves the sigmas as they are.
+constexpr double kMinOtherMinimumWeight = 0.01;
+
+// The profile of a loosely fixed arc (ModelChoiceOptions::profile_long_arcs): at most this many
+// points, the arc held longer by 1, 3 and 7 steps.
+constexpr int kArcProfileSteps = 3;
+// A long burn whose BIC is behind the best fit's by more than this is not profiled: its BIC
+// weight is under 0.05, and it is chosen only if the profile gains more than that (it gained 7.3
+// of chi-square in the case of profile_arcs below, where the long burn was the best fit). Each
+// profile costs up to four refinements; for every fit within 20 of the best, model choice
+// validation took 40 % longer, as an impulse truth's long-burn fit is a short arc the ODs fix
+// loosely, behind the impulse by about ln n per extra parameter.
+constexpr double kArcProfileBicMargin = 6.0;
 
 }  // namespace
 
@@ -409,6 +425,7 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
   // arcs' radial parts trade against their centres and lengths, they only add to |dv|: argus
   // simulate, LEO, lowthrust-2 along T with an OD inside (seeds 11-12), 28 of 29 |dv| above the
   // truth, with radial parts up to 1.5 m/s on 2.5 m/s arcs.
+  std::vector<ManeuverModel> radial_thrust_held;  // the long burns kept without radial thrust
   const auto radial_thrust_test = [&](ManeuverModel model) {
     const auto long_burn = fit_of(model);
     if (long_burn == choice.fits.end() || long_burn->refinement.status == RefineStatus::Failed) {
@@ -447,6 +464,7 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
           long_burn->refinement.hypothesis.dv_total_mps()));
       not_kept.push_back(std::move(*long_burn));
       *long_burn = std::move(*in_plane);
+      radial_thrust_held.push_back(model);
     } else if (in_plane) {
       not_kept.push_back(std::move(*in_plane));
     }
@@ -455,6 +473,125 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
     radial_thrust_test(ManeuverModel::LowThrust1);
     radial_thrust_test(ManeuverModel::LowThrust2);
   }
+  // The profile of each long burn's loosely fixed arcs (ModelChoiceOptions::profile_long_arcs).
+  // The ODs fix what an arc does to the orbit better than its length, and a longer arc needs
+  // more dv for the same effect: the sin(x)/x loss of seed 001 eq. (4), which grows with the
+  // square of the arc. Where the ODs do not pin the length, a fit can stop at the short, cheap
+  // end of the valley, where dv hardly changes with it, and the linearised |dv| sigma there does
+  // not see how dv grows further along. Each point holds one arc longer (RefineOptions::
+  // hold_duration), by doubling steps of the shorter of the arc and twice its sigma, and frees
+  // the rest; the profile ends where a point fits worse by a likelihood ratio under 0.01. A
+  // point that fits better than the fit is a start: the free refinement from it is kept by the
+  // rules of every start. The points are the same model at a given arc, so they weigh by the
+  // likelihood ratio alone (widen_over_arc_profile: their degrees of freedom are the fit's, and
+  // no BIC charge for the arc they hold). argus simulate, LEO, two 2 h arcs in random directions
+  // (seed 12): a 3.68 m/s maneuver stopped at its iteration limit with 3.42 +- 0.04 m/s and
+  // chi-square 14.8, its first arc slid from the truth's 1800 s to 175 s; held at 350, 700 and
+  // 1400 s, that arc fitted at 14.4, 12.6 and 8.1 with 3.42, 3.45 and 3.55 m/s.
+  struct ArcProfilePoint {
+    ManeuverModel model;
+    RefinementResult fit;
+    std::string arc;  // "arc 1 at 1400 s"
+  };
+  std::vector<ArcProfilePoint> arc_profile;
+  const auto profile_arcs = [&](ManeuverModel model) {
+    const auto kept = fit_of(model);
+    const auto best_bic =
+        std::min_element(choice.fits.begin(), choice.fits.end(),
+                         [](const ModelFit& a, const ModelFit& b) { return a.bic < b.bic; });
+    if (kept == choice.fits.end() || kept->bic > best_bic->bic + kArcProfileBicMargin) {
+      return;  // a long burn this far behind is neither chosen nor weighed (its BIC weight)
+    }
+    const RefinementResult& reported = kept->refinement;
+    const ManeuverHypothesis fitted = reported.hypothesis;
+    // A fit that stopped at its iteration limit is profiled too: its covariance is taken where
+    // it stopped, and in a long valley that is where such fits stop.
+    if (reported.status == RefineStatus::Failed || !reported.dv_total_sigma_mps ||
+        reported.sigmas.size() != fitted.burns.size()) {
+      return;
+    }
+    RefineOptions free = options.refine;
+    free.radial_thrust = std::find(radial_thrust_held.begin(), radial_thrust_held.end(), model) ==
+                         radial_thrust_held.end();
+    RefineOptions held = free;
+    held.hold_duration = true;
+    held.max_iterations = kHeldArcIterations;
+    const double window_s = window_end.epoch.seconds_since(before.state.epoch);
+    const double longest_s = max_burn_duration_s(before.state, window_s, options.refine);
+    const double dv_mps = fitted.dv_total_mps();
+    const std::size_t first_point = arc_profile.size();
+    for (std::size_t b = 0; b < fitted.burns.size(); ++b) {
+      const double duration_s = fitted.burns[b].duration_s;
+      const std::optional<double> sigma_s = reported.sigmas[b].duration_s;
+      if (!sigma_s || !(*sigma_s > 0.0)) {
+        continue;
+      }
+      const auto two_sigma_on = long_burn_arc_rescaled(
+          fitted, b, std::min(duration_s + 2.0 * *sigma_s, longest_s), before.state, window_end);
+      if (!two_sigma_on ||
+          !(two_sigma_on->dv_total_mps() - dv_mps > *reported.dv_total_sigma_mps)) {
+        continue;  // the arc is fixed well enough, or its loss is within the sigma
+      }
+      const double step_s = std::min(duration_s, 2.0 * *sigma_s);
+      double last_s = duration_s;
+      for (int k = 1; k <= kArcProfileSteps; ++k) {
+        const double arc_s = std::min(duration_s + ((1 << k) - 1) * step_s, longest_s);
+        if (!(arc_s > last_s + 1.0)) {
+          break;
+        }
+        last_s = arc_s;
+        auto start = long_burn_arc_rescaled(fitted, b, arc_s, before.state, window_end);
+        if (!start) {
+          break;
+        }
+        RefinementResult point;
+        try {
+          point = refine_maneuver(base_model, before, after, *start, held);
+        } catch (const std::exception&) {
+          break;  // an arc that cannot be fitted ends the profile
+        }
+        // A point that stopped at its iteration limit counts where it stopped: its chi-square
+        // bounds the profile's from above.
+        if (point.status == RefineStatus::Failed || !std::isfinite(point.chi2) ||
+            !(std::exp(-0.5 * (point.chi2 - reported.chi2)) >= kMinOtherMinimumWeight)) {
+          break;
+        }
+        point.degrees_of_freedom = reported.degrees_of_freedom;
+        arc_profile.push_back(
+            {model, std::move(point), fmt::format("arc {} at {:.0f} s", b + 1, arc_s)});
+      }
+    }
+    const auto best = std::min_element(
+        arc_profile.begin() + static_cast<std::ptrdiff_t>(first_point), arc_profile.end(),
+        [](const ArcProfilePoint& a, const ArcProfilePoint& b) { return a.fit.chi2 < b.fit.chi2; });
+    if (best != arc_profile.end() && best->fit.chi2 < reported.chi2) {
+      ManeuverHypothesis restart = best->fit.hypothesis;
+      restart.method = fmt::format("{}, {} held first", kept->start_method, best->arc);
+      restart.notes = kept->start_notes;
+      if (auto fit = refine_and_score(restart, free)) {
+        keep_best(std::move(*fit));
+      }
+    }
+  };
+  if (options.profile_long_arcs) {
+    profile_arcs(ManeuverModel::LowThrust1);
+    profile_arcs(ManeuverModel::LowThrust2);
+  }
+  // The chosen fit's sigmas widened over its model's profile points, by likelihood ratio.
+  const auto widen_over_arc_profile = [&](RefinementResult& reported) {
+    std::vector<const RefinementResult*> points;
+    std::string arcs;
+    for (const ArcProfilePoint& point : arc_profile) {
+      if (point.model == reported.hypothesis.model) {
+        points.push_back(&point.fit);
+        arcs += (arcs.empty() ? "" : "; ") + point.arc;
+      }
+    }
+    if (!points.empty()) {
+      widen_over_other_minima(reported, points, 0.0,
+                              fmt::format("arcs the ODs fix loosely, held longer ({}):", arcs));
+    }
+  };
   // The minima not kept, per kept fit: distinct ones only (the best fit of each dv), best first.
   std::stable_sort(not_kept.begin(), not_kept.end(),
                    [](const ModelFit& a, const ModelFit& b) { return a.bic < b.bic; });
@@ -491,6 +628,7 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
         (choice.notes.empty() ? std::string() : ": " + choice.notes.back()));
   }
   rank_model_fits(choice, options);
+  widen_over_arc_profile(choice.fits.front().refinement);
   if (options.widen_dv_over_models) {
     widen_dv_over_other_models(choice);
   }
@@ -570,10 +708,6 @@ void rank_model_fits(ModelChoice& choice, const ModelChoiceOptions& options) {
 
 namespace {
 
-// Another minimum carrying less than this share of the likelihood of the reported one
-// (exp(-chi2 difference / 2), chi2 difference > 9.2) leaves the sigmas as they are.
-constexpr double kMinOtherMinimumWeight = 0.01;
-
 // The |dv| sigma another fit brings into a mixture: its own, unless it is weakly determined or
 // larger than its dv (then the linearisation's flat direction: argus simulate, LEO, a 0.17 m/s
 // long burn of 40 s at +- 3e4 m/s, not flagged by the condition number), when the reported fit's
@@ -636,7 +770,7 @@ bool widen_total_dv_sigma(RefinementResult& reported, double target_mps) {
 // epoch's near-flat direction it says how flat each minimum is, not which one the data favour.
 void widen_over_other_minima(RefinementResult& reported,
                              const std::vector<const RefinementResult*>& others,
-                             double prior_charge_per_parameter) {
+                             double prior_charge_per_parameter, std::string_view what) {
   if (!reported.covariance) {
     return;
   }
@@ -698,8 +832,8 @@ void widen_over_other_minima(RefinementResult& reported,
   for (const std::string& one : named) {
     list += (list.empty() ? "" : "; ") + one;
   }
-  reported.hypothesis.notes.push_back(fmt::format("{}: other fits {}; the sigmas cover them",
-                                                  to_string(reported.hypothesis.model), list));
+  reported.hypothesis.notes.push_back(fmt::format(
+      "{}: {} {}; the sigmas cover them", to_string(reported.hypothesis.model), what, list));
 }
 
 void widen_dv_over_other_models(ModelChoice& choice) {

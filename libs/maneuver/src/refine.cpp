@@ -437,6 +437,17 @@ const OrbitDetermination& burn_window_end(const std::vector<OrbitDetermination>&
   return *in_time_order[std::min(options.burns_before_post_od, in_time_order.size()) - 1];
 }
 
+double max_burn_duration_s(const astro::CartesianState& before, double window_s,
+                           const RefineOptions& options) {
+  const double r_m = before.position_m.norm();
+  const double inverse_a =
+      2.0 / r_m - before.velocity_mps.squaredNorm() / astro::constants::kEarthMu_m3s2;
+  if (inverse_a > 0.0 && options.max_burn_revolutions > 0.0) {
+    return std::min(window_s, options.max_burn_revolutions * astro::period_s(1.0 / inverse_a));
+  }
+  return window_s;
+}
+
 RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>& base_model,
                                  const OrbitDetermination& before,
                                  const std::vector<OrbitDetermination>& after,
@@ -476,17 +487,7 @@ RefinementResult refine_maneuver(const std::shared_ptr<const astro::ForceModel>&
   const double window_s =
       burn_window_end(after, options).state.epoch.seconds_since(before.state.epoch);
 
-  // A finite burn lasts at most max_burn_revolutions of the prior orbit (and the window).
-  double max_duration_s = window_s;
-  {
-    const double r_m = before.state.position_m.norm();
-    const double inverse_a =
-        2.0 / r_m - before.state.velocity_mps.squaredNorm() / astro::constants::kEarthMu_m3s2;
-    if (inverse_a > 0.0 && options.max_burn_revolutions > 0.0) {
-      max_duration_s =
-          std::min(window_s, options.max_burn_revolutions * astro::period_s(1.0 / inverse_a));
-    }
-  }
+  const double max_duration_s = max_burn_duration_s(before.state, window_s, options);
 
   // Starting point, clamped into the feasible set: epochs in [0, window], durations in
   // (0, min(window - start, max_duration)].

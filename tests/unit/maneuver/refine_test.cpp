@@ -992,6 +992,35 @@ TEST(ModelChoice, HoldsAnInsignificantRadialThrustAtZero) {
   EXPECT_FALSE(held_note(demanded));
 }
 
+// An OD as argus simulate writes it (km, km/s), with its covariance: diagonal, 10 m and 2 mm/s
+// per axis.
+OrbitDetermination od(const char* epoch, const Eigen::Vector3d& position_km,
+                      const Eigen::Vector3d& velocity_kms) {
+  return OrbitDetermination{
+      {astro::Epoch::from_utc_iso(epoch), position_km * 1e3, velocity_kms * 1e3},
+      od_covariance(10.0, 0.002).diagonal().asDiagonal()};
+}
+
+// The pipeline's options for a maneuver with an OD inside: its integrator tolerance, and burns
+// allowed up to the second post OD.
+ModelChoiceOptions options_with_an_od_inside() {
+  ModelChoiceOptions options;
+  options.refine.integrator.relative_tolerance = 1e-10;
+  options.refine.burns_before_post_od = 2;
+  return options;
+}
+
+// The fit choose_maneuver_model chooses from `start` alone, which must be lowthrust-2.
+RefinementResult chosen_two_arcs(astro::ForceModelPreset preset, const OrbitDetermination& before,
+                                 const std::vector<OrbitDetermination>& after,
+                                 const ManeuverHypothesis& start,
+                                 const ModelChoiceOptions& options) {
+  const ModelChoice choice =
+      choose_maneuver_model(astro::make_force_model(preset), before, after, {start}, options);
+  EXPECT_EQ(choice.chosen().model, ManeuverModel::LowThrust2);
+  return choice.chosen().refinement;
+}
+
 // Two 2 h arcs 6 h apart in GEO, random directions, the first cut by an OD: argus simulate's
 // lowthrust-2 scenario with an OD inside (seed 12, object 90002; 0.583 m/s, 10 m / 2 mm/s ODs),
 // the prior OD and the three post ODs as simulate wrote them. Started from arcs near the fit the
@@ -1000,14 +1029,7 @@ TEST(ModelChoice, HoldsAnInsignificantRadialThrustAtZero) {
 // minimum the truth also leads to, 11.4 with 0.589 m/s (against 14.0 with 0.482 m/s where the
 // pipeline stopped before).
 TEST(ModelChoice, RefinesTwoArcsAgainFromTheirOwnFit) {
-  // simulate's covariance: diagonal, 10 m and 2 mm/s per axis.
-  const astro::Matrix6d covariance = od_covariance(10.0, 0.002).diagonal().asDiagonal();
-  const auto od = [&](const char* epoch, const Eigen::Vector3d& position_km,
-                      const Eigen::Vector3d& velocity_kms) {
-    return OrbitDetermination{
-        {astro::Epoch::from_utc_iso(epoch), position_km * 1e3, velocity_kms * 1e3}, covariance};
-  };
-  OrbitDetermination before =
+  const OrbitDetermination before =
       od("2026-03-01T08:00:00Z", {-33819.43556031689, 25177.327768411626, 32.52589570936556},
          {-1.836244184607613, -2.466431301559714, -0.002155798361318913});
   const std::vector<OrbitDetermination> after = {
@@ -1023,15 +1045,10 @@ TEST(ModelChoice, RefinesTwoArcsAgainFromTheirOwnFit) {
       {astro::Epoch::from_utc_iso("2026-03-01T14:53:12Z"), 5470.0, {0.2327, 0.081, -0.0957}},
       {astro::Epoch::from_utc_iso("2026-03-01T19:58:29Z"), 19320.0, {-0.1012, 0.1914, 0.0216}}};
   start.method = "the arcs the pipeline stopped at, the second lengthened";
-  ModelChoiceOptions options;
-  options.refine.integrator.relative_tolerance = 1e-10;  // the pipeline's
-  options.refine.burns_before_post_od = 2;
-  const auto force_model = astro::make_force_model(astro::ForceModelPreset::Geo);
+  ModelChoiceOptions options = options_with_an_od_inside();
   const auto chosen_arcs = [&](bool refit) {
     options.refit_two_arcs_from_their_fit = refit;
-    const ModelChoice choice = choose_maneuver_model(force_model, before, after, {start}, options);
-    EXPECT_EQ(choice.chosen().model, ManeuverModel::LowThrust2);
-    return choice.chosen().refinement;
+    return chosen_two_arcs(astro::ForceModelPreset::Geo, before, after, start, options);
   };
   const RefinementResult once = chosen_arcs(false);
   const RefinementResult again = chosen_arcs(true);
@@ -1042,6 +1059,57 @@ TEST(ModelChoice, RefinesTwoArcsAgainFromTheirOwnFit) {
   EXPECT_LT(again.chi2, 12.0) << "11.36 when this was written";
   EXPECT_NEAR(again.hypothesis.dv_total_mps(), 0.583, 0.02 * 0.583);
   EXPECT_EQ(again.status, RefineStatus::Converged) << again.termination;
+}
+
+// Two 30 min arcs 90 min apart in LEO, random directions, the second cut by an OD: argus
+// simulate's lowthrust-2 scenario with an OD inside (seed 12, object 90014; 3.678 m/s, 10 m /
+// 2 mm/s ODs), the prior OD and the three post ODs as simulate wrote them. Started from the arcs
+// the pipeline stopped at before (its iteration limit), the first slid from the truth's 1800 s to
+// 175 s: the refinement stays at that short, cheap end of the arc's valley, 3.42 m/s, its sigma
+// linearised there. The profile of that arc (ModelChoiceOptions::profile_long_arcs) holds it at
+// 350, 700 and 1400 s, finds the ODs fitted better along it, and the free fit from the best point
+// goes on towards the truth.
+TEST(ModelChoice, ProfilesAnArcTheOdsFixLooselyAndGoesOnAlongIt) {
+  const OrbitDetermination before =
+      od("2026-03-03T14:00:00Z", {4778.925594015689, 2045.5266424998958, 5160.676583567014},
+         {-4.846500137786917, 4.952288499245415, 2.525153465103591});
+  const std::vector<OrbitDetermination> after = {
+      od("2026-03-03T16:00:00Z", {-1249.6587628353655, 5224.008692565837, 4980.159427129628},
+         {-6.700807671303867, 1.133555052658503, -2.867100294958377}),
+      od("2026-03-03T18:00:00Z", {-6171.689091423119, 3920.857054686836, 475.9006253279616},
+         {-2.781978034676584, -3.6757724565789904, -5.761378557491083}),
+      od("2026-03-03T20:00:00Z", {-5779.334354495861, -755.6924790145011, -4441.729337088008},
+         {3.512144766319135, -5.353469692136036, -3.659196739990804})};
+  ManeuverHypothesis start;
+  start.model = ManeuverModel::LowThrust2;
+  start.burns = {
+      {astro::Epoch::from_utc_iso("2026-03-03T14:32:27.947Z"), 175.26, {1.4410, 0.1836, 0.6603}},
+      {astro::Epoch::from_utc_iso("2026-03-03T15:49:13.122Z"), 1770.8, {1.0987, 1.4300, -0.2418}}};
+  start.method = "the arcs the pipeline stopped at";
+  constexpr double kTruthMps = 3.6782;
+  ModelChoiceOptions options = options_with_an_od_inside();
+  options.radial_thrust_prior_odds = 1.0;  // thrust in any direction, as simulated
+  const auto chosen = [&](bool profile) {
+    options.profile_long_arcs = profile;
+    return chosen_two_arcs(astro::ForceModelPreset::Leo, before, after, start, options);
+  };
+  const RefinementResult without = chosen(false);
+  const RefinementResult with = chosen(true);
+  ASSERT_TRUE(without.dv_total_sigma_mps && with.dv_total_sigma_mps);
+  std::printf(
+      "two LEO arcs: without the profile chi-square %.2f, %.4f +- %.4f m/s; with it %.2f, %.4f "
+      "+- %.4f m/s (truth %.4f)\n",
+      without.chi2, without.hypothesis.dv_total_mps(), *without.dv_total_sigma_mps, with.chi2,
+      with.hypothesis.dv_total_mps(), *with.dv_total_sigma_mps, kTruthMps);
+  EXPECT_GT(std::abs(without.hypothesis.dv_total_mps() - kTruthMps),
+            3.0 * *without.dv_total_sigma_mps)
+      << "6.5 sigma low when this was written";
+  EXPECT_LT(with.chi2, without.chi2 - 3.0);
+  EXPECT_LT(std::abs(with.hypothesis.dv_total_mps() - kTruthMps), 2.0 * *with.dv_total_sigma_mps);
+  EXPECT_LT(std::abs(with.hypothesis.dv_total_mps() - kTruthMps),
+            0.5 * std::abs(without.hypothesis.dv_total_mps() - kTruthMps));
+  EXPECT_TRUE(std::any_of(with.hypothesis.notes.begin(), with.hypothesis.notes.end(),
+                          [](const std::string& n) { return n.find("held longer") != n.npos; }));
 }
 
 // The two arcs of lowthrust-2 (seed 001 eq. (13)), along T with an OD between them, in LEO:

@@ -300,6 +300,17 @@ std::vector<ManeuverHypothesis> impulse_spread_restarts(const ManeuverHypothesis
                                                         const astro::CartesianState& before,
                                                         const astro::CartesianState& after);
 
+// `long_burn` (lowthrust-1 or -2) with its burn number burn_index stretched or shortened to
+// `duration_s` about the same centre, moved inside [before.epoch, after.epoch] and cut to that
+// span, its radial and cross-track dv scaled by the ratio of the two arcs' sin(x) / x shares (seed
+// 001, eq. (4); see refined_long_burn_restarts) so that it changes the orbit about as the burn
+// did. The other burn, the method and the notes are the hypothesis' own. None for an impulsive
+// model, a burn without duration, or a new arc past the least share (0.2, about 0.8 revolution).
+std::optional<ManeuverHypothesis> long_burn_arc_rescaled(const ManeuverHypothesis& long_burn,
+                                                         std::size_t burn_index, double duration_s,
+                                                         const astro::CartesianState& before,
+                                                         const astro::CartesianState& after);
+
 // Starting points from a refined lowthrust-1 fit (`long_burn`) with a radial and cross-track
 // part of at least 10 % of its dv, for the other minima of a long burn's valleys
 // (choose_maneuver_model, ModelChoiceOptions::refined_long_burn_restarts):

@@ -17,6 +17,7 @@
 // least dv among them (seed 001's least total dV among equal fits). Within lowthrust-1 the same
 // criterion decides whether the long burn has a radial thrust at all (radial_thrust_test).
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "argus/io/records.hpp"
@@ -62,6 +63,16 @@ struct ModelChoiceOptions {
   // Then the lowthrust-2 fit, unless at a determined minimum, refined again from its own arcs
   // (model_choice.cpp has the case): one more refinement, for two-arc fits only.
   bool refit_two_arcs_from_their_fit = true;
+  // Then, for each long-burn fit within 6 of the best BIC: a profile of each arc the ODs fix
+  // loosely. Loosely means: within 2 sigma of its length, the sin(x)/x loss of seed 001 eq. (4)
+  // would change |dv| by more than its sigma. The arc is refitted with its length held longer,
+  // in 1, 3 and 7 steps of the shorter of the arc and twice its sigma, while the fit stays within
+  // a likelihood ratio of 0.01. A point that fits better than the fit is a start, refined freely
+  // and kept by the rules of every start. The points widen the chosen fit's sigmas by their
+  // likelihood ratio: the linearised sigma at the fitted arc cannot see how dv grows along the
+  // arc (model_choice.cpp has the case). Up to three held refinements per arc and one free one
+  // per model; none for an arc the ODs fix.
+  bool profile_long_arcs = true;
   // Last of the search: the lowthrust-1 and lowthrust-2 fits are refitted with their radial
   // thrust held at zero (RefineOptions::radial_thrust), and that fit replaces each when its BIC
   // is no worse (and it still explains the ODs, fit_rejection_probability).
@@ -194,10 +205,11 @@ void rank_model_fits(ModelChoice& choice, const ModelChoiceOptions& options);
 // changes when none is left or `reported` has no covariance. Each minimum should appear once.
 // `prior_charge_per_parameter`, -2 ln of the prior odds of a parameter the reported fit holds
 // (ModelChoiceOptions::radial_thrust_prior_odds), is added to ln n per extra parameter dk_i (and
-// taken off per parameter fewer).
+// taken off per parameter fewer). The note it adds names the minima after `what`.
 void widen_over_other_minima(RefinementResult& reported,
                              const std::vector<const RefinementResult*>& others,
-                             double prior_charge_per_parameter = 0.0);
+                             double prior_charge_per_parameter = 0.0,
+                             std::string_view what = "other fits");
 
 // Widens the chosen fit's |dv| sigmas (choice.fits.front()) over the other models' fits, the last
 // step of choose_maneuver_model, after rank_model_fits: the root mean square deviation of the

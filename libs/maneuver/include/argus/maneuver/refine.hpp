@@ -191,6 +191,12 @@ struct RefinementResult {
 const OrbitDetermination& burn_window_end(const std::vector<OrbitDetermination>& after,
                                           const RefineOptions& options);
 
+// The longest finite burn the refinement allows after `before` in a window of window_s seconds:
+// max_burn_revolutions of the orbit at `before` (none when 0 or the orbit is not bound), and at
+// most the window.
+double max_burn_duration_s(const astro::CartesianState& before, double window_s,
+                           const RefineOptions& options);
+
 // Refine `initial` (any model; its burns are clamped into [before, first post OD] first) against
 // the prior OD `before` and the post-maneuver ODs `after` (at least one, every epoch after
 // `before`; any order). `base_model` is the force model without the maneuver. Throws
