@@ -484,10 +484,11 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
   // point that fits better than the fit is a start: the free refinement from it is kept by the
   // rules of every start. The points are the same model at a given arc, so they weigh by the
   // likelihood ratio alone (widen_over_arc_profile: their degrees of freedom are the fit's, and
-  // no BIC charge for the arc they hold). argus simulate, LEO, two 2 h arcs in random directions
-  // (seed 12): a 3.68 m/s maneuver stopped at its iteration limit with 3.42 +- 0.04 m/s and
-  // chi-square 14.8, its first arc slid from the truth's 1800 s to 175 s; held at 350, 700 and
-  // 1400 s, that arc fitted at 14.4, 12.6 and 8.1 with 3.42, 3.45 and 3.55 m/s.
+  // no BIC charge for the arc they hold). argus simulate, LEO, two 30 min arcs in random
+  // directions with an OD inside (seed 12): a 3.68 m/s maneuver stopped at its iteration limit
+  // with 3.42 +- 0.04 m/s and chi-square 14.8, its first arc slid from the truth's 1800 s to 175 s;
+  // held at 350, 700 and 1400 s, that arc fitted at 14.4, 12.6 and 8.1 with 3.42, 3.45 and 3.55
+  // m/s.
   struct ArcProfilePoint {
     ManeuverModel model;
     RefinementResult fit;
@@ -503,7 +504,7 @@ ModelChoice choose_maneuver_model(const std::shared_ptr<const astro::ForceModel>
       return;  // a long burn this far behind is neither chosen nor weighed (its BIC weight)
     }
     const RefinementResult& reported = kept->refinement;
-    const ManeuverHypothesis fitted = reported.hypothesis;
+    const ManeuverHypothesis& fitted = reported.hypothesis;
     // A fit that stopped at its iteration limit is profiled too: its covariance is taken where
     // it stopped, and in a long valley that is where such fits stop.
     if (reported.status == RefineStatus::Failed || !reported.dv_total_sigma_mps ||
